@@ -1,0 +1,1 @@
+"""Clarifiers: filter pointing candidates by a clarification utterance ("the green one")."""

@@ -1,0 +1,109 @@
+"""The decision of DESIGN §3: candidates + object hint -> API call or clarification.
+
+One function, `decide`, used by the dataset generator (to write targets) and by the runtime
+(to turn the model's meaning into the exact sentence). Keeping it in code, not in the
+network, means the wording is always exact and the model only has to understand the user.
+"""
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass
+from typing import Callable, Sequence
+
+import prompts
+from dialog_agent.labels import counted_list, pluralize, with_article
+from dialog_agent.nlu_io import ApiCall, parse_meaning
+
+HintResolver = Callable[[str], "str | None"]
+
+
+def _identity_resolver(hint: str) -> str | None:
+    return hint
+
+
+@dataclass(frozen=True)
+class Decision:
+    """The outcome: either an API call (`response_key` None) or a response.
+
+    `grounded` is the index into the candidate list of the object the `#` argument names
+    (None when the call has no `#`), so the dialog manager can hand its box to the robot.
+    """
+
+    text: str
+    response_key: str | None = None
+    grounded: int | None = None
+
+    @property
+    def is_api_call(self) -> bool:
+        return self.response_key is None
+
+
+def hint_matches(hint: str, label: str, resolve: HintResolver = _identity_resolver) -> bool:
+    """Does the user's hint noun name this candidate label? ("prong" names "fork".)"""
+    hint = hint.strip().lower()
+    if hint == label or pluralize(label) == hint:
+        return True
+    resolved = resolve(hint)
+    return resolved is not None and resolved == label
+
+
+def clarify(
+    candidates: Sequence[str], hint: str | None, resolve: HintResolver = _identity_resolver
+) -> tuple[str | None, dict[str, str], int | None]:
+    """Rows of the DESIGN §3 table for a pointed slot.
+
+    Returns (response key or None, template fields, grounded candidate index). A None key
+    means the slot is unambiguous and grounded in candidate `index`.
+    """
+    n = len(candidates)
+    if hint:
+        matches = [i for i, label in enumerate(candidates) if hint_matches(hint, label, resolve)]
+        if n == 0:
+            return "cannot_see_hint", {"X": hint}, None
+        if len(matches) == 1:
+            return None, {}, matches[0]
+        if len(matches) > 1:
+            return "multiple_hint", {"X": hint, "X_plural": pluralize(hint)}, None
+        if n == 1:
+            return "cannot_see_hint_but_one", {"X": hint, "a_A": with_article(candidates[0])}, None
+        return "only_see_list", {"X": hint, "list": counted_list(candidates)}, None
+    if n == 0:
+        return "cannot_see_anything", {}, None
+    if n == 1:
+        return None, {}, 0
+    if len(Counter(candidates)) == 1:
+        return "which_one_class", {"A": candidates[0]}, None
+    return "point_or_describe", {}, None
+
+
+def decide(
+    pointing: bool,
+    candidates: Sequence[str],
+    meaning: ApiCall | str,
+    resolve: HintResolver = _identity_resolver,
+    *,
+    ungrounded_generic: str = "object",
+) -> Decision:
+    """Render a meaning (`carry #`, `carry #apple`, `pour milk, #bowl`, `open fridge`) into the
+    final target for these candidates.
+
+    - p = no: always an API call without `#` (a bare `#` becomes `ungrounded_generic`).
+    - p = yes and a `#` slot: the table of DESIGN §3 decides between `#label` and a response.
+    - no `#` slot: the API call as it is.
+    """
+    call = parse_meaning(meaning) if isinstance(meaning, str) else meaning
+    slot = call.grounded_index
+    if slot is None:
+        return Decision(text=call.format())
+    hint = call.args[slot][1:].strip() or None
+    if not pointing:
+        args = list(call.args)
+        args[slot] = hint or ungrounded_generic
+        return Decision(text=ApiCall(call.verb, tuple(args)).format())
+    labels = [label.strip().lower() for label in candidates]
+    key, fields, index = clarify(labels, hint, resolve)
+    if key is not None:
+        return Decision(text=prompts.sentence("responses", key, **fields), response_key=key)
+    args = list(call.args)
+    args[slot] = "#" + labels[index]
+    return Decision(text=ApiCall(call.verb, tuple(args)).format(), grounded=index)

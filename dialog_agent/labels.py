@@ -1,0 +1,103 @@
+"""Object labels: the COCO class names, their plurals, articles and counted lists.
+
+The clarification responses of DESIGN §3 talk about labels ("I see an apple", "I only see
+a cup and bowls"); this module is the one place that knows English morphology for them.
+"""
+from __future__ import annotations
+
+from collections import Counter
+from typing import Iterable
+
+COCO_LABELS: tuple[str, ...] = (
+    "person", "bicycle", "car", "motorcycle", "airplane", "bus", "train", "truck", "boat",
+    "traffic light", "fire hydrant", "stop sign", "parking meter", "bench", "bird", "cat",
+    "dog", "horse", "sheep", "cow", "elephant", "bear", "zebra", "giraffe", "backpack",
+    "umbrella", "handbag", "tie", "suitcase", "frisbee", "skis", "snowboard", "sports ball",
+    "kite", "baseball bat", "baseball glove", "skateboard", "surfboard", "tennis racket",
+    "bottle", "wine glass", "cup", "fork", "knife", "spoon", "bowl", "banana", "apple",
+    "sandwich", "orange", "broccoli", "carrot", "hot dog", "pizza", "donut", "cake", "chair",
+    "couch", "potted plant", "bed", "dining table", "toilet", "tv", "laptop", "mouse",
+    "remote", "keyboard", "cell phone", "microwave", "oven", "toaster", "sink",
+    "refrigerator", "book", "clock", "vase", "scissors", "teddy bear", "hair drier",
+    "toothbrush",
+)
+
+# Nouns that are already plural (or have no singular use): no article, no extra "s".
+PLURAL_ONLY = frozenset({
+    "scissors", "skis", "tongs", "clothes", "glasses", "pliers", "trousers", "jeans",
+    "headphones", "chopsticks", "sheets", "noodles", "crisps", "peas", "lentils", "beans",
+    "oats", "grapes", "leftovers", "spreads", "fishcakes", "breadcrumbs", "raisins",
+})
+UNCOUNTABLE = frozenset({"sheep", "fish", "salmon", "tuna", "deer", "shrimp", "cutlery"})
+IRREGULAR_PLURALS = {
+    "person": "people", "knife": "knives", "mouse": "mice", "leaf": "leaves",
+    "loaf": "loaves", "shelf": "shelves", "half": "halves", "child": "children",
+    "foot": "feet", "tooth": "teeth", "man": "men", "woman": "women", "potato": "potatoes",
+    "tomato": "tomatoes", "mango": "mangoes", "echo": "echoes", "cactus": "cacti",
+}
+# Words starting with a vowel letter but a consonant sound, and the reverse.
+A_EXCEPTIONS = ("uni", "use", "usb", "euro", "one", "ukulele", "utensil")
+AN_EXCEPTIONS = ("hour", "honest", "herb")
+
+
+def _pluralize_word(word: str) -> str:
+    lower = word.lower()
+    if lower in PLURAL_ONLY or lower in UNCOUNTABLE:
+        return word
+    if lower in IRREGULAR_PLURALS:
+        return IRREGULAR_PLURALS[lower]
+    if lower.endswith(("s", "x", "z", "ch", "sh")):
+        return word + "es"
+    if lower.endswith("y") and len(lower) > 1 and lower[-2] not in "aeiou":
+        return word[:-1] + "ies"
+    return word + "s"
+
+
+def pluralize(phrase: str) -> str:
+    """Plural of a noun phrase: its last word is inflected ("wine glass" -> "wine glasses")."""
+    phrase = phrase.strip()
+    if not phrase:
+        return phrase
+    # "bottle of water" -> "bottles of water": inflect the head before "of".
+    words = phrase.split(" ")
+    if "of" in words[1:]:
+        at = words.index("of", 1)
+        words[at - 1] = _pluralize_word(words[at - 1])
+        return " ".join(words)
+    words[-1] = _pluralize_word(words[-1])
+    return " ".join(words)
+
+
+def is_plural_only(phrase: str) -> bool:
+    """True for nouns like "scissors" that take no article and no plural ending."""
+    return phrase.strip().split(" ")[-1].lower() in PLURAL_ONLY
+
+
+def with_article(phrase: str) -> str:
+    """"apple" -> "an apple", "cup" -> "a cup", "scissors" -> "scissors"."""
+    phrase = phrase.strip()
+    if is_plural_only(phrase):
+        return phrase
+    lower = phrase.lower()
+    if lower.startswith(AN_EXCEPTIONS):
+        return f"an {phrase}"
+    if lower.startswith(A_EXCEPTIONS):
+        return f"a {phrase}"
+    return f"{'an' if lower[:1] in 'aeiou' else 'a'} {phrase}"
+
+
+def join_words(items: list[str]) -> str:
+    """["a", "b", "c"] -> "a, b and c" (no Oxford comma, as DESIGN §3 writes lists)."""
+    if not items:
+        return ""
+    if len(items) == 1:
+        return items[0]
+    return ", ".join(items[:-1]) + " and " + items[-1]
+
+
+def counted_list(labels: Iterable[str]) -> str:
+    """The `<list>` of DESIGN §3: each label once, in first-seen order, singular with an
+    article when seen once, plural when seen more often ("a frisbee, a cup and wine glasses")."""
+    counts = Counter(labels)
+    parts = [with_article(label) if n == 1 else pluralize(label) for label, n in counts.items()]
+    return join_words(parts)

@@ -1,0 +1,1 @@
+"""Perception providers: where pointing candidates come from (scene file, timeline, video)."""
