@@ -27,12 +27,20 @@ def scene_json(scene: DemoScene) -> dict:
     }
 
 
+def format_scene(data: dict) -> str:
+    """JSON with one object per line: easy to read and to edit by hand for a story."""
+    objects = ",\n".join(f"    {json.dumps(obj)}" for obj in data["objects"])
+    rest = {k: v for k, v in data.items() if k not in ("image", "objects")}
+    tail = "".join(f',\n  "{k}": {json.dumps(v)}' for k, v in rest.items())
+    return f'{{\n  "image": {json.dumps(data["image"])},\n  "objects": [\n{objects}\n  ]{tail}\n}}\n'
+
+
 def write_scene(scene: DemoScene, out_dir: Path) -> tuple[Path, Path]:
     out_dir.mkdir(parents=True, exist_ok=True)
     png = out_dir / f"{scene.name}.png"
     render_scene(list(scene.objects), IMAGE_SIZE).save(png, optimize=True)
     json_path = out_dir / f"{scene.name}.json"
-    json_path.write_text(json.dumps(scene_json(scene), indent=2) + "\n")
+    json_path.write_text(format_scene(scene_json(scene)))
     return json_path, png
 
 
