@@ -1,0 +1,179 @@
+"""What the dialog manager remembers about a conversation, as plain JSON-ready data.
+
+Everything here is a dataclass with `to_dict`/`from_dict`, so a conversation can be saved
+to SQLite, exported as JSON and reloaded to continue exactly where it stopped. The logic
+that moves between states lives in `dialog_agent.manager`; this module only holds data.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import Enum
+from typing import Any
+
+from dialog_agent.cache import CacheEntry, PointingCache
+from dialog_agent.nlu_io import ApiCall, parse_meaning
+
+
+class DialogState(str, Enum):
+    """Where a conversation stands (DESIGN §5). A `str` enum so it serialises as its name."""
+
+    IDLE = "idle"  # waiting for a query
+    AWAITING_CLARIFICATION = "awaiting_clarification"  # a follow-up question was asked
+    AWAITING_CONFIRMATION = "awaiting_confirmation"  # "Do you mean the red cup?" was asked
+    RESOLVED = "resolved"  # an API call came out; the next utterance is a new query
+    GAVE_UP = "gave_up"  # the round limit was reached; the next utterance is a new query
+
+
+# Event kinds of the per-conversation log (Event.kind).
+USER_SAID = "user_said"
+PERCEPTION = "perception"
+NLU_RAN = "nlu"
+CLARIFIER_KEPT = "clarifier"
+MALFORMED_NLU = "malformed_nlu"
+SYSTEM_SAID = "system_said"
+RESET = "reset"
+
+
+@dataclass
+class Event:
+    """One line of the conversation log: when (manager clock), what kind, and its details."""
+
+    at: float
+    kind: str
+    data: dict[str, Any] = field(default_factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"at": self.at, "kind": self.kind, "data": self.data}
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> "Event":
+        return cls(at=float(data["at"]), kind=str(data["kind"]), data=dict(data.get("data") or {}))
+
+
+@dataclass
+class Turn:
+    """What the system answers to one utterance or pointing update.
+
+    kind: "api_call" (text is the call, `grounded` the `#` object), "question" (a follow-up
+    question or the generic one after malformed NLU output), "confirmation" ("Do you mean
+    the red cup?"), "gave_up" (round limit) or "info" (e.g. an empty utterance).
+    """
+
+    kind: str
+    text: str
+    state: DialogState
+    api_call: ApiCall | None = None
+    grounded: CacheEntry | None = None
+    nlu_output: str | None = None
+    malformed: bool = False
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "kind": self.kind,
+            "text": self.text,
+            "state": self.state.value,
+            "api_call": self.api_call.format() if self.api_call else None,
+            "grounded": self.grounded.to_dict() if self.grounded else None,
+            "nlu_output": self.nlu_output,
+            "malformed": self.malformed,
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> "Turn":
+        return cls(
+            kind=str(data["kind"]),
+            text=str(data["text"]),
+            state=DialogState(data["state"]),
+            api_call=parse_meaning(data["api_call"]) if data.get("api_call") else None,
+            grounded=CacheEntry.from_dict(data["grounded"]) if data.get("grounded") else None,
+            nlu_output=data.get("nlu_output"),
+            malformed=bool(data.get("malformed", False)),
+        )
+
+
+@dataclass
+class PendingConfirmation:
+    """A grounded call held back until the user says yes ("Do you mean the red cup?").
+
+    `rejected` are the ids the user said no to, so "no" can move on to the next candidate.
+    """
+
+    call: ApiCall
+    candidate: CacheEntry
+    nlu_output: str
+    rejected: list[int] = field(default_factory=list)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "call": self.call.format(),
+            "candidate": self.candidate.to_dict(),
+            "nlu_output": self.nlu_output,
+            "rejected": list(self.rejected),
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> "PendingConfirmation":
+        return cls(
+            call=parse_meaning(data["call"]),
+            candidate=CacheEntry.from_dict(data["candidate"]),
+            nlu_output=str(data.get("nlu_output", "")),
+            rejected=[int(i) for i in data.get("rejected", [])],
+        )
+
+
+@dataclass
+class ConversationState:
+    """Everything about one conversation (DESIGN §5).
+
+    `cache` is what the NLU reads (narrowed by the clarifier); `gesture` is the last pointing
+    gesture as perception reported it, kept unfiltered so that a "no" to a confirmation can
+    move on to the next candidate. `question_at` is when the last follow-up question was
+    asked (manager clock), for the pointing window.
+    """
+
+    id: str
+    state: DialogState = DialogState.IDLE
+    original_query: str | None = None
+    last_response: str | None = None
+    cache: PointingCache = field(default_factory=PointingCache)
+    gesture: PointingCache = field(default_factory=PointingCache)
+    rounds: int = 0
+    question_at: float | None = None
+    pending: PendingConfirmation | None = None
+    events: list[Event] = field(default_factory=list)
+    turns: list[Turn] = field(default_factory=list)
+    created_at: float = 0.0
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "id": self.id,
+            "state": self.state.value,
+            "original_query": self.original_query,
+            "last_response": self.last_response,
+            "cache": self.cache.to_dict(),
+            "gesture": self.gesture.to_dict(),
+            "rounds": self.rounds,
+            "question_at": self.question_at,
+            "pending": self.pending.to_dict() if self.pending else None,
+            "events": [event.to_dict() for event in self.events],
+            "turns": [turn.to_dict() for turn in self.turns],
+            "created_at": self.created_at,
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> "ConversationState":
+        question_at = data.get("question_at")
+        return cls(
+            id=str(data["id"]),
+            state=DialogState(data.get("state", DialogState.IDLE.value)),
+            original_query=data.get("original_query"),
+            last_response=data.get("last_response"),
+            cache=PointingCache.from_dict(data.get("cache") or {}),
+            gesture=PointingCache.from_dict(data.get("gesture") or {}),
+            rounds=int(data.get("rounds", 0)),
+            question_at=float(question_at) if question_at is not None else None,
+            pending=PendingConfirmation.from_dict(data["pending"]) if data.get("pending") else None,
+            events=[Event.from_dict(e) for e in data.get("events", [])],
+            turns=[Turn.from_dict(t) for t in data.get("turns", [])],
+            created_at=float(data.get("created_at", 0.0)),
+        )

@@ -1,0 +1,100 @@
+"""Small deterministic stand-ins for the NLU, the clarifier and the clock, so the dialog
+manager's logic is tested on its own, without a model.
+
+FakeNLU understands a keyword meaning ("bring me that cup" -> `carry #cup`, "bring me this"
+-> `carry #`, "open the fridge" -> `open fridge`) and lets the real DESIGN §3 `decide` turn
+it into the final target, exactly as the trained model is meant to behave.
+"""
+from __future__ import annotations
+
+from dialog_agent.cache import CacheEntry
+from dialog_agent.clarifiers.base import ClarifierResult
+from dialog_agent.decision import decide
+from dialog_agent.labels import COCO_LABELS
+from dialog_agent.nlu_io import parse_source
+
+VERBS = {"bring": "carry", "give": "carry", "carry": "carry", "take": "take",
+         "open": "open", "wash": "wash"}
+DEMONSTRATIVES = {"this", "that"}
+
+
+def meaning_of(utterance: str) -> str:
+    words = utterance.lower().replace(",", " ").split()
+    verb = next((VERBS[w] for w in words if w in VERBS), "take")
+    for i, word in enumerate(words):
+        if word in DEMONSTRATIVES:
+            noun = words[i + 1] if i + 1 < len(words) else ""
+            return f"{verb} #{noun}" if noun in COCO_LABELS else f"{verb} #"
+    return f"{verb} {words[-1]}"
+
+
+class FakeNLU:
+    """`predict` as the real NLU offers it; records every source it was asked about."""
+
+    def __init__(self, overrides: dict[str, str] | None = None) -> None:
+        self.calls: list[str] = []
+        self.overrides = overrides or {}  # source -> raw output (e.g. a malformed one)
+
+    def predict(self, sources, *, num_beams: int = 4) -> list[str]:
+        outputs = []
+        for source in sources:
+            self.calls.append(source)
+            if source in self.overrides:
+                outputs.append(self.overrides[source])
+                continue
+            parsed = parse_source(source)
+            outputs.append(decide(parsed.pointing, parsed.labels, meaning_of(parsed.utterance)).text)
+        return outputs
+
+
+class BrokenNLU:
+    """An NLU that always writes something outside the target grammar."""
+
+    def __init__(self, output: str = "carry carry #") -> None:
+        self.output = output
+        self.calls: list[str] = []
+
+    def predict(self, sources, *, num_beams: int = 4) -> list[str]:
+        self.calls.extend(sources)
+        return [self.output for _ in sources]
+
+
+class WordClarifier:
+    """Keeps the candidates whose colour attribute or label is a word of the text; scores
+    1.0 for kept, 0.0 for the others (like a thresholded CLIP)."""
+
+    name = "fake-words"
+
+    def __init__(self) -> None:
+        self.calls: list[tuple[str, tuple[int, ...]]] = []
+
+    def clarify(self, text, candidates, image_path):
+        words = set(text.lower().replace(",", " ").split())
+        self.calls.append((text, tuple(c.id for c in candidates)))
+        scores = {}
+        for entry in candidates:
+            colour = entry.attributes.get("colour")
+            scores[entry.id] = 1.0 if (colour in words) else 0.0
+        if not any(scores.values()):  # no colour said: fall back to the label
+            scores = {e.id: 1.0 if e.label in words else 0.0 for e in candidates}
+        kept = tuple(i for i, s in scores.items() if s > 0.5)
+        return ClarifierResult(scores=scores, kept=kept)
+
+
+class FakeClock:
+    def __init__(self, start: float = 100.0) -> None:
+        self.now = start
+
+    def __call__(self) -> float:
+        return self.now
+
+    def advance(self, seconds: float) -> float:
+        self.now += seconds
+        return self.now
+
+
+def entry(id: int, label: str, colour: str | None = None, score: float = 1.0,
+          x: float = 0.0) -> CacheEntry:
+    attributes = {"colour": colour} if colour else {}
+    return CacheEntry(id=id, label=label, bbox=(x, 10.0, x + 50.0, 60.0), score=score,
+                      attributes=attributes)
