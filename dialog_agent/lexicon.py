@@ -1,25 +1,61 @@
 """Which COCO class does a noun the user said name? ("mug" -> "cup", "prong" -> "fork").
 
-The decision of DESIGN §3 needs it to tell whether a hint names a candidate. This first
-version knows the COCO labels and their plurals; the dataset generator's EPIC-noun mapping
-extends it.
+The decision of DESIGN §3 needs it to tell whether a hint names a candidate. The table holds
+the COCO labels, their plurals and the synonyms of `data/coco_synonyms.yaml` (EPIC nouns and
+everyday words). A longer phrase falls back on its head noun ("red mug" -> "cup",
+"bottle of water" -> "bottle"), because people qualify objects ("the big cup") but the
+detector only knows the class.
 """
 from __future__ import annotations
 
 from functools import lru_cache
+from pathlib import Path
+
+import yaml
 
 from dialog_agent.labels import COCO_LABELS, pluralize
+
+SYNONYMS_FILE = Path(__file__).resolve().parent / "data" / "coco_synonyms.yaml"
+
+
+@lru_cache(maxsize=1)
+def synonyms() -> dict[str, tuple[str, ...]]:
+    """COCO label -> the other nouns that name it (from `data/coco_synonyms.yaml`)."""
+    data = yaml.safe_load(SYNONYMS_FILE.read_text(encoding="utf-8")) or {}
+    table = data.get("synonyms", {})
+    return {label: tuple(str(word) for word in words) for label, words in table.items()}
 
 
 @lru_cache(maxsize=1)
 def _table() -> dict[str, str]:
     table: dict[str, str] = {}
-    for label in COCO_LABELS:
+    for label, words in synonyms().items():
+        for word in words:
+            word = " ".join(word.lower().replace(":", " ").split()) if ":" in word else word
+            table[word] = label
+            table[pluralize(word)] = label
+    for label in COCO_LABELS:  # a COCO label always names itself
         table[label] = label
         table[pluralize(label)] = label
     return table
 
 
+def _normalise(noun: str) -> str:
+    return " ".join(noun.lower().replace("-", " ").split())
+
+
 def resolve_hint(noun: str) -> str | None:
     """The COCO label a noun names, or None when it names none."""
-    return _table().get(" ".join(noun.lower().split()))
+    phrase = _normalise(noun)
+    table = _table()
+    if phrase in table:
+        return table[phrase]
+    words = phrase.split(" ")
+    if "of" in words[1:]:  # "bottle of water": the head comes before "of"
+        head = " ".join(words[: words.index("of", 1)])
+        return resolve_hint(head) if head != phrase else None
+    for start in range(1, len(words)):  # "big red mug" -> "red mug" -> "mug"
+        tail = " ".join(words[start:])
+        if tail in table:
+            return table[tail]
+    return None

@@ -1,0 +1,92 @@
+"""`dialog-agent data generate|stats`: build the NLU dataset and describe it."""
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from cli.errors import CliError
+
+
+def _positive(name: str, allow_zero: bool = False):
+    def parse(value: str) -> int:
+        try:
+            number = int(value)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be an integer, got {value!r}") from None
+        if number < 0 or (number == 0 and not allow_zero):
+            raise argparse.ArgumentTypeError(f"{name} must be {'>= 0' if allow_zero else '> 0'}, got {value!r}")
+        return number
+    return parse
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser("data", help="generate the NLU dataset or print its statistics")
+    sub = parser.add_subparsers(dest="data_command", metavar="ACTION")
+    parser.set_defaults(func=lambda args: parser.print_help() or 2)
+
+    gen = sub.add_parser("generate", help="build train/validation sets from the EPIC narrations")
+    gen.add_argument("--out", required=True, type=Path, help="output directory")
+    gen.add_argument("--seed", type=_positive("--seed", allow_zero=True), default=0)
+    gen.add_argument("--size", type=_positive("--size"), default=None,
+                     help="training samples (default 65,716 as the published set)")
+    gen.add_argument("--val-size", type=_positive("--val-size", allow_zero=True), default=None,
+                     help="validation samples (default 3,000)")
+    gen.add_argument("--epic-dir", type=Path, default=None,
+                     help="directory of the EPIC-KITCHENS-100 CSV files (default: shared data)")
+    gen.add_argument("--overwrite", action="store_true", help="replace an existing dataset")
+    gen.add_argument("--no-hf", action="store_true", help="skip the `datasets` copy under DIR/hf")
+    gen.set_defaults(func=generate_command)
+
+    stats = sub.add_parser("stats", help="print the statistics of a generated dataset")
+    stats.add_argument("dir", type=Path, help="dataset directory")
+    stats.set_defaults(func=stats_command)
+
+
+def generate_command(args) -> int:
+    from rich.console import Console
+
+    from dialog_agent.paths import epic_dir
+    from nlu_data.generate import DEFAULT_TRAIN_SIZE, DEFAULT_VAL_SIZE, generate_split, holds_dataset, write_dataset
+    from nlu_data.narrations import NarrationFileError
+    from nlu_data.stats import dataset_stats, render_tables
+
+    out: Path = args.out
+    if out.exists() and not out.is_dir():
+        raise CliError(f"--out {out}: exists and is not a directory")
+    if holds_dataset(out) and not args.overwrite:
+        raise CliError(f"--out {out}: already holds a dataset (use --overwrite to replace it)")
+    epic = args.epic_dir or epic_dir()
+    size = args.size or DEFAULT_TRAIN_SIZE
+    val_size = DEFAULT_VAL_SIZE if args.val_size is None else args.val_size
+    console = Console()
+    start = time.perf_counter()
+    try:
+        splits = {"train": generate_split(epic, "train", size, args.seed)}
+        splits["validation"] = generate_split(epic, "validation", val_size, args.seed) if val_size else []
+    except NarrationFileError as error:
+        raise CliError(str(error)) from None
+    except (ValueError, RuntimeError) as error:
+        raise CliError(f"cannot generate from {epic}: {error}") from None
+    try:
+        write_dataset(out, splits, args.seed, overwrite=args.overwrite, with_hf=not args.no_hf)
+    except (FileExistsError, OSError) as error:
+        raise CliError(f"--out {out}: {error}") from None
+    seconds = time.perf_counter() - start
+    console.print(f"wrote {len(splits['train']):,} train + {len(splits['validation']):,} validation samples "
+                  f"to {out} in {seconds:.1f} s (seed {args.seed})")
+    render_tables(dataset_stats(out), console)
+    return 0
+
+
+def stats_command(args) -> int:
+    from rich.console import Console
+
+    from nlu_data.stats import DatasetReadError, dataset_stats, render_tables
+
+    try:
+        stats = dataset_stats(args.dir)
+    except (DatasetReadError, OSError) as error:
+        raise CliError(str(error)) from None
+    render_tables(stats, Console())
+    return 0

@@ -1,0 +1,432 @@
+"""Build one NLU sample: pick a task from a narration, word it as a request, pick the
+pointing candidates for the wanted outcome, and let `decide` write the target.
+
+The wanted outcome (category, and for clarifications the response) steers the choices;
+`decide` is still the only judge of the target, and a sample whose outcome differs from
+the wanted one is thrown away by the caller.
+"""
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+from dialog_agent.decision import decide, hint_matches
+from dialog_agent.lexicon import resolve_hint, synonyms
+from dialog_agent.nlu_io import parse_meaning, verb_classes
+from nlu_data.language import Frame, carry_np_frames, category_words_for, clause_frames, language
+from nlu_data.narrations import Narration, NounClass
+from nlu_data.phrases import (
+    PRONOUNS, VerbForm, one_entity_clause, preposition_between, render_noun, two_entity_clause,
+    verb_said, words_of,
+)
+
+CATEGORIES = ("api_one_nopoint", "api_one_point", "api_two_nopoint", "api_two_point", "clarification")
+RESPONSE_KEYS = (
+    "cannot_see_hint", "cannot_see_anything", "cannot_see_hint_but_one", "only_see_list",
+    "multiple_hint", "which_one_class", "point_or_describe",
+)
+HINT_RESPONSES = frozenset({"cannot_see_hint", "cannot_see_hint_but_one", "only_see_list", "multiple_hint"})
+DRINK_LABELS = frozenset({"bottle", "cup", "wine glass"})
+FOOD_LABELS = frozenset({"banana", "apple", "sandwich", "orange", "broccoli", "carrot", "hot dog",
+                         "pizza", "donut", "cake"})
+# EPIC categories of things that stay where they are (a destination, not a thing to bring).
+FIXED_CATEGORIES = frozenset({"furniture", "storage", "appliances"})
+
+
+@dataclass(frozen=True)
+class Thing:
+    """An object of a task: how EPIC names it and which COCO class (if any) it is."""
+
+    phrase: str
+    category: str
+    coco: str | None
+
+
+@dataclass(frozen=True)
+class Task:
+    verb: str  # verb class key = the API verb
+    forms: tuple[VerbForm, ...]  # surface verbs it may be said with
+    things: tuple[Thing, ...]
+    preposition: str | None
+    narration: Narration
+
+
+@dataclass
+class Sample:
+    source: str
+    meaning: str
+    target: str
+    category: str
+    template: str | None
+    narration: str
+    narration_line: int
+    verb: str
+    nouns: list[str]
+    frame: str
+    surface_verb: str
+    pointed_slot: int | None
+    hint: str | None
+    labels: list[str] = field(default_factory=list)
+
+    def as_dict(self) -> dict:
+        return {
+            "source": self.source, "meaning": self.meaning, "target": self.target,
+            "category": self.category, "template": self.template, "narration": self.narration,
+            "narration_line": self.narration_line, "verb": self.verb, "nouns": self.nouns,
+            "frame": self.frame, "surface_verb": self.surface_verb,
+            "pointed_slot": self.pointed_slot, "hint": self.hint,
+        }
+
+
+def _weighted(rng: random.Random, pairs: list[tuple[float, object]]):
+    total = sum(w for w, _ in pairs)
+    r = rng.random() * total
+    for weight, value in pairs:
+        r -= weight
+        if r <= 0:
+            return value
+    return pairs[-1][1]
+
+
+class Corpus:
+    """The usable tasks of one narration file (train or validation)."""
+
+    def __init__(self, narrations: list[Narration], verb_table: dict[int, tuple[str, tuple[str, ...]]],
+                 noun_table: dict[int, NounClass]) -> None:
+        lang = language()
+        allowed = verb_classes()
+        skip = set(lang["skip_verb_classes"])
+        curated = {k: tuple(VerbForm.parse(v) for v in vs) for k, vs in lang["surface_verbs"].items()}
+        self.one: list[Task] = []
+        self.two: list[Task] = []
+        self.carryable: list[Thing] = []
+        self.places: list[Thing] = []
+        for n in narrations:
+            if n.verb_class not in verb_table:
+                continue
+            key = verb_table[n.verb_class][0]
+            if key not in allowed or key in skip or not verb_said(n):
+                continue
+            words = words_of(n.text)
+            things = []
+            for noun, cls in zip(n.nouns, n.noun_classes):
+                phrase = render_noun(noun, words)
+                if phrase is None or cls not in noun_table:
+                    things = []
+                    break
+                things.append(Thing(phrase, noun_table[cls].category, resolve_hint(phrase)))
+            if not things:
+                continue
+            own = VerbForm.parse(n.verb)
+            forms = (own,) + curated.get(key, ())
+            first = things[0]
+            (self.places if first.category in FIXED_CATEGORIES else self.carryable).append(first)
+            self.one.append(Task(key, forms, (first,), None, n))
+            if len(things) == 2:
+                prep = preposition_between(n, things[0].phrase, things[1].phrase)
+                if prep is None or things[0].phrase == things[1].phrase:
+                    continue
+                verb = "insert" if key == "put" and prep in ("in", "into", "inside") else key
+                if verb != key:
+                    forms = (own,) + curated.get(verb, ())
+                self.two.append(Task(verb, forms, tuple(things), prep, n))
+                if things[1].category in FIXED_CATEGORIES:
+                    self.places.append(things[1])
+        if not self.one or not self.two:
+            raise ValueError("too few usable narrations to build a dataset")
+
+
+class Builder:
+    """Turns (corpus, wanted outcome, rng) into a Sample or None."""
+
+    def __init__(self, corpus: Corpus) -> None:
+        self.corpus = corpus
+        lang = language()
+        self.lang = lang
+        self.pools = {k: tuple(v) for k, v in lang["coco_pools"].items()}
+        self.distractors = tuple(lang["distractors"])
+        self.any_object = frozenset(lang["any_object_verbs"])
+        self.frames = clause_frames()
+        self.np_frames = carry_np_frames()
+        self.carry_frames = tuple(f for f in self.frames if "for me" not in f.template)
+        self.synonyms = synonyms()
+        self.categories = category_words_for()
+        self.carry_forms = (VerbForm.parse("bring"),)
+
+    # ---- objects and references -------------------------------------------------------
+    def coco_for(self, thing: Thing, verb: str, rng: random.Random) -> str:
+        """The COCO label a pointed object is shown as."""
+        if thing.coco and rng.random() < 0.7:
+            return thing.coco
+        if thing.category not in self.pools:
+            return rng.choice(self.pools["handheld"])
+        if (verb in self.any_object or verb == "carry") and rng.random() < 0.6:
+            return rng.choice(self.pools["handheld"])  # any object can be taken or brought
+        return rng.choice(self.pools[thing.category])  # "cut" keeps to food, "pour" to drinks
+
+    def hint_for(self, thing: Thing, label: str, rng: random.Random, allow_unmapped: bool) -> str:
+        """The noun the user says for a pointed object of COCO class `label`."""
+        if allow_unmapped and thing.coco is None and rng.random() < 0.35:
+            hint = thing.phrase
+        elif thing.coco == label and rng.random() < 0.4:
+            hint = thing.phrase
+        elif label in self.synonyms and rng.random() < 0.25:
+            hint = rng.choice([s for s in self.synonyms[label] if ":" not in s])
+        else:
+            hint = label
+        if rng.random() < 0.1 and len(hint.split()) == 1:
+            hint = f"{rng.choice(self.lang['colours'])} {hint}"
+        return hint
+
+    def generic_reference(self, label: str | None, rng: random.Random) -> str:
+        words = self.categories.get(label or "", ())
+        if words and rng.random() < 0.3:
+            return f"{rng.choice(['this', 'that', 'the', 'this', 'that'])} {rng.choice(words)}"
+        return rng.choice(self.lang["deictics"])
+
+    def plain_np(self, phrase: str, rng: random.Random, allow_deictic: bool = False) -> str:
+        if allow_deictic and rng.random() < 0.08:
+            det = rng.choice(["this", "that"])
+        else:
+            det = rng.choice(self.lang["determiners"])
+            if det == "a" and phrase[:1] in "aeiou":
+                det = "an"
+        return f"{det} {phrase}".strip()
+
+    def distractor(self, label: str, rng: random.Random, avoid_hint: str | None) -> str:
+        for _ in range(20):
+            if rng.random() < 0.4:
+                pool = next((p for k, p in self.pools.items() if k != "handheld" and label in p), self.distractors)
+            else:
+                pool = self.distractors
+            other = rng.choice(pool)
+            if other == label:
+                continue
+            if avoid_hint and hint_matches(avoid_hint, other, resolve_hint):
+                continue
+            return other
+        return "person" if label != "person" else "chair"
+
+    # ---- wording ----------------------------------------------------------------------
+    def one_form(self, task: Task, rng: random.Random) -> VerbForm:
+        """A surface verb usable with one object (no dangling "into")."""
+        forms = [f for f in task.forms if f.preposition is None]
+        if not forms:
+            forms = [VerbForm(task.verb, ())] if "-" not in task.verb else [VerbForm.parse(task.verb)]
+        if forms[0] is task.forms[0] and rng.random() < 0.5:
+            return forms[0]
+        return rng.choice(forms)
+
+    def two_form(self, task: Task, rng: random.Random) -> tuple[VerbForm, str]:
+        form = task.forms[0] if rng.random() < 0.5 else rng.choice(task.forms)
+        return form, form.preposition or task.preposition
+
+    def carry_clause(self, x: str, rng: random.Random) -> str:
+        clauses = self.lang["carry_clauses"]
+        if x in PRONOUNS or x.startswith(("what ", "the one", "the thing i")):
+            clauses = [c for c in clauses if "me {x}" not in c]
+        return rng.choice(clauses).format(x=x)
+
+    def wrap(self, clause: str, rng: random.Random, np: str | None, kind: str | None) -> tuple[str, str, bool]:
+        """Put a clause into a request frame; returns (utterance, frame id, is_question)."""
+        if np is not None and rng.random() < 0.2:
+            frame = rng.choice(self.np_frames)
+            text = frame.template.format(np=np)
+        else:
+            frames = self.frames
+            if np is not None:  # "give me X for me": a delivery already says who gets it
+                frames = self.carry_frames
+            frame = frames[0] if rng.random() < 0.22 else rng.choice(frames)
+            text = frame.template.format(c=clause)
+        frame_id = frame.id
+        if np is not None and kind and rng.random() < 0.25:
+            prefix = rng.choice(self.lang["need_prefixes"][kind] + self.lang["need_prefixes"]["any"][:1])
+            text = f"{prefix}, {text}"
+            frame_id = f"need+{frame_id}"
+        return text, frame_id, frame.question
+
+    def style(self, text: str, question: bool, rng: random.Random) -> str:
+        """Fillers, casing and punctuation as people type or speech recognition writes."""
+        if rng.random() < 0.07:
+            text = rng.choice(self.lang["fillers_pre"]) + text
+        if rng.random() < 0.05:
+            text = text + rng.choice(self.lang["fillers_post"])
+        r = rng.random()
+        if r < 0.3:  # ASR-like
+            return text.lower().replace(",", "")
+        end = "?" if question and rng.random() < 0.8 else rng.choice([".", ".", "!", ""])
+        if r < 0.75:
+            text = text[0].upper() + text[1:]
+        elif r < 0.8:
+            text = text.replace(" i ", " I ")
+        return text + end
+
+    def format_source(self, pointing: bool, labels: list[str], utterance: str, rng: random.Random) -> str:
+        flag = "yes" if pointing else "no"
+        r = rng.random()
+        if not labels:
+            middle = " , " if r < 0.1 else "  "
+            return f"{flag} |{middle}| {utterance}"
+        joined = ", ".join(labels)
+        if r < 0.04:
+            return f"{flag} | {joined}, | {utterance}"
+        if r < 0.07:
+            return f"{flag} |{joined}| {utterance}"
+        if r < 0.09:
+            return f"{flag}|{','.join(labels)}|{utterance}"
+        if r < 0.10:
+            return f"{flag} |  {joined} |  {utterance}"
+        return f"{flag} | {joined} | {utterance}"
+
+    # ---- candidates for an outcome ----------------------------------------------------
+    def candidates(self, outcome: str, label: str, hint: str | None, rng: random.Random) -> list[str] | None:
+        d = lambda: self.distractor(label, rng, hint)  # noqa: E731
+        if outcome == "api_hint":
+            labels = [label] + [d() for _ in range(_weighted(rng, [(0.35, 0), (0.35, 1), (0.2, 2), (0.1, 3)]))]
+        elif outcome == "api_generic":
+            labels = [label]
+        elif outcome in ("cannot_see_hint", "cannot_see_anything"):
+            return []
+        elif outcome == "cannot_see_hint_but_one":
+            return [d()]
+        elif outcome == "only_see_list":
+            labels = [d() for _ in range(rng.choice([2, 2, 3, 3, 4]))]
+            if rng.random() < 0.3:
+                labels.append(rng.choice(labels))
+        elif outcome == "multiple_hint":
+            labels = [label] * rng.choice([2, 2, 2, 3]) + [d() for _ in range(rng.choice([0, 0, 1, 2]))]
+        elif outcome == "which_one_class":
+            return [label] * rng.choice([2, 2, 2, 3, 4])
+        elif outcome == "point_or_describe":
+            labels = [label] + [d() for _ in range(rng.choice([1, 1, 2, 3]))]
+        else:
+            raise ValueError(outcome)
+        rng.shuffle(labels)
+        return labels
+
+    # ---- samples ----------------------------------------------------------------------
+    def _finish(self, pointing, labels, utterance, question, meaning, task, frame, form, slot, hint,
+                rng) -> Sample | None:
+        try:
+            parse_meaning(meaning)
+        except ValueError:
+            return None
+        utterance = self.style(utterance, question, rng)
+        source = self.format_source(pointing, labels, utterance, rng)
+        decision = decide(pointing, labels, meaning, resolve_hint)
+        if decision.response_key:
+            category = "clarification"
+        else:
+            n_args = len(parse_meaning(decision.text).args)
+            category = f"api_{'one' if n_args == 1 else 'two'}_{'point' if '#' in decision.text else 'nopoint'}"
+        return Sample(
+            source=source, meaning=meaning, target=decision.text, category=category,
+            template=decision.response_key, narration=task.narration.text,
+            narration_line=task.narration.line, verb=meaning.split(" ")[0],
+            nouns=list(task.narration.nouns), frame=frame,
+            surface_verb="-".join((form.base,) + form.particles) if form else "", pointed_slot=slot,
+            hint=hint, labels=labels,
+        )
+
+    def one_entity(self, pointing: bool, outcome: str, rng: random.Random) -> Sample | None:
+        """One-object requests; `outcome` is "api" (p=no), "api_hint"/"api_generic" or a
+        response key (p=yes)."""
+        task = rng.choice(self.corpus.one)
+        carry = rng.random() < (0.3 if pointing else 0.18)
+        if carry:
+            task = Task("carry", self.carry_forms, (rng.choice(self.corpus.carryable),), None, task.narration)
+        thing = task.things[0]
+        if not pointing:
+            phrase = thing.phrase
+            if rng.random() < 0.3:
+                phrase = self.coco_for(thing, task.verb, rng)
+            np = self.plain_np(phrase, rng, allow_deictic=True)
+            arg, hint, slot = phrase, None, None
+            labels = [] if rng.random() < 0.45 else [rng.choice(self.distractors) for _ in range(rng.choice([1, 1, 2, 3]))]
+            kind = "food" if thing.category in ("fruits and nuts", "prepared food", "baked goods and grains") else (
+                "drink" if thing.category == "drinks" else None)
+        else:
+            label = self.coco_for(thing, task.verb, rng)
+            if outcome == "api":
+                outcome = "api_hint" if rng.random() < 0.55 else "api_generic"
+            uses_hint = outcome == "api_hint" or outcome in HINT_RESPONSES
+            if uses_hint:
+                hint = self.hint_for(thing, label, rng, allow_unmapped=outcome != "api_hint")
+                det = "the" if rng.random() < 0.25 else rng.choice(self.lang["deictic_determiners"])
+                np = f"{det} {hint}"
+                arg = "#" + hint
+            else:
+                hint, np, arg = None, self.generic_reference(label, rng), "#"
+            labels = self.candidates(outcome, label, hint, rng)
+            slot = 0
+            kind = "drink" if label in DRINK_LABELS else ("food" if label in FOOD_LABELS else None)
+        if task.verb == "carry":
+            form = self.carry_forms[0]
+            clause = self.carry_clause(np, rng)
+            text, frame, question = self.wrap(clause, rng, np, kind)
+        else:
+            form = self.one_form(task, rng)
+            clause = one_entity_clause(form, np, rng)
+            text, frame, question = self.wrap(clause, rng, None, None)
+        meaning = f"{task.verb} {arg}"
+        return self._finish(pointing, labels, text, question, meaning, task, frame, form, slot, hint, rng)
+
+    def two_entity(self, pointing: bool, outcome: str, rng: random.Random) -> Sample | None:
+        """Two-object requests; the pointed object may be either one."""
+        if rng.random() < 0.2 and self.corpus.places:
+            narr = rng.choice(self.corpus.one).narration
+            task = Task("carry", (VerbForm.parse("bring"),), (rng.choice(self.corpus.carryable),
+                        rng.choice(self.corpus.places)), "to", narr)
+            if task.things[0].phrase == task.things[1].phrase:
+                return None
+        else:
+            task = rng.choice(self.corpus.two)
+        slot = None
+        hint = None
+        nps, args, labels = [], [], []
+        if pointing:
+            slot = 0 if rng.random() < 0.6 else 1
+            thing = task.things[slot]
+            label = self.coco_for(thing, task.verb, rng)
+            if outcome == "api":
+                outcome = "api_hint" if rng.random() < 0.55 else "api_generic"
+            if outcome == "api_hint" or outcome in HINT_RESPONSES:
+                hint = self.hint_for(thing, label, rng, allow_unmapped=outcome != "api_hint")
+                # Both objects with "the": the pointed one is the first (the thing moved).
+                det = "the" if slot == 0 and rng.random() < 0.25 else rng.choice(["this", "that", "this", "that", "this here"])
+                pointed_np = f"{det} {hint}"
+                pointed_arg = "#" + hint
+            else:
+                pointed_np = self.generic_reference(label, rng)
+                if slot == 1 and pointed_np in ("it", "this", "that") and rng.random() < 0.5:
+                    pointed_np = rng.choice(["this one", "that one", "that thing", "this thing"])
+                pointed_arg = "#"
+            labels = self.candidates(outcome, label, hint, rng)
+            other = task.things[1 - slot]
+            if outcome == "api_hint" and other.coco and rng.random() < 0.3 and not hint_matches(hint, other.coco, resolve_hint):
+                labels.insert(rng.randrange(len(labels) + 1), other.coco)
+            for i, t in enumerate(task.things):
+                if i == slot:
+                    nps.append(pointed_np)
+                    args.append(pointed_arg)
+                else:
+                    det = rng.choice(["the", "the", "the", "", "my", "a"])
+                    if det == "a" and t.phrase[:1] in "aeiou":
+                        det = "an"
+                    nps.append(f"{det} {t.phrase}".strip())
+                    args.append(t.phrase)
+        else:
+            for t in task.things:
+                nps.append(self.plain_np(t.phrase, rng, allow_deictic=False))
+                args.append(t.phrase)
+            labels = [] if rng.random() < 0.5 else [rng.choice(self.distractors) for _ in range(rng.choice([1, 2, 3]))]
+        if task.verb == "carry":
+            form = task.forms[0]
+            clause = rng.choice(self.lang["carry_two_clauses"]).format(x=nps[0], y=nps[1])
+        else:
+            form, prep = self.two_form(task, rng)
+            clause = two_entity_clause(form, nps[0], prep, nps[1], rng)
+        text, frame, question = self.wrap(clause, rng, None, None)
+        meaning = f"{task.verb} {args[0]}, {args[1]}"
+        return self._finish(pointing, labels, text, question, meaning, task, frame, form, slot, hint, rng)
