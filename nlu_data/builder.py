@@ -339,7 +339,7 @@ class Builder:
         thing = task.things[0]
         if not pointing:
             phrase = thing.phrase
-            if rng.random() < 0.3:
+            if rng.random() < 0.3 and thing.category not in FIXED_CATEGORIES:
                 phrase = self.coco_for(thing, task.verb, rng)
             np = self.plain_np(phrase, rng, allow_deictic=True)
             arg, hint, slot = phrase, None, None
@@ -367,7 +367,7 @@ class Builder:
             text, frame, question = self.wrap(clause, rng, np, kind)
         else:
             form = self.one_form(task, rng)
-            clause = one_entity_clause(form, np, rng)
+            clause = one_entity_clause(form, np, rng, task.verb)
             text, frame, question = self.wrap(clause, rng, None, None)
         meaning = f"{task.verb} {arg}"
         return self._finish(pointing, labels, text, question, meaning, task, frame, form, slot, hint, rng)

@@ -113,11 +113,17 @@ class VerbForm:
         return None
 
 
-def one_entity_clause(form: VerbForm, x: str, rng: random.Random) -> str:
+# Verb classes whose "on"/"off" belongs to the verb ("turn the oven off"); elsewhere it
+# needs a second object ("put the vase on" is not a request).
+ON_OFF_VERBS = frozenset({"turn-on", "turn-off", "remove", "switch"})
+
+
+def one_entity_clause(form: VerbForm, x: str, rng: random.Random, verb: str = "") -> str:
     """"pick up the cup" / "pick the cup up" / "pick it up"; prepositional particles that
     need a second object ("put-into") are dropped; "look-at", "dispose-of" keep theirs."""
     sets = _sets()
-    movable = [p for p in form.particles if p in sets["movable_particles"]]
+    movable = [p for p in form.particles if p in sets["movable_particles"]
+               and (p not in ("on", "off") or verb in ON_OFF_VERBS)]
     fixed = [p for p in form.particles if p in ("at", "for", "of")]
     if fixed:
         return f"{form.base} {fixed[0]} {x}"
