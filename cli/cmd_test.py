@@ -1,0 +1,94 @@
+"""`dialog-agent test PATH...`: run dialog stories and print a pass/fail report.
+
+Stories are the dialog tests of this project (see `dialog_agent/stories/loader.py` for the
+format). The exit code is 0 only when every story passed, so CI can call it directly;
+`--junit FILE` writes the results as JUnit XML for a CI test page.
+"""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+from cli.errors import CliError
+
+DEFAULT_STORIES = Path(__file__).resolve().parents[1] / "stories"
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "test",
+        help="run dialog stories (YAML) and report pass/fail",
+        description="Run dialog stories: scripted conversations with expected replies. "
+        "Exits non-zero when any story fails.",
+    )
+    parser.add_argument("paths", nargs="*", metavar="PATH",
+                        help="story files or directories (default: the shipped stories/)")
+    parser.add_argument("--model", metavar="DIR",
+                        help="NLU model directory (default: the embedded model)")
+    parser.add_argument("--junit", metavar="FILE", help="also write the results as JUnit XML")
+    parser.add_argument("--clarifier", choices=("attribute", "clip"),
+                        help="use this clarifier for every story (default: each story's config)")
+    parser.add_argument("-q", "--quiet", action="store_true",
+                        help="print only failures and the summary line")
+    parser.set_defaults(func=run)
+
+
+def load_nlu_for(model_dir: str | None) -> Any:
+    """The NLU the stories run against; a missing or broken model is a one-line error."""
+    from dialog_agent.nlu.t5 import load_nlu
+
+    try:
+        return load_nlu(model_dir) if model_dir else load_nlu()
+    except (OSError, ValueError) as error:
+        where = model_dir or "the embedded model"
+        raise CliError(f"cannot load the NLU model ({where}): {error}") from None
+
+
+def run(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    from dialog_agent.stories.junit import write_junit
+    from dialog_agent.stories.loader import StoryError, find_story_files, load_story
+    from dialog_agent.stories.report import print_report, summary_line
+    from dialog_agent.stories.runner import default_clarifier_factory, load_error_result, run_story
+
+    paths = args.paths or [DEFAULT_STORIES]
+    try:
+        files = find_story_files(paths)
+    except StoryError as error:
+        raise CliError(str(error)) from None
+    if not files:
+        raise CliError(f"no story files (*.yaml, *.yml) under {', '.join(map(str, paths))}")
+
+    stories, results = [], []
+    for path in files:
+        try:
+            stories.append(load_story(path))
+        except StoryError as error:
+            results.append(load_error_result(path, str(error)))
+    nlu = load_nlu_for(args.model) if stories else None
+    factory = default_clarifier_factory()
+    if args.clarifier:
+        forced = args.clarifier
+        base = factory
+        factory = lambda _kind: base(forced)  # noqa: E731 - one-line override
+    results.extend(run_story(story, nlu, factory) for story in stories)
+    results.sort(key=lambda r: str(r.path))
+
+    console = Console()
+    if args.quiet:
+        for result in results:
+            if not result.passed:
+                console.print(f"[bold red]{result.status.upper()}[/] {result.path}: {result.message()}",
+                              highlight=False)
+        console.print(summary_line(results), highlight=False)
+    else:
+        print_report(results, console)
+    if args.junit:
+        try:
+            written = write_junit(results, args.junit)
+        except OSError as error:
+            raise CliError(f"--junit {args.junit}: cannot write ({error.strerror or error})") from None
+        console.print(f"JUnit XML: {written}", highlight=False)
+    return 0 if all(result.passed for result in results) else 1

@@ -1,0 +1,39 @@
+# What the terminal chat (`dialog-agent chat`) itself says: welcome, help, errors.
+# The robot's replies come from prompts/responses.yaml and the dialog manager's prompts.
+# Placeholders are in {braces}.
+chat:
+  welcome: "Talk to the robot. Type what you would say; /point IDS simulates a pointing gesture, /help lists the commands."
+  loading_model: "Loading the NLU model ({where})..."
+  model_ready: "NLU model ready ({seconds} s)."
+  model_failed: "The NLU model could not be loaded: {reason}"
+  prompt: "you> "
+  robot: "robot"
+  bye: "Bye."
+  help: |-
+    Commands (everything else is said to the robot):
+      /point ID [ID ...]   point at these objects (ids from the scene table), e.g. /point 2 5
+      /point none          no pointing gesture (p = no)
+      /point nothing       a pointing gesture that hits no object
+      /scene FILE|NAME     load another scene (a scene JSON file or a demo name: {demo_scenes})
+      /state               show the conversation state (state, original query, cache, rounds)
+      /reset               forget the conversation and start a new one
+      /help                show this help
+      /quit                leave the chat (Ctrl-D and Ctrl-C work too)
+  unknown_command: "Unknown command {command}. Valid commands: {valid}."
+  point_usage: "Usage: /point ID [ID ...] | /point none | /point nothing. Valid ids: {valid_ids}."
+  bad_ids: "No object with id {bad} in this scene. Valid ids: {valid_ids}."
+  scene_usage: "Usage: /scene FILE|NAME. Demo scenes: {demo_scenes}."
+  no_arguments: "{command} takes no arguments."
+  scene_error: "Cannot load the scene: {reason}"
+  empty_utterance: "Say something, or type /help."
+  pointing_now: "Pointing at: {objects}"
+  pointing_nothing: "Pointing gesture, but at no object (p = yes, no candidates)."
+  pointing_none: "No pointing gesture (p = no)."
+  pointed_late: "(perception updated; the robot is not waiting for a gesture now)"
+  reset_done: "Conversation reset."
+  scene_loaded: "Scene {name}: {count} objects."
+  api_call: "API call"
+  grounded: "grounded object"
+  no_grounded: "no grounded object (the receiver finds the object itself)"
+  state_title: "Conversation {cid}"
+  warning: "warning: {message}"
