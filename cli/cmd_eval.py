@@ -1,0 +1,57 @@
+"""`dialog-agent eval --model DIR --data DIR|FILE`: the paper's Table 4 metrics."""
+from __future__ import annotations
+
+import json
+
+from cli.errors import CliError
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "eval",
+        help="evaluate an NLU checkpoint (complete / action / 1st / 2nd object accuracy)",
+        description="Complete match, action, first and second object accuracy for all samples, "
+        "pointing yes/no and API call/clarification, plus the number of malformed outputs.",
+    )
+    parser.add_argument("--model", default=None, help="checkpoint directory (default: the embedded model)")
+    parser.add_argument("--data", required=True, help="dataset directory (uses --split) or a JSONL file")
+    parser.add_argument("--split", default="validation", help="split file name inside a dataset directory")
+    parser.add_argument("--beams", type=int, default=4, help="beam size (1 = greedy)")
+    parser.add_argument("--limit", type=int, default=None, help="evaluate the first N samples only")
+    parser.add_argument("--json", action="store_true", help="print the metrics as JSON")
+    parser.add_argument("--threads", type=int, default=2, help="torch CPU threads")
+    parser.set_defaults(func=run)
+
+
+def run(args) -> int:
+    if args.beams < 1:
+        raise CliError("--beams must be at least 1")
+    if args.limit is not None and args.limit < 1:
+        raise CliError("--limit must be at least 1")
+    import torch
+    from rich.console import Console
+
+    from dialog_agent.nlu.checkpoint import CheckpointError
+    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu_io import TargetGrammarError
+    from training.data import DataError
+    from training.evaluate import evaluate, report_table
+
+    torch.set_num_threads(args.threads)
+    try:
+        nlu = load_nlu(args.model)
+        report, info = evaluate(nlu, args.data, num_beams=args.beams, limit=args.limit, split=args.split)
+    except (CheckpointError, DataError) as error:
+        raise CliError(str(error)) from None
+    except TargetGrammarError as error:
+        raise CliError(f"{args.data}: a reference target breaks the grammar ({error})") from None
+    if args.json:
+        print(json.dumps({**report.as_dict(), "run": info, "model": args.model or "embedded"}, indent=2))
+        return 0
+    console = Console()
+    console.print(report_table(report, f"NLU {args.model or 'embedded'} on {info['file']} (beam {args.beams})"))
+    console.print(
+        f"malformed outputs: {report.malformed} of {report.total}; "
+        f"{info['seconds']} s ({1000 * info['seconds'] / max(info['samples'], 1):.1f} ms/sample)"
+    )
+    return 0

@@ -1,0 +1,158 @@
+"""The T5 NLU at run time: source strings in, grammar-checked DESIGN §3 targets out.
+
+The model writes a meaning (`carry #`, `carry #apple`); `decision.decide` turns it into the
+final target for the source's candidate labels, so the clarification sentences are always
+exactly those of `prompts/`. Beam search returns several hypotheses: we take the best one
+that parses, so a malformed top hypothesis costs nothing when the second one is fine; only
+when none parses is the output reported as malformed (never passed on as if it were valid).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Sequence
+
+from dialog_agent.decision import Decision, decide
+from dialog_agent.lexicon import resolve_hint
+from dialog_agent.nlu.checkpoint import CheckpointError, load_t5, read_card
+from dialog_agent.nlu.encoding import (
+    SPIECE_FILE,
+    Tokenizer,
+    model_text_to_output,
+    normalize_source,
+)
+from dialog_agent.nlu_io import ApiCall, SourceFormatError, TargetGrammarError, parse_meaning, parse_source, parse_target
+from dialog_agent.paths import EMBEDDED_NLU_DIR
+
+
+@dataclass(frozen=True)
+class NluPrediction:
+    """Everything about one prediction. `text` is the final target ("" when unusable).
+
+    `input_error` is set when the source line itself is bad; `malformed` when no beam
+    hypothesis passed the grammar (`meaning` then holds the raw top output). `rank` is the
+    position of the beam hypothesis that was used (0 = the best one).
+    """
+
+    source: str
+    text: str
+    meaning: str | None = None
+    decision: Decision | None = None
+    malformed: str | None = None
+    input_error: str | None = None
+    rank: int = 0
+
+    @property
+    def ok(self) -> bool:
+        return self.malformed is None and self.input_error is None
+
+
+class T5NLU:
+    """A loaded checkpoint plus its tokenizer and fast decoder."""
+
+    def __init__(self, model, tokenizer: Tokenizer, card: dict, *, max_source_tokens: int = 128,
+                 max_output_tokens: int | None = None) -> None:
+        from dialog_agent.nlu.fast_decode import FastT5Decoder
+
+        self.model = model.eval()
+        self.tokenizer = tokenizer
+        self.card = card
+        self.target_field = card.get("target_field", "meaning")
+        self.max_source_tokens = max_source_tokens
+        default_out = 64 if self.target_field == "target" else 32
+        self.decoder = FastT5Decoder(model, max_length=max_output_tokens or default_out)
+
+    # -- raw model output --------------------------------------------------------------
+    def _hypotheses(self, normalized: Sequence[str], num_beams: int, batch_size: int) -> list[list[str]]:
+        import torch
+
+        ids = self.tokenizer.encode(normalized, max_length=self.max_source_tokens)
+        order = sorted(range(len(ids)), key=lambda i: len(ids[i]))
+        results: list[list[str]] = [[] for _ in ids]
+        for start in range(0, len(order), batch_size):
+            chunk = order[start : start + batch_size]
+            width = max(len(ids[i]) for i in chunk)
+            input_ids = torch.zeros((len(chunk), width), dtype=torch.long)
+            mask = torch.zeros((len(chunk), width), dtype=torch.long)
+            for row, i in enumerate(chunk):
+                input_ids[row, : len(ids[i])] = torch.tensor(ids[i])
+                mask[row, : len(ids[i])] = 1
+            if num_beams > 1:
+                hyps = self.decoder.beam(input_ids, mask, num_beams=num_beams)
+            else:
+                hyps = self.decoder.greedy(input_ids, mask)
+            for row, i in enumerate(chunk):
+                results[i] = [model_text_to_output(self.tokenizer.decode(h.tokens)) for h in hyps[row]]
+        return results
+
+    # -- public API ---------------------------------------------------------------------
+    def predict_detailed(self, sources: Sequence[str], num_beams: int = 4, batch_size: int = 32) -> list[NluPrediction]:
+        """One NluPrediction per source, in order; bad sources do not stop the batch."""
+        normalized: list[str | None] = []
+        errors: list[str | None] = []
+        for text in sources:
+            try:
+                normalized.append(normalize_source(text))
+                errors.append(None)
+            except SourceFormatError as error:
+                normalized.append(None)
+                errors.append(str(error))
+        valid = [i for i, n in enumerate(normalized) if n is not None]
+        hyps = self._hypotheses([normalized[i] for i in valid], num_beams, batch_size) if valid else []
+        by_index = dict(zip(valid, hyps))
+        out = []
+        for i, text in enumerate(sources):
+            if errors[i] is not None:
+                out.append(NluPrediction(source=text, text="", input_error=errors[i]))
+            else:
+                out.append(self._render(text, by_index[i]))
+        return out
+
+    def predict(self, sources: Sequence[str], *, num_beams: int = 4) -> list[str]:
+        """Final targets (DESIGN §3), each grammar-checked; "" where no valid output exists
+        (see `predict_detailed` for the reason)."""
+        return [p.text for p in self.predict_detailed(sources, num_beams=num_beams)]
+
+    def predict_meaning(self, sources: Sequence[str], *, num_beams: int = 4) -> list[str]:
+        """The model's own output (meaning or, for a direct model, target), before rendering."""
+        return [p.meaning or "" for p in self.predict_detailed(sources, num_beams=num_beams)]
+
+    # -- rendering ------------------------------------------------------------------------
+    def _render(self, text: str, hypotheses: list[str]) -> NluPrediction:
+        source = parse_source(text)
+        first_error = None
+        for rank, hyp in enumerate(hypotheses):
+            try:
+                decision = self._decide(source, hyp)
+            except TargetGrammarError as error:
+                first_error = first_error or str(error)
+                continue
+            return NluPrediction(source=text, text=decision.text, meaning=hyp, decision=decision, rank=rank)
+        top = hypotheses[0] if hypotheses else ""
+        return NluPrediction(source=text, text="", meaning=top, malformed=first_error or "no output")
+
+    def _decide(self, source, hyp: str) -> Decision:
+        if self.target_field == "meaning":
+            return decide(source.pointing, source.labels, parse_meaning(hyp), resolve_hint)
+        target = parse_target(hyp)
+        if not isinstance(target, ApiCall):
+            return Decision(text=target.text, response_key=target.key)
+        slot = target.grounded_index
+        if slot is None:
+            return Decision(text=target.format())
+        label = target.args[slot][1:]
+        if not source.pointing or label not in source.labels:
+            raise TargetGrammarError(f"'#{label}' names no pointing candidate of this source")
+        return Decision(text=target.format(), grounded=source.labels.index(label))
+
+
+def load_nlu(model_dir: str | Path | None = None) -> T5NLU:
+    """Load a checkpoint directory (None: the embedded default). Raises CheckpointError."""
+    directory = Path(model_dir) if model_dir is not None else EMBEDDED_NLU_DIR
+    card = read_card(directory)
+    model = load_t5(directory)
+    try:
+        tokenizer = Tokenizer(directory / SPIECE_FILE)
+    except (ValueError, RuntimeError, OSError) as error:
+        raise CheckpointError(f"{directory / SPIECE_FILE}: unusable tokenizer ({error})") from None
+    return T5NLU(model, tokenizer, card)

@@ -1,0 +1,136 @@
+"""The paper's NLU metrics (Table 4): complete match, action, first and second object.
+
+- action: the verb of an API call, or which of the seven responses it is;
+- objects: the arguments of the call, or the response's placeholder groups in template order
+  (X, A, or the counted list); the counted list compares as a multiset (order ignored);
+- an object's accuracy counts only samples whose reference has that object (not every
+  response has a first or second group, not every call has a second argument);
+- subsets: all, pointing yes / no (from the source), API call / clarification (reference).
+A prediction that breaks the target grammar is wrong on every metric and counted as malformed.
+"""
+from __future__ import annotations
+
+import re
+import string
+from dataclasses import dataclass, field
+from functools import lru_cache
+from typing import Iterable, Sequence
+
+import prompts
+from dialog_agent.nlu_io import ApiCall, TargetGrammarError, parse_target
+
+SUBSETS = ("all", "pointing yes", "pointing no", "API call", "clarification")
+METRICS = ("complete", "action", "obj1", "obj2")
+
+
+@lru_cache(maxsize=1)
+def _slot_names() -> dict[str, tuple[str, ...]]:
+    names = {}
+    for key, template in prompts.load("responses").items():
+        seen: list[str] = []
+        for _, name, _, _ in string.Formatter().parse(template):
+            if name and name != "X_plural" and name not in seen:
+                seen.append(name)
+        names[key] = tuple(seen)
+    return names
+
+
+def _list_items(text: str) -> tuple[str, ...]:
+    return tuple(sorted(part.strip() for part in re.split(r",\s*|\s+and\s+", text) if part.strip()))
+
+
+@dataclass(frozen=True)
+class Parts:
+    """A target reduced to what the metrics compare."""
+
+    action: str
+    objects: tuple
+    is_call: bool
+
+
+def target_parts(text: str) -> Parts:
+    """Raises TargetGrammarError for a malformed target."""
+    parsed = parse_target(text)
+    if isinstance(parsed, ApiCall):
+        return Parts(action=parsed.verb, objects=tuple(parsed.args), is_call=True)
+    names = _slot_names().get(parsed.key, ())
+    objects = tuple(
+        _list_items(value) if name == "list" else value.strip()
+        for name, value in zip(names, parsed.slots)
+    )
+    return Parts(action=parsed.key, objects=objects, is_call=False)
+
+
+@dataclass
+class Tally:
+    n: int = 0
+    correct: dict = field(default_factory=lambda: {m: 0 for m in METRICS})
+    counted: dict = field(default_factory=lambda: {m: 0 for m in METRICS})
+
+    def add(self, gold: Parts, pred: Parts | None) -> None:
+        self.n += 1
+        checks = {"complete": True, "action": True, "obj1": len(gold.objects) >= 1, "obj2": len(gold.objects) >= 2}
+        for metric, applies in checks.items():
+            if not applies:
+                continue
+            self.counted[metric] += 1
+            if pred is None:
+                continue
+            if metric == "complete":
+                ok = pred == gold
+            elif metric == "action":
+                ok = pred.action == gold.action and pred.is_call == gold.is_call
+            else:
+                index = 0 if metric == "obj1" else 1
+                ok = len(pred.objects) > index and pred.objects[index] == gold.objects[index]
+            self.correct[metric] += int(ok)
+
+    def accuracy(self, metric: str) -> float | None:
+        return 100.0 * self.correct[metric] / self.counted[metric] if self.counted[metric] else None
+
+
+@dataclass
+class NluReport:
+    tallies: dict
+    malformed: int
+    total: int
+
+    def as_dict(self) -> dict:
+        return {
+            "total": self.total,
+            "malformed": self.malformed,
+            "subsets": {
+                name: {"n": tally.n, **{m: tally.accuracy(m) for m in METRICS}, "counted": dict(tally.counted)}
+                for name, tally in self.tallies.items()
+            },
+        }
+
+
+def score(sources: Sequence[str], references: Sequence[str], predictions: Iterable[str]) -> NluReport:
+    """Table 4 over aligned lists (sources give the pointing flag)."""
+    tallies = {name: Tally() for name in SUBSETS}
+    malformed = 0
+    total = 0
+    for source, reference, prediction in zip(sources, references, predictions, strict=True):
+        total += 1
+        gold = target_parts(reference)
+        try:
+            pred = target_parts(prediction) if prediction else None
+        except TargetGrammarError:
+            pred = None
+        malformed += pred is None
+        pointing = source.strip().lower().startswith("yes")
+        for name in ("all", "pointing yes" if pointing else "pointing no", "API call" if gold.is_call else "clarification"):
+            tallies[name].add(gold, pred)
+    return NluReport(tallies=tallies, malformed=malformed, total=total)
+
+
+def complete_match(references: Sequence[str], predictions: Sequence[str]) -> float:
+    """Percentage of exact (list-order-insensitive) matches; the validation score in training."""
+    hits = 0
+    for reference, prediction in zip(references, predictions, strict=True):
+        try:
+            hits += bool(prediction) and target_parts(prediction) == target_parts(reference)
+        except TargetGrammarError:
+            pass
+    return 100.0 * hits / max(len(references), 1)
