@@ -54,6 +54,7 @@ __all__ = ["DialogManager", "DialogState", "ConversationState", "Event", "Turn"]
 
 Clock = Callable[[], float]
 _AWAITING = (DialogState.AWAITING_CLARIFICATION, DialogState.AWAITING_CONFIRMATION)
+_DETAIL_FIELDS = ("meaning", "malformed", "input_error", "rank")
 
 
 def _say(key: str, **fields: str) -> str:
@@ -287,14 +288,14 @@ class DialogManager:
         assert conv.original_query is not None
         cache = conv.cache
         source = Source(cache.pointing, tuple(cache.labels), conv.original_query).format()
-        output = self._predict([source])[0]
-        self._log(conv, NLU_RAN, source=source, output=output)
+        output, details = self._predict([source])[0]
+        self._log(conv, NLU_RAN, source=source, output=output, **details)
         try:
             target = parse_target(output) if isinstance(output, str) else None
         except TargetGrammarError as error:
-            return self._malformed(conv, source, output, str(error))
+            return self._malformed(conv, source, output, str(error), details)
         if target is None:
-            return self._malformed(conv, source, output, "the NLU returned no string")
+            return self._malformed(conv, source, output, "the NLU returned no string", details)
         if isinstance(target, Response):
             return self._question(conv, target.text, output)
         grounded = None
@@ -303,7 +304,7 @@ class DialogManager:
             grounded = self._ground(cache, target.args[slot][1:])
             if grounded is None:
                 reason = f"{target.args[slot]!r} names none of the candidates {cache.labels}"
-                return self._malformed(conv, source, output, reason)
+                return self._malformed(conv, source, output, reason, details)
             if self.confirm:
                 return self._ask_confirmation(conv, target, grounded, output, [])
         return self._resolved(conv, target, grounded, output)
@@ -335,12 +336,13 @@ class DialogManager:
         ordered = sorted(entries, key=lambda e: -e.score)  # stable: cache order on ties
         sources = [Source(True, (e.label,), conv.original_query).format() for e in ordered]
         outputs = self._predict(sources) if sources else []
-        for entry, source, output in zip(ordered, sources, outputs):
-            self._log(conv, NLU_RAN, source=source, output=output)
+        for entry, source, (output, details) in zip(ordered, sources, outputs):
+            self._log(conv, NLU_RAN, source=source, output=output, **details)
             try:
                 target = parse_target(output) if isinstance(output, str) else None
             except TargetGrammarError as error:
-                self._log(conv, MALFORMED_NLU, source=source, output=output, error=str(error))
+                self._log(conv, MALFORMED_NLU, source=source, output=output, error=str(error),
+                          **details)
                 continue
             if isinstance(target, ApiCall) and target.grounded_index is not None:
                 if target.args[target.grounded_index][1:] == entry.label.strip().lower():
@@ -391,11 +393,13 @@ class DialogManager:
         return Turn("gave_up", text, conv.state, nlu_output=output)
 
     def _malformed(
-        self, conv: ConversationState, source: str, output: Any, error: str
+        self, conv: ConversationState, source: str, output: Any, error: str,
+        details: dict[str, Any] | None = None,
     ) -> Turn:
         """Output that breaks the grammar is never acted on: log it, ask generically, and
         treat the next utterance as a fresh (rephrased) query."""
-        self._log(conv, MALFORMED_NLU, source=source, output=output, error=error)
+        self._log(conv, MALFORMED_NLU, source=source, output=output, error=error,
+                  **(details or {}))
         conv.state = DialogState.IDLE
         conv.pending = None
         conv.question_at = None
@@ -406,12 +410,24 @@ class DialogManager:
 
     # ----------------------------------------------------------------- helpers
 
-    def _predict(self, sources: list[str]) -> list[Any]:
-        """NLU outputs, one per source; a reply of the wrong length counts as malformed."""
+    def _predict(self, sources: list[str]) -> list[tuple[Any, dict[str, Any]]]:
+        """(final target, details) per source. Only `predict` is required of an NLU; when it
+        also offers `predict_detailed` (the T5 wrapper does), its raw output and the reason a
+        prediction was unusable go into the event log. A reply of the wrong length counts
+        as malformed for every source."""
+        detailed = getattr(self.nlu, "predict_detailed", None)
+        if callable(detailed):
+            predictions = list(detailed(sources, num_beams=self.num_beams))
+            if len(predictions) == len(sources) and all(
+                isinstance(getattr(p, "text", None), str) for p in predictions
+            ):
+                return [(p.text, {key: getattr(p, key) for key in _DETAIL_FIELDS
+                                  if getattr(p, key, None)}) for p in predictions]
         outputs = list(self.nlu.predict(sources, num_beams=self.num_beams))
         if len(outputs) != len(sources):
-            return [None] * len(sources)
-        return outputs
+            return [(None, {"nlu_error": f"the NLU returned {len(outputs)} outputs for "
+                                     f"{len(sources)} sources"}) for _ in sources]
+        return [(output, {}) for output in outputs]
 
     @staticmethod
     def _ground(cache: PointingCache, label: str) -> CacheEntry | None:

@@ -263,3 +263,59 @@ def test_unknown_conversation_is_a_clear_error():
     manager, _, _, _ = make()
     with pytest.raises(KeyError, match="unknown conversation 'nope'"):
         manager.say("nope", "hello")
+
+
+class DetailedNLU:
+    """Like the T5 wrapper: `predict_detailed` says why an output was unusable."""
+
+    class Prediction:
+        def __init__(self, text, meaning=None, malformed=None):
+            self.text, self.meaning, self.malformed = text, meaning, malformed
+
+    def predict(self, sources, *, num_beams=4):
+        return [p.text for p in self.predict_detailed(sources, num_beams=num_beams)]
+
+    def predict_detailed(self, sources, num_beams=4):
+        return [self.Prediction("", meaning="carry ##", malformed="malformed argument '##'")
+                for _ in sources]
+
+
+def test_raw_output_and_reason_of_a_detailed_nlu_are_logged():
+    manager, _, _, _ = make(nlu=DetailedNLU())
+    cid = manager.start()
+    turn = manager.say(cid, "bring me that cup")
+    assert turn.malformed and turn.text == prompts.sentence("dialog", "malformed_nlu")
+    bad = [e for e in manager.state(cid).events if e.kind == MALFORMED_NLU][-1]
+    assert bad.data["meaning"] == "carry ##"
+    assert bad.data["malformed"] == "malformed argument '##'"
+
+
+class ShortNLU:
+    def predict(self, sources, *, num_beams=4):
+        return []
+
+
+def test_an_nlu_answer_of_the_wrong_length_is_treated_as_malformed():
+    manager, _, _, _ = make(nlu=ShortNLU())
+    cid = manager.start()
+    turn = manager.say(cid, "bring me that cup")
+    assert turn.malformed and manager.state(cid).state is DialogState.IDLE
+    bad = [e for e in manager.state(cid).events if e.kind == MALFORMED_NLU][-1]
+    assert "0 outputs for 1 sources" in bad.data["nlu_error"]
+
+
+def test_demo_scene_with_the_attribute_clarifier_looks_at_pixels():
+    """The embedded clarifier on a demo scene image: "the green one" picks the green cup."""
+    from dialog_agent.clarifiers import make_clarifier
+    from dialog_agent.perception.scene_file import SceneFileProvider, load_scene
+    from dialog_agent.scenes import demo_scene_path
+
+    scene = load_scene(demo_scene_path("kitchen_table"))
+    green = next(o for o in scene.objects if o.attributes.get("colour") == "green" and o.label == "cup")
+    manager = DialogManager(FakeNLU(), make_clarifier("attribute"), SceneFileProvider(scene),
+                            clock=FakeClock())
+    cid = manager.start()
+    assert manager.say(cid, "bring me that cup").kind == "question"
+    turn = manager.say(cid, "the green one")
+    assert turn.kind == "api_call" and turn.text == "carry #cup"
+    assert (turn.grounded.id, turn.grounded.bbox) == (green.id, green.bbox)
