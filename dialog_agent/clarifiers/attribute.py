@@ -14,12 +14,12 @@ from __future__ import annotations
 
 import logging
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable, Sequence
 
 from dialog_agent.cache import CacheEntry
-from dialog_agent.clarifiers.base import ClarifierResult
 from dialog_agent.clarifiers.colours import COLOUR_WORDS, ImageCache, colour_profile
+from dialog_agent.clarifiers.result import ExplainedResult
 from dialog_agent.labels import COCO_LABELS, with_article
 from dialog_agent.lexicon import resolve_hint
 
@@ -74,13 +74,7 @@ FILLER_AFTER_COLOUR = frozenset({"one", "ones", "thing", "things", "object", "ob
                                  "colored", "item", "items"})
 
 
-@dataclass(frozen=True)
-class AttributeResult(ClarifierResult):
-    """A ClarifierResult that also says which constraints were understood and why the
-    kept candidates were kept (or why none were)."""
-
-    understood: tuple[str, ...] = ()
-    reason: str = ""
+AttributeResult = ExplainedResult  # scores, kept, understood (constraints), reason
 
 
 @dataclass
@@ -176,7 +170,11 @@ class AttributeClarifier:
 
     name = "attribute"
 
-    def __init__(self) -> None:
+    def __init__(self, fallback_reason: str | None = None) -> None:
+        # Set by make_clarifier when CLIP was asked for but could not be loaded.
+        self.fallback_reason = fallback_reason
+        self.description = "colours, positions, sizes, order and labels (no weights)"
+        self.warnings: list[str] = [fallback_reason] if fallback_reason else []
         self._images = ImageCache()
         self._profiles: dict[tuple, dict[str, float]] = {}
 
@@ -187,12 +185,12 @@ class AttributeClarifier:
         path = image_path or entry.image
         if path:
             try:
-                image = self._images.get(path)
+                image_key, image = self._images.get(path)
             except (OSError, ValueError) as error:
                 log.warning("attribute clarifier: cannot read image %s (%s); using the scene's "
                             "colour attributes", path, error)
             else:
-                key = (id(image), tuple(entry.bbox))
+                key = (image_key, tuple(entry.bbox))
                 if key not in self._profiles:
                     if len(self._profiles) > 256:
                         self._profiles.clear()

@@ -136,15 +136,17 @@ class ImageCache:
         self.size = size
         self._images: OrderedDict[tuple[str, float], Image.Image] = OrderedDict()
 
-    def get(self, path: str | Path) -> Image.Image:
+    def get(self, path: str | Path) -> tuple[tuple[str, float], Image.Image]:
+        """(key, picture): the key (resolved path, modification time) names this version
+        of the file, so results computed from it can be cached under it."""
         path = Path(path)
         key = (str(path.resolve()), path.stat().st_mtime)
         if key in self._images:
             self._images.move_to_end(key)
-            return self._images[key]
+            return key, self._images[key]
         with Image.open(path) as opened:
             image = opened.convert("RGB")
         self._images[key] = image
         while len(self._images) > self.size:
             self._images.popitem(last=False)
-        return image
+        return key, image
