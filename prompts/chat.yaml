@@ -4,6 +4,7 @@
 chat:
   welcome: "Talk to the robot. Type what you would say; /point IDS simulates a pointing gesture, /help lists the commands."
   loading_model: "Loading the NLU model ({where})..."
+  loading_clip: "Loading the CLIP clarifier..."
   model_ready: "NLU model ready ({seconds} s)."
   model_failed: "The NLU model could not be loaded: {reason}"
   prompt: "you> "
@@ -14,7 +15,8 @@ chat:
       /point ID [ID ...]   point at these objects (ids from the scene table), e.g. /point 2 5
       /point none          no pointing gesture (p = no)
       /point nothing       a pointing gesture that hits no object
-      /scene FILE|NAME     load another scene (a scene JSON file or a demo name: {demo_scenes})
+      /scene FILE|NAME     load another scene: a scene JSON file or a demo scene name
+                           ({demo_scenes})
       /state               show the conversation state (state, original query, cache, rounds)
       /reset               forget the conversation and start a new one
       /help                show this help
@@ -29,11 +31,12 @@ chat:
   pointing_now: "Pointing at: {objects}"
   pointing_nothing: "Pointing gesture, but at no object (p = yes, no candidates)."
   pointing_none: "No pointing gesture (p = no)."
-  pointed_late: "(perception updated; the robot is not waiting for a gesture now)"
+  pointed_late: "(more than {window} s after the question: this gesture is no answer; the robot now sees it and still waits for your answer)"
   reset_done: "Conversation reset."
-  scene_loaded: "Scene {name}: {count} objects."
+  scene_loaded: "Scene {scene}: {count} objects."
   api_call: "API call"
   grounded: "grounded object"
   no_grounded: "no grounded object (the receiver finds the object itself)"
   state_title: "Conversation {cid}"
   warning: "warning: {message}"
+  internal_error: "Something went wrong ({error}); the chat goes on."

@@ -1,0 +1,1 @@
+"""The terminal chat (`dialog-agent chat`): the scene, simulated pointing, the dialog."""

@@ -1,0 +1,94 @@
+"""The chat's outer loop: build the session from command-line options, read lines, stop
+cleanly on /quit, end of input (Ctrl-D) or Ctrl-C."""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Callable
+
+from rich.console import Console
+
+from cli.errors import CliError
+from dialog_agent.chat.session import ChatSession, LazyNLU, say
+
+
+def _load_nlu(model_dir: str | None):
+    from dialog_agent.nlu.t5 import load_nlu
+
+    return load_nlu(model_dir) if model_dir else load_nlu()
+
+
+def build_clarifier(console: Console, args: argparse.Namespace):
+    """The clarifier the options ask for; a CLIP fallback is shown as a warning."""
+    from dialog_agent.clarifiers import make_clarifier
+
+    if args.clarifier != "clip":
+        return make_clarifier("attribute")
+    console.print(say("loading_clip"), style="dim")
+    pretrained = args.clip_pretrained
+    checkpoint = None
+    if pretrained and Path(pretrained).expanduser().is_file():
+        pretrained, checkpoint = None, str(Path(pretrained).expanduser())
+    try:
+        clarifier = make_clarifier("clip", clip_model=args.clip_model,
+                                   clip_pretrained=pretrained, clip_checkpoint=checkpoint)
+    except (OSError, ValueError) as error:
+        raise CliError(f"--clarifier clip: {error}") from None
+    reason = getattr(clarifier, "fallback_reason", None)
+    if reason:
+        console.print(say("warning", message=reason), style="yellow")
+    return clarifier
+
+
+def build_session(console: Console, args: argparse.Namespace, scene_path: Path,
+                  model_description: str) -> ChatSession:
+    nlu = LazyNLU(lambda: _load_nlu(args.model), model_description).start()
+    clarifier = build_clarifier(console, args)
+    store = None
+    if args.store:
+        from dialog_agent.store import ConversationStore, StoreError
+
+        try:
+            store = ConversationStore(args.store)
+        except StoreError as error:
+            raise CliError(str(error)) from None
+    session = ChatSession(
+        console, scene_path, nlu, clarifier, max_rounds=args.max_rounds,
+        pointing_window_s=args.pointing_window, confirm=args.confirm, store=store,
+        conversation_id=args.conversation,
+    )
+    console.print(say("welcome"), style="bold", highlight=False)
+    return session
+
+
+def chat_loop(session: ChatSession, read: Callable[[str], str] | None = None) -> int:
+    """Read and handle lines until /quit or end of input. When input is not a terminal
+    (a script pipes lines in), each line is echoed so the transcript reads like a chat."""
+    interactive = sys.stdin.isatty() and read is None
+    if interactive:
+        try:
+            import readline  # noqa: F401 - line editing and history for input()
+        except ImportError:
+            pass
+    read = read or input
+    prompt = say("prompt")
+    while True:
+        try:
+            line = read(prompt if interactive else "")
+        except (EOFError, KeyboardInterrupt):
+            session.console.print()
+            break
+        if not interactive:
+            session.console.print(f"{prompt}{line}", highlight=False, markup=False)
+        try:
+            if not session.handle(line):
+                break
+        except KeyboardInterrupt:
+            session.console.print()
+            break
+        except Exception as error:  # a bug must not end the user's conversation
+            session.console.print(say("internal_error", error=f"{type(error).__name__}: {error}"),
+                                  style="bold red", markup=False)
+    session.console.print(say("bye"), style="dim")
+    return 0

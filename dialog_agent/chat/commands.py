@@ -1,0 +1,87 @@
+"""Slash commands of the chat: parse a line into a command or explain what is valid.
+
+In the chat the user's hand is simulated: `/point 2 5` stands for a pointing gesture at
+objects 2 and 5. Parsing is a pure function of the line and the scene's ids, so every
+message a user can get is tested without a terminal.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Iterable
+
+import prompts
+
+COMMANDS = ("/point", "/scene", "/state", "/reset", "/help", "/quit")
+ALIASES = {"/exit": "/quit", "/q": "/quit", "/?": "/help", "/h": "/help"}
+NO_GESTURE_WORDS = ("none", "off", "no")
+EMPTY_GESTURE_WORDS = ("nothing", "empty")
+
+
+class CommandError(ValueError):
+    """A slash command the chat cannot run; the message (one line) says what is valid."""
+
+
+@dataclass(frozen=True)
+class Command:
+    """A parsed slash command. For /point: `pointing` False is "no gesture"; True with no
+    ids is a gesture that hits nothing. For /scene: `argument` is the file or demo name."""
+
+    name: str
+    ids: tuple[int, ...] = ()
+    pointing: bool = True
+    argument: str = ""
+
+
+def is_command(line: str) -> bool:
+    return line.lstrip().startswith("/")
+
+
+def _say(key: str, **fields: str) -> str:
+    return prompts.sentence("chat", key, **fields)
+
+
+def _id_list(ids: Iterable[int]) -> str:
+    return ", ".join(str(i) for i in sorted(ids)) or "none (the scene is empty)"
+
+
+def parse_command(line: str, valid_ids: Iterable[int], demo_scenes: Iterable[str] = ()) -> Command:
+    """Parse one slash-command line. Raises CommandError with a one-line message."""
+    words = line.strip().split()
+    name = ALIASES.get(words[0].lower(), words[0].lower()) if words else "/"
+    args = words[1:]
+    valid_ids = set(valid_ids)
+    if name not in COMMANDS:
+        raise CommandError(_say("unknown_command", command=words[0] if words else "/",
+                                valid=", ".join(COMMANDS)))
+    if name == "/point":
+        return _parse_point(args, valid_ids)
+    if name == "/scene":
+        if len(args) != 1:
+            raise CommandError(_say("scene_usage", demo_scenes=", ".join(demo_scenes) or "none"))
+        return Command(name=name, argument=args[0])
+    if args:
+        raise CommandError(_say("no_arguments", command=name))
+    return Command(name=name)
+
+
+def _parse_point(args: list[str], valid_ids: set[int]) -> Command:
+    usage = _say("point_usage", valid_ids=_id_list(valid_ids))
+    # Accept "2 5", "2,5", "2, 5" and "#2 #5": what people type.
+    tokens = [token.strip("#") for arg in args for token in arg.split(",") if token.strip("#")]
+    if not tokens:
+        raise CommandError(usage)
+    if len(tokens) == 1 and tokens[0].lower() in NO_GESTURE_WORDS:
+        return Command(name="/point", pointing=False)
+    if len(tokens) == 1 and tokens[0].lower() in EMPTY_GESTURE_WORDS:
+        return Command(name="/point", pointing=True)
+    ids: list[int] = []
+    for token in tokens:
+        if not token.isdigit():
+            raise CommandError(usage)
+        ids.append(int(token))
+    unknown = [i for i in ids if i not in valid_ids]
+    if unknown:
+        raise CommandError(_say("bad_ids", bad=", ".join(map(str, unknown)),
+                                valid_ids=_id_list(valid_ids)))
+    # Pointing at the same object twice means nothing more; keep the first position.
+    return Command(name="/point", ids=tuple(dict.fromkeys(ids)), pointing=True)

@@ -1,0 +1,111 @@
+"""How the chat shows things: the scene table, the pointing, robot turns, the state.
+
+Functions return rich renderables and never print, so the session decides where output goes
+(a terminal, or a recording console in tests).
+"""
+from __future__ import annotations
+
+from typing import Any, Sequence
+
+from rich.panel import Panel
+from rich.table import Table
+from rich.text import Text
+
+import prompts
+from dialog_agent.cache import CacheEntry
+
+POINTED_STYLE = "bold yellow"
+
+
+def _say(key: str, **fields: str) -> str:
+    return prompts.sentence("chat", key, **fields)
+
+
+def format_bbox(bbox: Sequence[float]) -> str:
+    return "[" + ", ".join(f"{v:g}" for v in bbox) + "]"
+
+
+def colour_of(entry: CacheEntry) -> str:
+    return str(entry.attributes.get("colour") or entry.attributes.get("color") or "-")
+
+
+def describe_entry(entry: CacheEntry) -> str:
+    """`#4 cup (green)`: how the chat names an object in one line."""
+    colour = colour_of(entry)
+    return f"#{entry.id} {entry.label}" + (f" ({colour})" if colour != "-" else "")
+
+
+def pointing_text(objects: Sequence[CacheEntry], pointing: bool, ids: Sequence[int]) -> Text:
+    """What the user's (simulated) hand does now."""
+    if not pointing:
+        return Text(_say("pointing_none"), style="dim")
+    if not ids:
+        return Text(_say("pointing_nothing"), style=POINTED_STYLE)
+    by_id = {entry.id: entry for entry in objects}
+    named = ", ".join(describe_entry(by_id[i]) if i in by_id else f"#{i}" for i in ids)
+    return Text(_say("pointing_now", objects=named), style=POINTED_STYLE)
+
+
+def scene_table(name: str, objects: Sequence[CacheEntry], pointing: bool,
+                pointed_ids: Sequence[int], image: str | None = None) -> Table:
+    """The scene: every object with id, label, box and colour; pointed ones highlighted."""
+    title = f"Scene {name}" + (f"  ({image})" if image else "")
+    table = Table(title=title, title_justify="left", caption_justify="left")
+    table.add_column("id", justify="right")
+    table.add_column("label")
+    table.add_column("box (x1, y1, x2, y2)")
+    table.add_column("colour")
+    table.add_column("pointed")
+    order = {object_id: n for n, object_id in enumerate(pointed_ids, start=1)}
+    for entry in objects:
+        pointed = pointing and entry.id in order
+        table.add_row(
+            str(entry.id), entry.label, format_bbox(entry.bbox), colour_of(entry),
+            f"<- {order[entry.id]}" if pointed else "",
+            style=POINTED_STYLE if pointed else None,
+        )
+    table.caption = pointing_text(objects, pointing, pointed_ids).plain
+    return table
+
+
+def robot_says(text: str, style: str = "bold cyan") -> Text:
+    line = Text(f"{_say('robot')}> ", style=style)
+    line.append(text, style=style.replace("bold ", ""))
+    return line
+
+
+def turn_view(turn: Any) -> Panel | Text:
+    """A dialog-manager Turn: a question as a line; an API call as a panel with the grounded
+    object (id, label, box), which is what the robot would act on."""
+    if turn.kind != "api_call":
+        style = {"gave_up": "bold red", "info": "bold white"}.get(turn.kind, "bold cyan")
+        return robot_says(turn.text, style)
+    call = turn.api_call.format() if turn.api_call is not None else turn.text
+    body = Text(call, style="bold green")
+    grounded = turn.grounded
+    if grounded is not None:
+        body.append(f"\n{_say('grounded')}: ", style="white")
+        body.append(f"{describe_entry(grounded)}  box {format_bbox(grounded.bbox)}",
+                    style=POINTED_STYLE)
+    else:
+        body.append(f"\n{_say('no_grounded')}", style="dim")
+    return Panel(body, title=_say("api_call"), title_align="left", expand=False,
+                 border_style="green")
+
+
+def state_view(cid: str, state: Any) -> Table:
+    """The conversation state as DESIGN §5 lists it."""
+    table = Table(title=_say("state_title", cid=cid), title_justify="left", show_header=False)
+    table.add_column("field", style="bold")
+    table.add_column("value", overflow="fold")
+    value = getattr(state.state, "value", state.state)
+    cache = state.cache
+    entries = ", ".join(describe_entry(e) for e in cache.entries) or "(empty)"
+    table.add_row("state", str(value))
+    table.add_row("original query", str(state.original_query or "-"))
+    table.add_row("last response", str(state.last_response or "-"))
+    table.add_row("pointing (p)", "yes" if cache.pointing else "no")
+    table.add_row("cache", entries)
+    table.add_row("rounds", str(state.rounds))
+    table.add_row("events", str(len(state.events)))
+    return table
