@@ -162,10 +162,9 @@ class DialogManager:
                 self._conversations[cid] = ConversationState(id=cid, created_at=self.clock())
             self._applied[cid] = 0
             conv = self._conversations[cid]
-            if stored is None:  # a resumed one keeps its saved cache until perception speaks
-                self._sync(conv)
-            else:
-                self._applied[cid] = self._world_seq
+            # What perception sees now; a resumed conversation keeps its (possibly narrowed)
+            # cache when the gesture is the same one it saved.
+            self._sync(conv)
             self._save(conv)
             return cid
 

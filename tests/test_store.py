@@ -85,3 +85,23 @@ def test_a_file_that_is_not_a_database_is_a_one_line_error(tmp_path):
 def test_a_missing_folder_is_named(tmp_path):
     with pytest.raises(StoreError, match="does not exist"):
         ConversationStore(tmp_path / "missing" / "c.db")
+
+
+def test_a_narrowed_cache_survives_the_reload(tmp_path):
+    """Mid-clarification, the clarifier's narrowing is part of the saved state."""
+    objects = OBJECTS + (entry(3, "apple", "red", x=200),)
+
+    def manager(store):
+        provider = TimelineProvider(objects, [(0.0, [1, 2, 3])])
+        return DialogManager(FakeNLU(), WordClarifier(), provider, clock=FakeClock(), store=store)
+
+    path = tmp_path / "c.db"
+    first = manager(ConversationStore(path))
+    cid = first.start("n")
+    first.say(cid, "bring me that")  # cup, cup, apple -> point or describe
+    assert first.say(cid, "the red one").kind == "question"  # red cup + red apple left
+    second = manager(ConversationStore(path))
+    second.start("n")
+    assert [e.id for e in second.state("n").cache.entries] == [1, 3]
+    turn = second.say("n", "the cup")  # only the red cup is a cup among [1, 3]
+    assert (turn.kind, turn.grounded.id) == ("api_call", 1)
