@@ -9,6 +9,7 @@ from cli.main import main as cli_main
 
 SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "bench_dialog.py"
 
+
 def test_bench_reports_percentiles_for_both_turn_kinds(tmp_path, capsys):
     out = tmp_path / "bench.json"
     code = cli_main(["bench", "dialog", "--nlu", "keyword", "--turns", "24", "--warmup", "2",
@@ -21,6 +22,7 @@ def test_bench_reports_percentiles_for_both_turn_kinds(tmp_path, capsys):
     assert result["query"]["n"] == 12 and result["clarification"]["n"] == 12
     assert 0 < result["all"]["p50_ms"] <= result["all"]["p95_ms"] <= result["all"]["max_ms"]
 
+
 def test_missing_model_is_a_one_line_error(tmp_path):
     missing = tmp_path / "no-model"
     run = subprocess.run([sys.executable, str(SCRIPT), "--model", str(missing), "--turns", "4"],
@@ -28,6 +30,7 @@ def test_missing_model_is_a_one_line_error(tmp_path):
     assert run.returncode == 2
     assert "cannot be loaded from" in run.stderr and str(missing) in run.stderr
     assert "Traceback" not in run.stderr and run.stderr.count("\n") == 1
+
 
 def test_bad_scene_option_is_named(capsys):
     assert cli_main(["bench", "dialog", "--nlu", "keyword", "--scene", "nowhere.json"]) == 2
