@@ -97,6 +97,7 @@ class Corpus:
         lang = language()
         allowed = verb_classes()
         skip = set(lang["skip_verb_classes"])
+        bad_verbs = set(lang["bad_surface_verbs"])
         curated = {k: tuple(VerbForm.parse(v) for v in vs) for k, vs in lang["surface_verbs"].items()}
         self.one: list[Task] = []
         self.two: list[Task] = []
@@ -118,8 +119,8 @@ class Corpus:
                 things.append(Thing(phrase, noun_table[cls].category, resolve_hint(phrase)))
             if not things:
                 continue
-            own = VerbForm.parse(n.verb)
-            forms = (own,) + curated.get(key, ())
+            own = VerbForm.parse(n.verb) if n.verb not in bad_verbs else None
+            forms = self._forms(own, curated.get(key, ()), key)
             first = things[0]
             (self.places if first.category in FIXED_CATEGORIES else self.carryable).append(first)
             self.one.append(Task(key, forms, (first,), None, n))
@@ -129,12 +130,19 @@ class Corpus:
                     continue
                 verb = "insert" if key == "put" and prep in ("in", "into", "inside") else key
                 if verb != key:
-                    forms = (own,) + curated.get(verb, ())
+                    forms = self._forms(own, curated.get(verb, ()), verb)
                 self.two.append(Task(verb, forms, tuple(things), prep, n))
                 if things[1].category in FIXED_CATEGORIES:
                     self.places.append(things[1])
         if not self.one or not self.two:
             raise ValueError("too few usable narrations to build a dataset")
+
+    @staticmethod
+    def _forms(own: VerbForm | None, curated: tuple[VerbForm, ...], key: str) -> tuple[VerbForm, ...]:
+        """The narration's own verb first (when usable), then the curated instances."""
+        if own is not None:
+            return (own,) + curated
+        return curated or (VerbForm.parse(key),)
 
 
 class Builder:
@@ -226,6 +234,8 @@ class Builder:
         clauses = self.lang["carry_clauses"]
         if x in PRONOUNS or x.startswith(("what ", "the one", "the thing i")):
             clauses = [c for c in clauses if "me {x}" not in c]
+        if x.endswith(("here", "there")):  # "bring this here here"
+            clauses = [c for c in clauses if "here" not in c and "over" not in c]
         return rng.choice(clauses).format(x=x)
 
     def wrap(self, clause: str, rng: random.Random, np: str | None, kind: str | None) -> tuple[str, str, bool]:
@@ -249,9 +259,13 @@ class Builder:
     def style(self, text: str, question: bool, rng: random.Random) -> str:
         """Fillers, casing and punctuation as people type or speech recognition writes."""
         if rng.random() < 0.07:
-            text = rng.choice(self.lang["fillers_pre"]) + text
+            filler = rng.choice(self.lang["fillers_pre"])
+            if not text.lower().startswith(filler.strip(" ,").lower()):  # no "okay, okay, now"
+                text = filler + text
         if rng.random() < 0.05:
-            text = text + rng.choice(self.lang["fillers_post"])
+            filler = rng.choice(self.lang["fillers_post"])
+            if not text.endswith(filler.strip(" ,")):  # no "now now"
+                text = text + filler
         r = rng.random()
         if r < 0.3:  # ASR-like
             return text.lower().replace(",", "")

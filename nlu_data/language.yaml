@@ -165,6 +165,13 @@ surface_verbs:
   season: [season]
   filter: [drain, strain]
 
+# Narration verbs never used as the surface verb (typos, or a sense a request would not
+# have: "hand the towel" is annotated `hang` but means giving). The class is kept.
+bad_surface_verbs: [hand, pout, rise, desee, pet-down, put-of, put-unto, mix-so, pose, create,
+  loose, half, dish, fork, realize, zero, expand, hoover, score, catch, draw, dose, reture,
+  spay, sprincle, scatte, tun-on, switch-of, turn-of, take-of, wipe-of, scrape-of, slide-acros,
+  back, lie, pace, save, thin, forge, stem, cool, plate, plate-on, plate-up, oil, damp]
+
 # Verb classes left out: they make no sense as a request to a robot.
 skip_verb_classes: [wait, transition, finish, let-go, realize, decide]
 # Nouns left out (body parts, abstract or garbled heads).

@@ -55,7 +55,8 @@ def render_noun(noun: str, narration_words: list[str]) -> str | None:
         head, mods = mods[-1], mods[:-1]
     if head in sets["skip_nouns"] or not _said(head, narration_words):
         return None
-    mods = [m for m in mods if m not in sets["bad_modifiers"] and m in narration_words]
+    mods = [m for m in mods if m not in sets["bad_modifiers"] and m in narration_words and m != head]
+    mods = list(dict.fromkeys(mods))  # "door:washing:washing" (a typo row) -> "washing door"
     phrase = " ".join(mods + [head])
     if not re.fullmatch(r"[a-z][a-z0-9 '\-]*", phrase):
         return None
