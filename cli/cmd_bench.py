@@ -17,6 +17,7 @@ SCRIPTS_DIR = Path(__file__).resolve().parents[1] / "scripts"
 # name -> (script file in scripts/, one-line help). Add a line to add a bench.
 BENCHES = {
     "dialog": ("bench_dialog.py", "one dialog turn (NLU + clarifier + state update), p50/p95"),
+    "clarifier": ("bench_clarifier.py", "one clarification (attribute and CLIP clarifiers)"),
 }
 
 

@@ -117,3 +117,26 @@ def test_kept_candidates_score_above_the_rest(clarifier):
 def test_an_unreadable_image_falls_back_on_the_attributes(clarifier, tmp_path):
     candidates, _ = scene("two_cups")
     assert clarifier.clarify("the green one", candidates, str(tmp_path / "missing.png")).kept == (2,)
+
+
+def test_the_clarifier_bench_reports_latencies(tmp_path):
+    import importlib.util
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parents[1] / "scripts" / "bench_clarifier.py"
+    spec = importlib.util.spec_from_file_location("bench_clarifier", script)
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    import argparse
+
+    parser = argparse.ArgumentParser()
+    bench.add_arguments(parser)
+    out = tmp_path / "bench.json"
+    args = parser.parse_args(["--calls", "5", "--cold", "2", "--no-clip", "--scene", "two_cups",
+                              "--json", str(out)])
+    assert bench.run(args) == 0
+    numbers = json.loads(out.read_text())
+    assert numbers["candidates"] == 2
+    assert numbers["attribute"]["warm"]["n"] == 5 and numbers["attribute"]["warm"]["p95_ms"] > 0
+    with pytest.raises(bench.BenchError, match="unknown demo scene"):
+        bench.run(parser.parse_args(["--scene", "no_such_scene", "--no-clip"]))
