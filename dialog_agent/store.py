@@ -1,17 +1,22 @@
 """Conversations on disk: one SQLite file (`--store FILE`), one row per conversation.
 
+    python -m dialog_agent.store FILE                    # list the stored conversations
+    python -m dialog_agent.store FILE --export ID|all [--out conversation.json]
+
 Why SQLite and a JSON column: it is in the standard library, safe for a chat and a test
 runner to share one file, and the JSON is exactly `ConversationState.to_dict()`, so an
 export is the same data a reload continues from.
 """
 from __future__ import annotations
 
+import argparse
 import json
 import sqlite3
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Sequence
 
 from dialog_agent.state import ConversationState
 
@@ -130,3 +135,36 @@ class ConversationStore:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """List or export the conversations of a store file (one-line errors, exit 2)."""
+    parser = argparse.ArgumentParser(prog="python -m dialog_agent.store",
+                                     description="List or export stored conversations.")
+    parser.add_argument("file", help="the SQLite store (as given to chat --store)")
+    parser.add_argument("--export", metavar="ID|all", help="print or write one conversation "
+                        "(or all) as JSON")
+    parser.add_argument("--out", metavar="FILE", help="write the export here instead of stdout")
+    args = parser.parse_args(argv)
+    try:
+        if not Path(args.file).is_file():
+            raise StoreError(f"{args.file}: no such store file")
+        with ConversationStore(args.file) as store:
+            if args.export is None:
+                for item in store.list():
+                    stamp = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(item.updated_at))
+                    print(f"{item.id}\t{item.state}\t{stamp}\t{item.original_query or ''}")
+                return 0
+            which = None if args.export == "all" else args.export
+            if args.out:
+                store.write_json(args.out, which)
+            else:
+                print(json.dumps(store.export_json(which), indent=2, ensure_ascii=False))
+            return 0
+    except (StoreError, OSError) as error:
+        print(f"dialog_agent.store: error: {error}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

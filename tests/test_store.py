@@ -105,3 +105,21 @@ def test_a_narrowed_cache_survives_the_reload(tmp_path):
     assert [e.id for e in second.state("n").cache.entries] == [1, 3]
     turn = second.say("n", "the cup")  # only the red cup is a cup among [1, 3]
     assert (turn.kind, turn.grounded.id) == ("api_call", 1)
+
+
+def test_command_line_lists_and_exports(tmp_path, capsys):
+    from dialog_agent.store import main
+
+    path = tmp_path / "c.db"
+    manager = manager_with(ConversationStore(path))
+    manager.start("k1")
+    manager.say("k1", "wash that cup")
+    assert main([str(path)]) == 0
+    listed = capsys.readouterr().out
+    assert listed.startswith("k1\tawaiting_clarification\t") and "wash that cup" in listed
+    assert main([str(path), "--export", "k1", "--out", str(tmp_path / "k1.json")]) == 0
+    assert json.loads((tmp_path / "k1.json").read_text())["original_query"] == "wash that cup"
+    assert main([str(path), "--export", "zz"]) == 2
+    assert "no conversation 'zz'" in capsys.readouterr().err
+    assert main([str(tmp_path / "none.db")]) == 2
+    assert "no such store file" in capsys.readouterr().err
