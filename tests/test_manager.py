@@ -319,3 +319,14 @@ def test_demo_scene_with_the_attribute_clarifier_looks_at_pixels():
     turn = manager.say(cid, "the green one")
     assert turn.kind == "api_call" and turn.text == "carry #cup"
     assert (turn.grounded.id, turn.grounded.bbox) == (green.id, green.bbox)
+
+
+def test_a_pointing_update_counts_as_a_round():
+    manager, nlu, provider, clock = make(events=[(0.0, [1, 2]), (101.0, [1, 2, 4])],
+                                         max_rounds=1)
+    cid = manager.start()
+    assert manager.say(cid, "bring me that cup").kind == "question"
+    clock.advance(1.0)
+    turn = manager.poll(cid)  # cup, cup, bowl: still two cups -> the limit is reached
+    assert turn.kind == "gave_up" and manager.state(cid).rounds == 1
+    assert nlu.calls[-1] == "yes | cup, cup, bowl | bring me that cup"
