@@ -171,3 +171,13 @@ def test_without_a_picture_the_attribute_clarifier_answers(tiny):
     result = clarifier.clarify("the green one", candidates, None)
     assert result.kept == (2,) and "no image" in result.reason
     assert clarifier.clarify("   ", candidates, None).kept == ()
+
+
+def test_position_words_go_to_the_attribute_clarifier(tiny):
+    candidates, image = scene("two_cups")
+    clarifier = make_clarifier("clip", clip_model=tiny["config"], clip_checkpoint=tiny["weights"])
+    result = clarifier.clarify("the one on the right", candidates, image)
+    assert result.kept == (2,) and "attribute" in result.reason
+    clip_only = ClipClarifier(clarifier.model, clarifier.preprocess, clarifier.tokenizer,
+                              fallback=clarifier.fallback, spatial_words=False)
+    assert clip_only.clarify("the one on the right", candidates, image).reason.startswith("CLIP")

@@ -8,6 +8,10 @@ zero-shot classification, one text and several images), so scores sum to 1 and t
 is a probability; `score="cosine"` reports and thresholds the raw cosine similarity instead.
 `relative` keeps everything within that fraction of the best score (e.g. 0.8).
 
+CLIP sees each crop alone, never the layout, so a text with position, size or order words
+("the left one", "the second one", "the bigger bowl") goes to the attribute clarifier
+(`spatial_words=True`, the default), as does a turn without a picture to crop.
+
 Weights never come from the network: a local checkpoint file (safetensors preferred; a
 .pt/.bin file is read with `torch.load(weights_only=True)`, which refuses pickled code), an
 open_clip pretrained tag that is already in the local hub cache, or an open_clip
@@ -185,7 +189,8 @@ class ClipClarifier:
     def __init__(self, model: Any, preprocess: Any, tokenizer: Any, *,
                  threshold: float | None = None, relative: float | None = None,
                  score: str = "softmax", prompt: str = "{text}", crop_margin: float = 0.0,
-                 fallback: Any = None, description: str = "") -> None:
+                 fallback: Any = None, spatial_words: bool = True,
+                 description: str = "") -> None:
         if score not in SCORE_KINDS:
             raise ValueError(f"score: expected one of {', '.join(SCORE_KINDS)}, got {score!r}")
         self.model = model
@@ -196,7 +201,11 @@ class ClipClarifier:
         self.score = score
         self.prompt = prompt
         self.crop_margin = crop_margin
-        self.fallback = fallback  # used when there is no picture to crop
+        # The attribute clarifier: answers when there is no picture to crop and, with
+        # `spatial_words`, when the text says where or how big ("the left one", "the second
+        # one", "the bigger bowl"): CLIP only sees each crop alone, never the layout.
+        self.fallback = fallback
+        self.spatial_words = spatial_words
         self.description = description
         self.fallback_reason: str | None = None
         self.warnings: list[str] = []
@@ -262,6 +271,13 @@ class ClipClarifier:
         if not text.strip():
             return ExplainedResult({c.id: 0.0 for c in candidates}, (), (),
                                    "the clarification is empty")
+        if self.fallback is not None and self.spatial_words:
+            constraints = self.fallback.parse(text, candidates, image_path)
+            if any(c.select is not None for c in constraints):
+                result = self.fallback.clarify(text, candidates, image_path)
+                return ExplainedResult(result.scores, result.kept, result.understood,
+                                       f"position/size/order words, attribute clarifier: "
+                                       f"{result.reason}")
         path = image_path or candidates[0].image
         image = image_key = None
         if path:
