@@ -18,6 +18,7 @@ SCRIPTS_DIR = Path(__file__).resolve().parents[1] / "scripts"
 BENCHES = {
     "dialog": ("bench_dialog.py", "one dialog turn (NLU + clarifier + state update), p50/p95"),
     "clarifier": ("bench_clarifier.py", "one clarification (attribute and CLIP clarifiers)"),
+    "data": ("bench_data.py", "NLU dataset generation throughput (65,000+ samples in < 60 s)"),
 }
 
 

@@ -1,6 +1,7 @@
 """Benchmark: NLU dataset generation throughput (target: 65,000+ samples in < 60 s, one core).
 
     nice -n 10 python scripts/bench_data.py [--size 65716] [--seed 0] [--hf]
+    dialog-agent bench data [--size 65716] [--seed 0] [--hf]
 
 Times the whole `data generate` path: reading the narrations, building samples (each
 target through `decide`), and writing JSONL (+ the `datasets` copy with --hf). Generation
@@ -20,7 +21,11 @@ from dialog_agent.paths import epic_dir  # noqa: E402
 from nlu_data.generate import DEFAULT_TRAIN_SIZE, generate_split, write_dataset  # noqa: E402
 
 
-def run(size: int = DEFAULT_TRAIN_SIZE, seed: int = 0, with_hf: bool = False) -> dict:
+class BenchError(Exception):
+    """A bad option value (printed as one line by `dialog-agent bench`)."""
+
+
+def measure(size: int = DEFAULT_TRAIN_SIZE, seed: int = 0, with_hf: bool = False) -> dict:
     """Generate `size` training samples into a temp dir; return the timings."""
     start = time.perf_counter()
     samples = generate_split(epic_dir(), "train", size, seed)
@@ -32,18 +37,31 @@ def run(size: int = DEFAULT_TRAIN_SIZE, seed: int = 0, with_hf: bool = False) ->
             "total_s": done - start, "samples_per_s": len(samples) / (done - start)}
 
 
-def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--size", type=int, default=DEFAULT_TRAIN_SIZE)
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--size", type=int, default=DEFAULT_TRAIN_SIZE, help="training samples")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--hf", action="store_true", help="also write the datasets copy")
-    args = parser.parse_args()
-    r = run(args.size, args.seed, args.hf)
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.size <= 0 or args.seed < 0:
+        raise BenchError(f"--size must be > 0 and --seed >= 0, got {args.size} / {args.seed}")
+    r = measure(args.size, args.seed, args.hf)
     verdict = "PASS" if r["samples"] >= 65000 and r["total_s"] < 60 else "below target"
     print(f"generated {r['samples']:,} samples in {r['total_s']:.1f} s "
           f"(build {r['build_s']:.1f} s, write {r['write_s']:.1f} s): "
           f"{r['samples_per_s']:,.0f} samples/s on one core [{verdict}: 65,000+ in < 60 s]")
     return 0
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    add_arguments(parser)
+    try:
+        return run(parser.parse_args())
+    except BenchError as error:
+        print(f"bench_data: error: {error}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":
