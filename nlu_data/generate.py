@@ -132,8 +132,9 @@ def write_dataset(out: Path, splits: dict[str, list[Sample]], seed: int, *, over
         raise FileExistsError(f"{out} exists and is not a directory")
     if holds_dataset(out) and not overwrite:
         raise FileExistsError(f"{out} already holds a dataset (use --overwrite to replace it)")
-    if out.is_dir() and not holds_dataset(out) and any(out.iterdir()) and not overwrite:
-        raise FileExistsError(f"{out} is not empty (use --overwrite to replace it)")
+    if out.is_dir() and not holds_dataset(out) and any(out.iterdir()):
+        # --overwrite replaces a dataset, never a folder of other files
+        raise FileExistsError(f"{out} is not empty and holds no dataset: refusing to replace it")
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
     try:

@@ -67,6 +67,15 @@ def test_existing_dataset_needs_overwrite(tmp_path, capsys):
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".out.")]  # no temp leftovers
 
 
+def test_overwrite_never_replaces_a_folder_of_other_files(tmp_path, capsys):
+    folder = tmp_path / "mine"
+    folder.mkdir()
+    (folder / "notes.txt").write_text("keep me")
+    assert main(["data", "generate", "--out", str(folder), "--overwrite", *SMALL]) == 2
+    assert "holds no dataset" in one_line_error(capsys)
+    assert (folder / "notes.txt").read_text() == "keep me"
+
+
 @pytest.mark.parametrize("option, value", [("--size", "many"), ("--size", "0"), ("--seed", "-1"),
                                            ("--val-size", "1.5")])
 def test_bad_option_values_are_rejected(tmp_path, capsys, option, value):
