@@ -33,6 +33,8 @@ def kept(clarifier, name, text, ids=None):
 @pytest.mark.parametrize("text, expected", [
     ("the green one", (2,)), ("the red cup", (1,)), ("GREEN!", (2,)),
     ("the greenish one please", (2,)), ("not the red one", (2,)), ("the one that isn't green", (1,)),
+    ("no, the green one", (2,)), ("no red ones", (2,)), ("not this one, the green one", (2,)),
+    ("not the green one but the red one", (1,)), ("the red one, not the green one", (1,)),
 ])
 def test_colour_words_keep_the_cups_of_that_colour(clarifier, text, expected):
     assert kept(clarifier, "two_cups", text) == expected
@@ -140,3 +142,22 @@ def test_the_clarifier_bench_reports_latencies(tmp_path):
     assert numbers["attribute"]["warm"]["n"] == 5 and numbers["attribute"]["warm"]["p95_ms"] > 0
     with pytest.raises(bench.BenchError, match="unknown demo scene"):
         bench.run(parser.parse_args(["--scene", "no_such_scene", "--no-clip"]))
+
+
+def test_a_colour_nobody_has_exactly_falls_back_on_near_colours(clarifier, tmp_path):
+    from PIL import Image, ImageDraw
+
+    # A photo-like scene: a bowl in shade (light grey, not white) beside a red cup.
+    image = Image.new("RGB", (200, 100), (176, 132, 88))
+    draw = ImageDraw.Draw(image)
+    draw.ellipse((10, 20, 90, 80), fill=(170, 172, 175))
+    draw.rectangle((120, 20, 180, 80), fill=(210, 30, 35))
+    path = tmp_path / "shade.png"
+    image.save(path)
+    candidates = [CacheEntry(1, "bowl", (10, 20, 90, 80)), CacheEntry(2, "cup", (120, 20, 180, 80))]
+    result = clarifier.clarify("the white one", candidates, str(path))
+    assert result.kept == (1,) and "near" in result.reason
+    # A colour that is there exactly never widens: "the grey one" is only the bowl too,
+    # and "the green one" (no neighbours) keeps nothing.
+    assert clarifier.clarify("the grey one", candidates, str(path)).kept == (1,)
+    assert clarifier.clarify("the green one", candidates, str(path)).kept == ()

@@ -27,6 +27,13 @@ log = logging.getLogger(__name__)
 
 # A candidate has the colour when it is the one most of its pixels have, or a large share.
 COLOUR_SHARE_NEEDED = 0.3
+# Colour names that photos confuse with each other (shade, white balance, highlights).
+COLOUR_NEIGHBOURS: dict[str, tuple[str, ...]] = {
+    "white": ("grey",), "grey": ("white", "black"), "black": ("grey",),
+    "red": ("pink", "orange"), "orange": ("red", "yellow", "brown"), "yellow": ("orange",),
+    "blue": ("purple",), "purple": ("blue", "pink"), "pink": ("red", "purple"),
+    "brown": ("orange", "black"), "green": (),
+}
 # Relational words keep every candidate within this fraction of the spread from the best
 # one, so "the bottom one" keeps both objects of a bottom row.
 POSITION_TOLERANCE = 0.25
@@ -86,12 +93,20 @@ class Constraint:
     # Per-candidate constraints: the soft score in [0, 1] and whether it is satisfied.
     test: Callable[[CacheEntry], tuple[float, bool]] | None = None
     # Relational ones: the ids selected among a group, and soft scores over a group.
+    relaxed: Callable[[CacheEntry], tuple[float, bool]] | None = None  # if no one passes test
     select: Callable[[list[CacheEntry]], set[int]] | None = None
     soft: Callable[[list[CacheEntry]], dict[int, float]] | None = None
 
 
+CLAUSE_BREAK = "|"  # a token that ends the scope of a negation
+
+
 def _tokens(text: str) -> list[str]:
-    return re.findall(r"[a-z0-9]+(?:['-][a-z0-9]+)*", text.lower().replace("’", "'"))
+    """Lower-case words; punctuation and "but" become CLAUSE_BREAK ("not this one, the
+    green one": the "not" stays in its clause)."""
+    words = re.findall(r"[a-z0-9]+(?:['-][a-z0-9]+)*|[,;.!?:]", text.lower().replace("’", "'"))
+    return [CLAUSE_BREAK if w in ",;.!?:" or w in ("but", "rather", "instead") else w
+            for w in words]
 
 
 def _centre(entry: CacheEntry, axis: str) -> float:
@@ -214,8 +229,14 @@ class AttributeClarifier:
             nxt = words[i + 1] if i + 1 < len(words) else ""
             found: Constraint | None = None
             step = 1
+            if word == CLAUSE_BREAK:
+                negate = False
+                i += 1
+                continue
             if word in NEGATIONS or word.endswith("n't"):
-                negate = True
+                # "no" negates only what follows it at once ("no red ones"), not "no, the
+                # green one", where it answers the question.
+                negate = word != "no" or self._names_constraint(nxt, labels_present)
                 i += 1
                 continue
             # Attribute words first: the lexicon maps "red cup" onto its head noun "cup".
@@ -257,6 +278,11 @@ class AttributeClarifier:
             i += step
         return constraints
 
+    def _names_constraint(self, word: str, labels_present: set[str]) -> bool:
+        return bool(word) and (word in COLOUR_WORDS or word in RELATION_WORDS
+                               or word in ORDINALS or word in MIDDLE_WORDS
+                               or _names_label(word))
+
     def _label_constraint(self, labels: frozenset[str], said: str) -> Constraint:
         def test(entry: CacheEntry) -> tuple[float, bool]:
             ok = entry.label in labels
@@ -272,7 +298,15 @@ class AttributeClarifier:
             ok = share > 0 and (share >= top or share >= COLOUR_SHARE_NEEDED)
             return share, ok
 
-        return Constraint(f"colour={colour}", test=test)
+        def near(entry: CacheEntry) -> tuple[float, bool]:
+            """Photos blur colour names: a white bowl in shade reads grey, an orange one
+            brown. Used only when no candidate has the colour itself."""
+            profile = self.colour_profile(entry, image_path)
+            family = {colour, *COLOUR_NEIGHBOURS.get(colour, ())}
+            share = sum(v for k, v in profile.items() if k in family)
+            return share, share >= 0.5
+
+        return Constraint(f"colour={colour}", test=test, relaxed=near)
 
     # --- deciding --------------------------------------------------------------------------
     def clarify(self, text: str, candidates: Sequence[CacheEntry],
@@ -297,10 +331,14 @@ class AttributeClarifier:
         for constraint in constraints:
             if constraint.test is None:
                 continue
+            test = constraint.test
+            if constraint.relaxed is not None and not any(test(e)[1] for e in candidates):
+                test = constraint.relaxed
+                constraint.description += " (near)"
             for entry in candidates:
-                value, ok = constraint.test(entry)
+                value, ok = test(entry)
                 soft_sum[entry.id] += (1.0 - value) if constraint.negated else value
-            standing = [e for e in standing if constraint.test(e)[1] != constraint.negated]
+            standing = [e for e in standing if test(e)[1] != constraint.negated]
         for constraint in constraints:
             if constraint.select is None:
                 continue
