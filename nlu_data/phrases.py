@@ -132,6 +132,8 @@ def one_entity_clause(form: VerbForm, x: str, rng: random.Random, verb: str = ""
         particle = movable[0]
         if x in PRONOUNS:  # "pick it up", never "pick up it"
             return f"{form.base} {x} {particle}"
+        if len(x.split()) > 3:  # "pick up the one I'm pointing at", not "... at up"
+            return f"{form.base} {particle} {x}"
         return f"{form.base} {x} {particle}" if rng.random() < 0.35 else f"{form.base} {particle} {x}"
     return f"{form.base} {x}"
 
