@@ -90,10 +90,11 @@ class Constraint:
 
     description: str  # e.g. "colour=green", "not x=left", "label=cup", "ordinal=2"
     negated: bool = False
-    # Per-candidate constraints: the soft score in [0, 1] and whether it is satisfied.
+    # Per-candidate constraints: the soft score in [0, 1] and whether it is satisfied;
+    # `relaxed` is the looser test used when no candidate passes `test` (near colours).
     test: Callable[[CacheEntry], tuple[float, bool]] | None = None
+    relaxed: Callable[[CacheEntry], tuple[float, bool]] | None = None
     # Relational ones: the ids selected among a group, and soft scores over a group.
-    relaxed: Callable[[CacheEntry], tuple[float, bool]] | None = None  # if no one passes test
     select: Callable[[list[CacheEntry]], set[int]] | None = None
     soft: Callable[[list[CacheEntry]], dict[int, float]] | None = None
 
