@@ -40,6 +40,10 @@ def register(subparsers) -> None:
 
     stats = sub.add_parser("stats", help="print the statistics of a generated dataset")
     stats.add_argument("dir", type=Path, help="dataset directory")
+    stats.add_argument("--samples", type=_positive("--samples", allow_zero=True), default=0,
+                       help="also print N random training samples of each category")
+    stats.add_argument("--seed", type=_positive("--seed", allow_zero=True), default=0,
+                       help="which random samples --samples shows")
     stats.set_defaults(func=stats_command)
 
 
@@ -82,11 +86,15 @@ def generate_command(args) -> int:
 def stats_command(args) -> int:
     from rich.console import Console
 
-    from nlu_data.stats import DatasetReadError, dataset_stats, render_tables
+    from nlu_data.stats import DatasetReadError, dataset_stats, random_samples, render_samples, render_tables
 
+    console = Console()
     try:
         stats = dataset_stats(args.dir)
+        samples = random_samples(args.dir, next(iter(stats)), args.samples, args.seed) if args.samples else None
     except (DatasetReadError, OSError) as error:
         raise CliError(str(error)) from None
-    render_tables(stats, Console())
+    render_tables(stats, console)
+    if samples:
+        render_samples(samples, console)
     return 0

@@ -70,6 +70,38 @@ def dataset_stats(directory: Path) -> dict[str, SplitStats]:
     return {split: read_split(path) for split, path in found.items()}
 
 
+def random_samples(directory: Path, split: str, per_category: int, seed: int = 0) -> dict[str, list[dict]]:
+    """`per_category` random samples of each category of one split (for eyeballing quality)."""
+    import random
+
+    path = Path(directory) / f"{split}.jsonl"
+    if not path.is_file():
+        raise DatasetReadError(f"{path}: no such file")
+    by_category: dict[str, list[dict]] = {c: [] for c in CATEGORIES}
+    with path.open(encoding="utf-8") as handle:
+        for number, line in enumerate(handle, start=1):
+            try:
+                sample = json.loads(line)
+                by_category.setdefault(sample["category"], []).append(sample)
+            except (json.JSONDecodeError, KeyError, TypeError) as error:
+                raise DatasetReadError(f"{path}:{number}: not a dataset sample ({error})") from None
+    rng = random.Random(seed)
+    return {c: rng.sample(rows, min(per_category, len(rows))) for c, rows in by_category.items()}
+
+
+def render_samples(samples: dict[str, list[dict]], console) -> None:
+    from rich.table import Table
+
+    for category, rows in samples.items():
+        table = Table(title=f"{CATEGORY_TITLES.get(category, category)}: random samples", show_lines=False)
+        table.add_column("source")
+        table.add_column("meaning")
+        table.add_column("target")
+        for row in rows:
+            table.add_row(row["source"], row["meaning"], row["target"])
+        console.print(table)
+
+
 def render_tables(stats: dict[str, SplitStats], console) -> None:
     """Print the tables with rich (the CLI passes its console)."""
     from rich.table import Table

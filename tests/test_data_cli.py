@@ -95,6 +95,9 @@ def test_stats_prints_table_templates_and_diversity(tmp_path, capsys):
                    "which_one_class", "point_or_describe", "utterance frames", "EPIC nouns",
                    "API verbs"):
         assert needle in text, needle
+    assert main(["data", "stats", str(out), "--samples", "2"]) == 0
+    text = capsys.readouterr().out
+    assert "random samples" in text and text.count(" | ") >= 10
 
 
 def test_stats_on_a_missing_or_broken_dataset(tmp_path, capsys):
