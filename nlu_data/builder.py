@@ -103,6 +103,11 @@ class Corpus:
         self.two: list[Task] = []
         self.carryable: list[Thing] = []
         self.places: list[Thing] = []
+        not_places = set(lang["not_places"])
+
+        def is_place(thing: Thing) -> bool:
+            return thing.category in FIXED_CATEGORIES and thing.phrase.split()[-1] not in not_places
+
         for n in narrations:
             if n.verb_class not in verb_table:
                 continue
@@ -122,7 +127,10 @@ class Corpus:
             own = VerbForm.parse(n.verb) if n.verb not in bad_verbs else None
             forms = self._forms(own, curated.get(key, ()), key)
             first = things[0]
-            (self.places if first.category in FIXED_CATEGORIES else self.carryable).append(first)
+            if is_place(first):
+                self.places.append(first)
+            elif first.category not in FIXED_CATEGORIES:
+                self.carryable.append(first)
             self.one.append(Task(key, forms, (first,), None, n))
             if len(things) == 2:
                 prep = preposition_between(n, things[0].phrase, things[1].phrase)
@@ -132,7 +140,7 @@ class Corpus:
                 if verb != key:
                     forms = self._forms(own, curated.get(verb, ()), verb)
                 self.two.append(Task(verb, forms, tuple(things), prep, n))
-                if things[1].category in FIXED_CATEGORIES:
+                if is_place(things[1]):
                     self.places.append(things[1])
         if not self.one or not self.two:
             raise ValueError("too few usable narrations to build a dataset")
@@ -169,7 +177,8 @@ class Builder:
             return thing.coco
         if thing.category not in self.pools:
             return rng.choice(self.pools["handheld"])
-        if (verb in self.any_object or verb == "carry") and rng.random() < 0.6:
+        if (verb in self.any_object or verb == "carry") and thing.category not in FIXED_CATEGORIES \
+                and rng.random() < 0.6:
             return rng.choice(self.pools["handheld"])  # any object can be taken or brought
         return rng.choice(self.pools[thing.category])  # "cut" keeps to food, "pour" to drinks
 
@@ -183,7 +192,7 @@ class Builder:
             hint = rng.choice([s for s in self.synonyms[label] if ":" not in s])
         else:
             hint = label
-        if rng.random() < 0.1 and len(hint.split()) == 1:
+        if rng.random() < 0.1 and len(hint.split()) == 1 and label in self.pools["handheld"]:
             hint = f"{rng.choice(self.lang['colours'])} {hint}"
         return hint
 

@@ -184,6 +184,13 @@ part_heads: [side, top, edge, content, contents, back, end, bit, piece, part, ha
 bad_modifiers: [using, wash, second, other, new, open, place, top, remaining, rest, some,
   more, last, first, another, next, few, same, empty, dirty, clean, used, of]
 
+# Head nouns that are no place to bring something to ("bring the cup to the temperature").
+not_places: [temperature, time, light, plug, phone, watch, dial, button, switch, setting, water,
+  gas, flame, alarm, wire, cable, camera, cd, fan, nozzle, timer, knob, power, heat, battery,
+  remote, control, computer, lever, handle, hole, item, base, support, work, tile, wall, grid,
+  mobile, maker, fire, tap, cap, door, flap, hop, mixer, scale, kettle, blender, grinder,
+  processor, v60, aeropress, moka]
+
 # Prepositions that may join the two objects of a two-entity clause.
 prepositions: [in, into, "on", onto, from, with, to, under, over, inside, "off", out,
   through, around, across, at, against, by, for, towards, behind]
