@@ -171,14 +171,15 @@ class Builder:
         self.carry_forms = (VerbForm.parse("bring"),)
 
     # ---- objects and references -------------------------------------------------------
-    def coco_for(self, thing: Thing, verb: str, rng: random.Random) -> str:
-        """The COCO label a pointed object is shown as."""
+    def coco_for(self, thing: Thing, verb: str, rng: random.Random, second: bool = False) -> str:
+        """The COCO label a pointed object is shown as. The second object of a two-entity
+        call (where something goes, what it is done with) keeps to its own kind."""
         if thing.coco and rng.random() < 0.7:
             return thing.coco
         if thing.category not in self.pools:
             return rng.choice(self.pools["handheld"])
         if (verb in self.any_object or verb == "carry") and thing.category not in FIXED_CATEGORIES \
-                and rng.random() < 0.6:
+                and not second and rng.random() < 0.6:
             return rng.choice(self.pools["handheld"])  # any object can be taken or brought
         return rng.choice(self.pools[thing.category])  # "cut" keeps to food, "pour" to drinks
 
@@ -411,7 +412,7 @@ class Builder:
         if pointing:
             slot = 0 if rng.random() < 0.6 else 1
             thing = task.things[slot]
-            label = self.coco_for(thing, task.verb, rng)
+            label = self.coco_for(thing, task.verb, rng, second=slot == 1)
             if outcome == "api":
                 outcome = "api_hint" if rng.random() < 0.55 else "api_generic"
             if outcome == "api_hint" or outcome in HINT_RESPONSES:

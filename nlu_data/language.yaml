@@ -113,7 +113,7 @@ fillers_post: [", thanks", ", thank you", " thanks", ", thank you very much", " 
 # Surface verbs a class may be said with (a curated subset of verb_classes.csv instances:
 # real English, right sense). Hyphens become particles: "pick-up" -> "pick up X"/"pick X up".
 surface_verbs:
-  take: [take, grab, pick-up, get, take-out, take-up]
+  take: [take, grab, pick-up, get, take-up]
   put: [put, place, put-down, set-down, leave, lay, place-down, put-back, put-away]
   wash: [wash, rinse, clean, wipe, wash-up]
   open: [open, open-up]
@@ -150,7 +150,7 @@ surface_verbs:
   look: [look-at]
   cook: [cook, heat, boil, fry, heat-up, warm-up]
   unscrew: [unscrew]
-  screw: [screw-on, tighten]
+  screw: [screw, screw-in, tighten]
   break: [break, crack]
   grate: [grate]
   crush: [crush, mash, grind]
