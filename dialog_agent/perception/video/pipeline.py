@@ -66,8 +66,9 @@ NOTHING = -1  # the consensus key of a frame whose line met no box
 class _Hold:
     """Votes collected during one hold phase."""
 
-    def __init__(self, start: int) -> None:
+    def __init__(self, start: int, side: str | None) -> None:
         self.start = start
+        self.side = side
         self.votes: list[list[int]] = []
         self.score_sum: dict[int, float] = {}
         self.boxes: dict[int, Detection] = {}
@@ -108,7 +109,7 @@ class PointingPipeline:
         if phase_step.gesture_done or (self._hold is not None and phase_step.phase is not Phase.HOLD):
             report.result = self._close(phase_step.gesture_done, phase_step.hold_frames, phase_step.side)
         if phase_step.hold_started:
-            self._hold = _Hold(self.index)
+            self._hold = _Hold(self.index, phase_step.side)
             self.consensus.reset()
             self.tracker.reset()
             self._last_detect = -(10**9)
@@ -171,7 +172,7 @@ class PointingPipeline:
         if hold is None or not is_gesture or not hold.consensus or not hold.votes:
             return None
         ids = majority(hold.votes)
-        return self._result(hold, ids, final=True, side=side, frames=hold_frames)  # type: ignore[arg-type]
+        return self._result(hold, ids, final=True, side=hold.side, frames=hold_frames)  # type: ignore[arg-type]
 
     def _result(self, hold: _Hold, ids: Sequence[int], final: bool, side: str | None, frames: int) -> GestureResult:
         n = max(len(hold.votes), 1)
