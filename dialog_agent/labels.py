@@ -28,7 +28,9 @@ PLURAL_ONLY = frozenset({
     "headphones", "chopsticks", "sheets", "noodles", "crisps", "peas", "lentils", "beans",
     "oats", "grapes", "leftovers", "spreads", "fishcakes", "breadcrumbs", "raisins",
 })
-UNCOUNTABLE = frozenset({"sheep", "fish", "salmon", "tuna", "deer", "shrimp", "cutlery"})
+UNCOUNTABLE = frozenset({
+    "sheep", "fish", "salmon", "tuna", "deer", "shrimp", "cutlery", "broccoli", "rice", "bread",
+})
 IRREGULAR_PLURALS = {
     "person": "people", "knife": "knives", "mouse": "mice", "leaf": "leaves",
     "loaf": "loaves", "shelf": "shelves", "half": "halves", "child": "children",
