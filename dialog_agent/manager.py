@@ -11,6 +11,7 @@ A conversation is a small state machine:
                                           the new gesture replaces the cache, NLU re-run
         still a question after `max_rounds` rounds -> GAVE_UP
     AWAITING_CONFIRMATION  --"yes"--> the held call; --"no"--> the next most likely candidate
+    either AWAITING state  --"cancel"/"never mind"--> IDLE (the request is dropped)
 
 Why the NLU is always re-run on the original query: the model decides from the *whole*
 request plus the candidates, so a narrowed cache turns "bring me that cup" into
@@ -81,6 +82,12 @@ def _match_answer(text: str) -> tuple[str | None, str]:
             if n > best[0] and words[:n] == phrase_words:
                 best = (n, answer)
     return best[1], " ".join(words[best[0]:]) if best[1] else ""
+
+
+def _is_cancel(text: str) -> bool:
+    """Is the whole answer "cancel", "never mind", ...? (Then the open request is dropped.)"""
+    words = _words(text)
+    return any(words == _words(str(p)) for p in prompts.load("dialog").get("cancel_words", []))
 
 
 def describe(entry: CacheEntry) -> str:
@@ -206,7 +213,9 @@ class DialogManager:
             self._log(conv, USER_SAID, text=utterance, state=conv.state.value)
             # A gesture that perception saw meanwhile belongs to this utterance's context.
             self._sync(conv)
-            if conv.state is DialogState.AWAITING_CONFIRMATION:
+            if conv.state in _AWAITING and _is_cancel(utterance):
+                turn = self._cancel(conv)
+            elif conv.state is DialogState.AWAITING_CONFIRMATION:
                 turn = self._answer_confirmation(conv, utterance)
             elif conv.state is DialogState.AWAITING_CLARIFICATION:
                 turn = self._clarify(conv, utterance)
@@ -383,6 +392,16 @@ class DialogManager:
         conv.last_response = call.format()
         return Turn("api_call", call.format(), conv.state, api_call=call, grounded=grounded,
                     nlu_output=output)
+
+    def _cancel(self, conv: ConversationState) -> Turn:
+        conv.state = DialogState.IDLE
+        conv.pending = None
+        conv.question_at = None
+        conv.rounds = 0
+        conv.cache = conv.gesture.copy()
+        text = _say("cancelled")
+        conv.last_response = text
+        return Turn("info", text, conv.state)
 
     def _gave_up(self, conv: ConversationState, text: str, output: str | None) -> Turn:
         conv.state = DialogState.GAVE_UP

@@ -330,3 +330,22 @@ def test_a_pointing_update_counts_as_a_round():
     turn = manager.poll(cid)  # cup, cup, bowl: still two cups -> the limit is reached
     assert turn.kind == "gave_up" and manager.state(cid).rounds == 1
     assert nlu.calls[-1] == "yes | cup, cup, bowl | bring me that cup"
+
+
+@pytest.mark.parametrize("answer", ["never mind", "Cancel!", "forget it"])
+def test_cancel_drops_the_open_request(answer):
+    manager, nlu, _, _ = make()
+    cid = manager.start()
+    manager.say(cid, "bring me that cup")
+    calls = len(nlu.calls)
+    turn = manager.say(cid, answer)
+    assert (turn.kind, turn.text) == ("info", prompts.sentence("dialog", "cancelled"))
+    assert manager.state(cid).state is DialogState.IDLE and len(nlu.calls) == calls
+    assert manager.say(cid, "open the fridge").text == "open fridge"  # a new query
+
+
+def test_cancel_is_only_the_whole_answer():
+    manager, _, _, _ = make()
+    cid = manager.start()
+    manager.say(cid, "bring me that cup")
+    assert manager.say(cid, "stop, the red one").kind == "api_call"
