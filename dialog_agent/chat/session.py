@@ -140,8 +140,10 @@ class ChatSession:
             self.console.print(say("empty_utterance"), style="dim")
             return True
         try:
-            if not getattr(self.nlu, "ready", True):
-                self.console.print(say("loading_model", where=getattr(self.nlu, "description", "")),
+            if not getattr(self.nlu, "ready", True):  # the first request waits for the model
+                self.console.print(say("loading_model", where=self.nlu.description), style="dim")
+                self.nlu.wait()
+                self.console.print(say("model_ready", seconds=f"{self.nlu.seconds:.1f}"),
                                    style="dim")
             turn = self.manager.say(self.cid, line)
         except RuntimeError as error:  # the NLU could not be loaded
