@@ -58,6 +58,7 @@ MEANINGS = {
     "bring me that": "carry #",
     "can you bring me that bottle?": "carry #bottle",
     "give me the banana": "carry #banana",
+    "could you bring me that?": "carry #",
 }
 
 

@@ -304,3 +304,12 @@ def test_cli_missing_path_is_a_one_line_error(tmp_path, capsys):
     assert main(["test", str(tmp_path / "nothing_here")]) == 2
     err = capsys.readouterr().err
     assert err.strip() == f"dialog-agent test: error: {tmp_path / 'nothing_here'}: no such story file or directory"
+
+
+def test_a_broken_scene_file_is_reported_at_load_time(tmp_path):
+    (tmp_path / "bad.json").write_text('{"objects": [{"id": 1, "label": "cup", "bbox": [1, 2]}]}')
+    path = write(tmp_path, "s.yaml", "scene: bad.json\nturns: [{user: bring me that}]\n")
+    with pytest.raises(StoryError) as caught:
+        load_story(path)
+    assert str(caught.value).startswith(f"{path}:1: scene: ")
+    assert "objects[0].bbox: expected 4 numbers x1 y1 x2 y2" in str(caught.value)

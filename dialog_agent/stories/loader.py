@@ -19,7 +19,6 @@ are written by hand and a traceback tells their author nothing.
 """
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any, Iterable
 
@@ -200,13 +199,14 @@ def _scene(value: Any, story_path: Path, where: _Where) -> SceneSpec:
 
 
 def _scene_ids(scene: SceneSpec, where: _Where) -> frozenset[int]:
-    """The object ids of the scene, to check `point` events at load time. Only the ids are
-    read here; the perception provider validates the whole file when the story runs."""
+    """Validate the scene file now (its errors name its own field) and return its object
+    ids, so point events can be checked at load time."""
+    from dialog_agent.perception.scene_file import SceneFileError, load_scene
+
     try:
-        data = json.loads(scene.path.read_text(encoding="utf-8"))
-        ids = frozenset(int(obj["id"]) for obj in data["objects"])
-    except (OSError, ValueError, KeyError, TypeError) as error:
-        raise where.error("scene", f"cannot read object ids from {scene.path} ({error})", "scene")
+        ids = frozenset(load_scene(scene.path).ids)
+    except SceneFileError as error:
+        raise where.error("scene", str(error), "scene")
     if scene.pointed is not None:
         unknown = [i for i in scene.pointed if i not in ids]
         if unknown:
