@@ -19,6 +19,7 @@ BENCHES = {
     "dialog": ("bench_dialog.py", "one dialog turn (NLU + clarifier + state update), p50/p95"),
     "clarifier": ("bench_clarifier.py", "one clarification (attribute and CLIP clarifiers)"),
     "data": ("bench_data.py", "NLU dataset generation throughput (65,000+ samples in < 60 s)"),
+    "nlu": ("bench_nlu.py", "NLU latency p50/p95 (greedy, beam 4) + throughput vs t5-small/t5-large"),
 }
 
 

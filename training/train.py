@@ -417,7 +417,6 @@ def train(options: TrainOptions, console=None) -> dict:
                     _evaluate_and_keep(accelerator, validate, save_best, counters, record, progress, task)
                     if main:
                         _save_state(out_dir, accelerator.unwrap_model(model), optimizer, counters)
-                    started = time.monotonic() - counters["elapsed_s"]  # validation time does not count
                 if done or out_of_time:
                     stop_reason = "time budget" if out_of_time and not done else "steps"
                     break

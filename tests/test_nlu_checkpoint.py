@@ -1,0 +1,83 @@
+"""Model directories and text encoding: one-line errors for bad checkpoints, robust inputs."""
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))
+from nlu_tiny_data import write_tiny_dataset  # noqa: E402
+
+from cli.main import main  # noqa: E402
+from dialog_agent.nlu.checkpoint import CheckpointError, read_card  # noqa: E402
+from dialog_agent.nlu.encoding import (  # noqa: E402
+    Tokenizer,
+    model_text_to_output,
+    normalize_source,
+    output_to_model_text,
+)
+
+
+def test_missing_model_directory_is_a_one_line_error(tmp_path, capsys):
+    assert main(["predict", "--model", str(tmp_path / "nope")]) == 2
+    err = capsys.readouterr().err
+    assert "does not exist" in err and len(err.strip().splitlines()) == 1
+
+
+def test_directory_that_is_not_a_checkpoint(tmp_path):
+    with pytest.raises(CheckpointError, match="not a dialog-agent NLU checkpoint"):
+        read_card(tmp_path)
+
+
+def test_checkpoint_of_the_wrong_kind(tmp_path):
+    (tmp_path / "model_card.json").write_text(json.dumps({"kind": "yolo-detector"}))
+    with pytest.raises(CheckpointError, match="yolo-detector"):
+        read_card(tmp_path)
+
+
+def test_incomplete_checkpoint_names_the_missing_file(tmp_path):
+    (tmp_path / "model_card.json").write_text(json.dumps({"kind": "dialog-agent-t5-nlu", "target_field": "meaning"}))
+    (tmp_path / "config.json").write_text("{}")
+    with pytest.raises(CheckpointError, match="model.safetensors"):
+        read_card(tmp_path)
+
+
+def test_non_t5_config_is_refused(tmp_path, capsys):
+    for name in ("model.safetensors", "spiece.model"):
+        (tmp_path / name).write_bytes(b"x")
+    (tmp_path / "model_card.json").write_text(json.dumps({"kind": "dialog-agent-t5-nlu", "target_field": "meaning"}))
+    (tmp_path / "config.json").write_text(json.dumps({"model_type": "bert"}))
+    assert main(["eval", "--model", str(tmp_path), "--data", str(tmp_path)]) == 2
+    assert "model_type is 'bert'" in capsys.readouterr().err
+
+
+def test_data_directory_without_dataset(tmp_path, capsys):
+    assert main(["train", "--data", str(tmp_path), "--out", str(tmp_path / "m"), "--no-progress"]) == 2
+    assert "train.jsonl" in capsys.readouterr().err
+
+
+def test_bad_dataset_line_is_named(tmp_path, capsys):
+    data = write_tiny_dataset(tmp_path / "data")
+    with (data / "train.jsonl").open("a") as handle:
+        handle.write('{"source": "no |  | x", "meaning": ""}\n')
+    assert main(["train", "--data", str(data), "--out", str(tmp_path / "m"), "--no-progress"]) == 2
+    assert "train.jsonl:73" in capsys.readouterr().err
+
+
+def test_sources_are_normalized_and_hash_hints_split_for_the_model():
+    assert normalize_source("YES |apple, Bowl,| Bring me THAT") == "yes | apple, bowl | bring me that"
+    assert normalize_source("no | , | a | b") == "no |  | a | b"
+    assert output_to_model_text("pour milk, #bowl") == "pour milk, # bowl"
+    for text in ("carry #", "pour milk, #bowl", "insert #apple, bowl", "take #cell phone", "pour #, bowl"):
+        assert model_text_to_output(output_to_model_text(text)) == text
+
+
+def test_tokenizer_handles_words_and_symbols_it_never_saw(tmp_path):
+    from training.tokenizer import train_tokenizer
+
+    texts = ["no |  | bring me the cup", "yes | apple | take this", "carry # cup", "take # apple"] * 5
+    tokenizer = Tokenizer(train_tokenizer(texts, tmp_path / "spiece.model", 300))
+    for text in ("hand me the zucchini ü ☕", "Çok güzel"):
+        ids = tokenizer.encode([text])[0]
+        assert 2 not in ids  # no <unk>: byte fallback covers it
+        assert tokenizer.decode(ids) == text
