@@ -33,6 +33,7 @@ chat:
   pointing_none: "No pointing gesture (p = no)."
   pointed_late: "(more than {window} s after the question: this gesture is no answer; the robot now sees it and still waits for your answer)"
   reset_done: "Conversation reset."
+  resumed: "Continuing conversation {cid} ({state}); the robot last said: {last}"
   scene_loaded: "Scene {scene}: {count} objects."
   api_call: "API call"
   grounded: "grounded object"

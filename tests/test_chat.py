@@ -224,3 +224,16 @@ def test_chat_scene_file_error_names_the_field(tmp_path, capsys):
     bad.write_text('{"objects": [{"id": 1, "label": "cup", "bbox": [1, 2, 3]}]}')
     assert main(["chat", "--scene", str(bad)]) == 2
     assert "objects[0].bbox: expected 4 numbers" in capsys.readouterr().err
+
+
+def test_a_stored_conversation_continues_in_a_new_chat(tmp_path):
+    from dialog_agent.store import ConversationStore
+
+    store_path = tmp_path / "chats.db"
+    first, console, _ = make_session(store=ConversationStore(store_path), conversation_id="c1")
+    first.handle("/point 3 4")
+    first.handle("bring me that")
+    second, console, _ = make_session(store=ConversationStore(store_path), conversation_id="c1")
+    assert second.cid == "c1"
+    second.handle("the green one")
+    assert "grounded object: #4 cup (green)" in said(console)

@@ -59,6 +59,10 @@ def build_session(console: Console, args: argparse.Namespace, scene_path: Path,
         conversation_id=args.conversation,
     )
     console.print(say("welcome"), style="bold", highlight=False)
+    state = session.manager.state(session.cid)
+    if state.turns:  # a conversation resumed from the store
+        console.print(say("resumed", cid=session.cid, state=state.state.value,
+                          last=state.last_response or "-"), style="dim", highlight=False)
     return session
 
 
