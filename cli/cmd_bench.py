@@ -20,6 +20,7 @@ BENCHES = {
     "clarifier": ("bench_clarifier.py", "one clarification (attribute and CLIP clarifiers)"),
     "data": ("bench_data.py", "NLU dataset generation throughput (65,000+ samples in < 60 s)"),
     "nlu": ("bench_nlu.py", "NLU latency p50/p95 (greedy, beam 4) + throughput vs t5-small/t5-large"),
+    "pointing": ("bench_pointing.py", "pointing core frames/s (1 core) + mediapipe pipeline frames/s (2 cores)"),
 }
 
 

@@ -11,12 +11,17 @@ Names are anatomical (the person's own left/right): body points `nose`, `left_ey
 from __future__ import annotations
 
 import math
+import os
+import sys
+import warnings
+from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Any, Mapping, Protocol
+from typing import Any, Iterator, Mapping, Protocol
 
 from dialog_agent.perception.video.geometry import Point
 
 SIDES = ("left", "right")
+RAISED_DEG = 15.0  # arm angle from hanging straight down above which hands are looked for
 
 # mediapipe Pose landmark index -> our name (only the points the pointing lines use).
 POSE_POINTS = {
@@ -85,6 +90,26 @@ def _distance(a: Point, b: Point) -> float:
     return math.hypot(a[0] - b[0], a[1] - b[1])
 
 
+@contextmanager
+def _stderr_silenced() -> Iterator[None]:
+    """Send file descriptor 2 to /dev/null for a moment: mediapipe's C++ side prints
+    set-up chatter (XNNPACK delegate, feedback tensors) that no environment variable
+    turns off, and the CLI should print only what it means to."""
+    try:
+        sys.stderr.flush()
+        saved = os.dup(2)
+    except (OSError, ValueError):  # no real stderr (embedded use): nothing to silence
+        yield
+        return
+    try:
+        with open(os.devnull, "w") as devnull:
+            os.dup2(devnull.fileno(), 2)
+            yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
 class MediapipeKeypoints:
     """mediapipe 0.10.14 `solutions` Pose + Hands (the models ship inside the wheel).
 
@@ -104,6 +129,7 @@ class MediapipeKeypoints:
         mirrored: bool = False,
         hand_model_complexity: int = 1,
         min_detection_confidence: float = 0.5,
+        hands_only_when_raised: bool = True,
     ) -> None:
         try:
             import mediapipe as mp  # noqa: F401  (heavy; optional extra)
@@ -113,6 +139,14 @@ class MediapipeKeypoints:
             ) from error
         solutions = mp.solutions
         self.mirrored = mirrored
+        self.hands_only_when_raised = hands_only_when_raised
+        self.hand_runs = 0
+        self._quiet_frames = 1  # mediapipe logs its graph set-up on stderr at the first frame
+        with _stderr_silenced():
+            self._build(solutions, use_pose, use_hands, video, hand_model_complexity, min_detection_confidence)
+
+    def _build(self, solutions: Any, use_pose: bool, use_hands: bool, video: bool,
+               hand_model_complexity: int, min_detection_confidence: float) -> None:
         self._pose = (
             solutions.pose.Pose(
                 static_image_mode=not video,
@@ -134,6 +168,16 @@ class MediapipeKeypoints:
         )
 
     def __call__(self, rgb_frame: Any) -> Keypoints:
+        with warnings.catch_warnings():
+            # mediapipe 0.10.14 calls a protobuf API that protobuf 4.25 marks deprecated
+            warnings.filterwarnings("ignore", message="SymbolDatabase.GetPrototype", category=UserWarning)
+            if self._quiet_frames > 0:
+                self._quiet_frames -= 1
+                with _stderr_silenced():
+                    return self._estimate(rgb_frame)
+            return self._estimate(rgb_frame)
+
+    def _estimate(self, rgb_frame: Any) -> Keypoints:
         height, width = rgb_frame.shape[:2]
         points: dict[str, tuple[float, float, float]] = {}
         if self._pose is not None:
@@ -143,7 +187,8 @@ class MediapipeKeypoints:
                 for index, name in POSE_POINTS.items():
                     mark = landmarks[index]
                     points[name] = (mark.x * width, mark.y * height, float(mark.visibility))
-        if self._hands is not None:
+        if self._hands is not None and self._hands_needed(points):
+            self.hand_runs += 1
             result = self._hands.process(rgb_frame)
             hands = result.multi_hand_landmarks or []
             labels = result.multi_handedness or []
@@ -158,6 +203,21 @@ class MediapipeKeypoints:
                 for name, (x, y) in zip(HAND_POINTS, pixels):
                     points[f"{side}_hand_{name}"] = (x, y, float(category.score))
         return Keypoints(points)
+
+    def _hands_needed(self, body: Mapping[str, tuple[float, float, float]]) -> bool:
+        """Hands cost as much as Pose; like the paper's detector they need to run only when
+        a gesture is possible: no body seen (a close-up of a hand), or a wrist lifted away
+        from hanging down (the gesture segmenter's own precondition)."""
+        if not self.hands_only_when_raised or "left_shoulder" not in body:
+            return True
+        for side in SIDES:
+            shoulder, wrist = body.get(f"{side}_shoulder"), body.get(f"{side}_wrist")
+            if shoulder is None or wrist is None or min(shoulder[2], wrist[2]) < 0.3:
+                return True  # an arm we cannot see might be pointing
+            dx, dy = wrist[0] - shoulder[0], wrist[1] - shoulder[1]
+            if math.degrees(math.atan2(abs(dx), dy)) >= RAISED_DEG:
+                return True
+        return False
 
     def _side_of(
         self, hand_wrist: Point, label: str, body: Mapping[str, tuple[float, float, float]],

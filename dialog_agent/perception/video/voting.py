@@ -23,7 +23,7 @@ def majority(frames: Sequence[Iterable[Hashable]]) -> list[Hashable]:
     counts: Counter[Hashable] = Counter()
     first_seen: dict[Hashable, int] = {}
     for index, frame in enumerate(frames):
-        for key in set(frame):
+        for key in dict.fromkeys(frame):  # once per frame, in the frame's order
             counts[key] += 1
             first_seen.setdefault(key, index)
     need = len(frames) / 2.0
