@@ -47,6 +47,11 @@ def run(args) -> int:
         elif args.weights:
             detector = UltralyticsDetector(args.weights)
         provider = VideoProvider(source, method=args.method, margin=args.margin, detector=detector)
+        try:
+            provider.keypoint_source()  # build the estimator now: a missing extra is one line
+        except VideoSourceError:
+            provider.close()
+            raise
     except (VideoSourceError, DetectionsError) as error:
         raise CliError(str(error)) from None
     try:

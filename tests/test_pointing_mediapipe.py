@@ -91,3 +91,15 @@ def test_point_command_recognises_the_drawn_gesture_with_mediapipe(tmp_path, cap
     data = json.loads(capsys.readouterr().out)
     assert len(data["gestures"]) == 1
     assert [c["label"] for c in data["gestures"][0]["candidates"]] == ["cup"]
+
+
+def test_hands_run_only_when_a_gesture_is_possible():
+    source = MediapipeKeypoints.__new__(MediapipeKeypoints)  # the rule only, no models
+    source.hands_only_when_raised = True
+    hanging = {"left_shoulder": (300, 200, 0.9), "right_shoulder": (200, 200, 0.9),
+               "left_wrist": (310, 380, 0.9), "right_wrist": (190, 380, 0.9)}
+    assert not source._hands_needed(hanging)
+    raised = dict(hanging, right_wrist=(60, 250, 0.9))
+    assert source._hands_needed(raised)
+    assert source._hands_needed(dict(hanging, left_wrist=(310, 380, 0.1)))  # unsure: look
+    assert source._hands_needed({})  # no body (a close-up of a hand): look

@@ -155,3 +155,10 @@ def test_point_command_writes_an_annotated_video(video, tmp_path, capsys, monkey
     assert ok
     yellow = (frame[..., 0] < 90) & (frame[..., 1] > 200) & (frame[..., 2] > 200)
     assert yellow.sum() > 50  # the pointing line is drawn
+
+
+def test_point_without_mediapipe_says_how_to_install_it(video, capsys, monkeypatch):
+    path, _ = video
+    monkeypatch.setitem(__import__("sys").modules, "mediapipe", None)
+    assert main(["point", str(path)]) == 2
+    assert "dialog-agent[vision]" in capsys.readouterr().err

@@ -157,7 +157,10 @@ class VideoProvider:
         if self._keypoints is None:
             from dialog_agent.perception.video.keypoints import MediapipeKeypoints
 
-            self._keypoints = MediapipeKeypoints(video=True)
+            try:
+                self._keypoints = MediapipeKeypoints(video=True)
+            except RuntimeError as error:  # mediapipe missing
+                raise VideoSourceError(str(error)) from None
         return self._keypoints
 
     def _read(self) -> Any | None:
