@@ -21,6 +21,8 @@ def register(subparsers) -> None:
     parser.add_argument("--margin", type=float, default=0.0, help="margin around the line in pixels (the paper's '+')")
     parser.add_argument("--detections", default=None, help="per-frame detections JSON (see perception/video/detectors.py)")
     parser.add_argument("--weights", default=None, help="YOLO weights (.onnx) for ultralytics; needs the yolo extra")
+    parser.add_argument("--hand-model", type=int, choices=(0, 1), default=1,
+                        help="mediapipe hand model: 1 full (default), 0 lite (faster)")
     parser.add_argument("--max-frames", type=int, default=None, help="stop after this many frames (cameras)")
     parser.add_argument("--json", action="store_true", help="print the gestures as JSON")
     parser.set_defaults(func=run)
@@ -46,7 +48,8 @@ def run(args) -> int:
             detector = FileDetections(args.detections)
         elif args.weights:
             detector = UltralyticsDetector(args.weights)
-        provider = VideoProvider(source, method=args.method, margin=args.margin, detector=detector)
+        provider = VideoProvider(source, method=args.method, margin=args.margin, detector=detector,
+                                 hand_model=args.hand_model)
         try:
             provider.keypoint_source()  # build the estimator now: a missing extra is one line
         except VideoSourceError:

@@ -68,8 +68,10 @@ class VideoProvider:
         gesture: GestureConfig | None = None,
         consensus: ConsensusConfig | None = None,
         detect_every: int = 1,
+        hand_model: int = 1,
     ) -> None:
         cv2 = _cv2()
+        self.hand_model = hand_model
         self.source = source
         self.is_camera = isinstance(source, int)
         if not self.is_camera and not Path(source).is_file():
@@ -104,6 +106,7 @@ class VideoProvider:
         self._frame_dir.mkdir(parents=True, exist_ok=True)
         self._index = -1
         self._t0: float | None = None
+        self._now: float | None = None  # time of the latest poll (camera updates use it)
         self._updates: list[PointingUpdate] = []
         self._delivered = 0
         self._objects: list[CacheEntry] = []
@@ -122,6 +125,7 @@ class VideoProvider:
     def poll(self, now: float) -> PointingUpdate | None:
         if self._t0 is None:
             self._t0 = now
+        self._now = now
         if not self.ended:
             try:
                 if self.is_camera:
@@ -158,7 +162,7 @@ class VideoProvider:
             from dialog_agent.perception.video.keypoints import MediapipeKeypoints
 
             try:
-                self._keypoints = MediapipeKeypoints(video=True)
+                self._keypoints = MediapipeKeypoints(video=True, hand_model_complexity=self.hand_model)
             except RuntimeError as error:  # mediapipe missing
                 raise VideoSourceError(str(error)) from None
         return self._keypoints
@@ -220,4 +224,5 @@ class VideoProvider:
             _cv2().imwrite(str(path), bgr)
             self._image = str(path)
         candidates = tuple(self._entry(c.id, c.label, c.bbox, c.score, t) for c in result.candidates)
-        self._updates.append(PointingUpdate(at=(self._t0 or 0.0) + t, pointing=True, candidates=candidates))
+        at = self._now if self.is_camera and self._now is not None else (self._t0 or 0.0) + t
+        self._updates.append(PointingUpdate(at=at, pointing=True, candidates=candidates))
