@@ -2,7 +2,7 @@
 import json
 
 import pytest
-from pointing_support import CLEAN, clean_pointing
+from pointing_support import clean_pointing
 
 from cli.main import main
 from dialog_agent.perception.video.evaluate import evaluate, f1_score, outcome
