@@ -20,6 +20,9 @@ def register(subparsers) -> None:
                         help="'scratch' (compact config, own vocabulary) or a pretrained T5 name/directory")
     parser.add_argument("--target-field", choices=("meaning", "target"), default="meaning",
                         help="train on the short meaning (rendered by code) or the full target")
+    parser.add_argument("--model-input", choices=("no-labels", "full"), default=None,
+                        help="what the model reads: 'p | utterance' (default with meaning) or the full "
+                        "source 'p | labels | utterance' (default and required with --target-field target)")
     parser.add_argument("--paper-recipe", action="store_true",
                         help="Adam, lr 2.5e-4, batch 32, embeddings + first two encoder blocks frozen")
     arch = parser.add_argument_group("scratch architecture")
@@ -28,7 +31,7 @@ def register(subparsers) -> None:
     arch.add_argument("--heads", type=int, default=4)
     arch.add_argument("--encoder-layers", type=int, default=4)
     arch.add_argument("--decoder-layers", type=int, default=3)
-    arch.add_argument("--vocab-size", type=int, default=3000)
+    arch.add_argument("--vocab-size", type=int, default=2000)
     arch.add_argument("--dropout", type=float, default=0.1)
     arch.add_argument("--ff-proj", default="relu", help="relu or gated-gelu")
     opt = parser.add_argument_group("optimisation")
@@ -80,6 +83,7 @@ def run(args) -> int:
 
     options = TrainOptions(
         data=args.data, out=args.out, init=args.init, target_field=args.target_field,
+        model_input=args.model_input or ("no-labels" if args.target_field == "meaning" else "full"),
         d_model=args.d_model, d_ff=args.d_ff, num_heads=args.heads, encoder_layers=args.encoder_layers,
         decoder_layers=args.decoder_layers, vocab_size=args.vocab_size, dropout=args.dropout,
         feed_forward_proj=args.ff_proj, optimizer=args.optimizer, lr=args.lr,

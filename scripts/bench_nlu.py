@@ -70,10 +70,10 @@ def bench_embedded(nlu, sources: list[str], repeats: int) -> tuple[dict, list[in
         result[beams] = {"p50": _percentile(times, 0.5), "p95": _percentile(times, 0.95)}
         batch_time = min(_time(lambda: nlu.predict_detailed(sources * 4, num_beams=beams)) for _ in range(2))
         result[beams]["throughput"] = len(sources) * 4 / batch_time
-    input_lengths = [len(row) for row in nlu.tokenizer.encode([normalize_source(s) for s in sources])]
+    input_lengths = [len(row) for row in nlu.tokenizer.encode([normalize_source(s, nlu.model_input) for s in sources])]
     output_lengths = []
     for source in sources:
-        normalized = normalize_source(source)
+        normalized = normalize_source(source, nlu.model_input)
         ids = nlu.tokenizer.encode([normalized])
         import torch
 

@@ -1,6 +1,8 @@
 """Training the scratch model's SentencePiece vocabulary on the training set itself.
 
-Small (a few thousand pieces) because the domain is small, unigram, lower-cased input
+Small (a couple of thousand pieces) because the domain is small, BPE (the unigram trainer of
+sentencepiece 0.2 stalls at ~1,250 pieces on this corpus and splits even "yes" and "carry"
+into odd fragments; BPE keeps frequent words whole), lower-cased input
 (see `dialog_agent.nlu.encoding`), every character of the training text covered and
 `byte_fallback` on: a human request with a word or symbol we never generated still
 tokenizes (into smaller pieces or bytes) instead of becoming `<unk>`.
@@ -14,13 +16,15 @@ from typing import Iterable
 from dialog_agent.nlu.encoding import EOS_ID, PAD_ID, UNK_ID
 
 
-def train_tokenizer(texts: Iterable[str], out_file: Path, vocab_size: int = 3000, seed: int = 0) -> Path:
-    """Train a unigram SentencePiece model on `texts`; writes `out_file` (a .model file)."""
+def train_tokenizer(texts: Iterable[str], out_file: Path, vocab_size: int = 2000, seed: int = 0) -> Path:
+    """Train a BPE SentencePiece model on `texts`; writes `out_file` (a .model file).
+
+    Every text counts (no de-duplication): piece frequencies should be those the model sees."""
     import sentencepiece as spm
 
     out_file = Path(out_file)
     out_file.parent.mkdir(parents=True, exist_ok=True)
-    lines = sorted({" ".join(text.split()) for text in texts if text.strip()})
+    lines = [" ".join(text.split()) for text in texts if text.strip()]
     with tempfile.TemporaryDirectory() as tmp:
         corpus = Path(tmp) / "corpus.txt"
         corpus.write_text("\n".join(lines) + "\n", encoding="utf-8")
@@ -29,7 +33,7 @@ def train_tokenizer(texts: Iterable[str], out_file: Path, vocab_size: int = 3000
         spm.SentencePieceTrainer.train(
             input=str(corpus),
             model_prefix=str(prefix),
-            model_type="unigram",
+            model_type="bpe",
             vocab_size=vocab_size,
             hard_vocab_limit=False,
             character_coverage=1.0,

@@ -34,13 +34,14 @@ class TrainOptions:
     out: str
     init: str = "scratch"
     target_field: str = "meaning"
+    model_input: str = "no-labels"  # or "full": what of the source the model reads
     # compact scratch architecture
     d_model: int = 256
     d_ff: int = 1024
     num_heads: int = 4
     encoder_layers: int = 4
     decoder_layers: int = 3
-    vocab_size: int = 3000
+    vocab_size: int = 2000
     dropout: float = 0.1
     feed_forward_proj: str = "relu"
     # optimisation
@@ -235,6 +236,10 @@ def train(options: TrainOptions, console=None) -> dict:
 
     if options.target_field not in ("meaning", "target"):
         raise TrainError(f"--target-field must be 'meaning' or 'target', got {options.target_field!r}")
+    if options.model_input not in ("no-labels", "full"):
+        raise TrainError(f"--model-input must be 'no-labels' or 'full', got {options.model_input!r}")
+    if options.target_field == "target" and options.model_input == "no-labels":
+        raise TrainError("--target-field target needs --model-input full (the targets name the candidate labels)")
     if options.threads:
         torch.set_num_threads(options.threads)
     torch.manual_seed(options.seed)
@@ -264,7 +269,7 @@ def train(options: TrainOptions, console=None) -> dict:
         return output_to_model_text(sample.meaning if options.target_field == "meaning" else sample.target)
 
     try:
-        train_sources = [normalize_source(s.source) for s in train_set]
+        train_sources = [normalize_source(s.source, options.model_input) for s in train_set]
     except ValueError as error:
         raise DataError(f"{train_file}: bad source ({error})") from None
     train_targets = [target_text(s) for s in train_set]
@@ -327,6 +332,7 @@ def train(options: TrainOptions, console=None) -> dict:
     data_meta = dataset_metadata(data_path) if data_path.is_dir() else {}
     card_base = {
         "target_field": options.target_field,
+        "model_input": options.model_input,
         "init": options.init,
         "options": {k: v for k, v in asdict(options).items() if k not in ("extra", "progress")},
         "data": {
@@ -339,14 +345,15 @@ def train(options: TrainOptions, console=None) -> dict:
             "seed": data_meta.get("seed"),
             "generator": data_meta,
         },
-        "source_normalization": "parse_source, canonical separators, utterance lower-cased",
+        "source_normalization": "parse_source, canonical separators, utterance lower-cased"
+        + ("; candidate labels left out" if options.model_input == "no-labels" else ""),
         "output_encoding": "'#' split from its hint noun ('carry # apple')",
     }
 
     def validate() -> float:
         unwrapped = accelerator.unwrap_model(model)
         unwrapped.eval()
-        nlu = T5NLU(unwrapped, tokenizer, {"target_field": options.target_field})
+        nlu = T5NLU(unwrapped, tokenizer, {"target_field": options.target_field, "model_input": options.model_input})
         predictions = nlu.predict([s.source for s in val_subset], num_beams=options.eval_beams)
         unwrapped.train()
         return complete_match([s.target for s in val_subset], predictions)

@@ -43,6 +43,8 @@ def read_card(model_dir: Path) -> dict:
         raise CheckpointError(f"{card_path}: kind is {kind!r}, expected {CARD_KIND!r}")
     if card.get("target_field") not in ("meaning", "target"):
         raise CheckpointError(f"{card_path}: target_field must be 'meaning' or 'target'")
+    if card.get("model_input", "full") not in ("full", "no-labels"):
+        raise CheckpointError(f"{card_path}: model_input must be 'full' or 'no-labels'")
     for name in (CONFIG_FILE, WEIGHTS_FILE, "spiece.model"):
         if not (model_dir / name).is_file():
             raise CheckpointError(f"{model_dir} lacks {name}: incomplete NLU checkpoint")

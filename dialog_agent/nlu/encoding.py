@@ -26,10 +26,22 @@ _HASH_GLUED = re.compile(r"#(?=[^\s,])")
 _HASH_SPACED = re.compile(r"#\s+(?=[^\s,])")
 
 
-def normalize_source(text: str) -> str:
-    """Canonical, lower-cased `p | o1, o2 | utterance` (raises SourceFormatError)."""
+MODEL_INPUTS = ("no-labels", "full")
+
+
+def normalize_source(text: str, model_input: str = "full") -> str:
+    """Canonical, lower-cased `p | o1, o2 | utterance` (raises SourceFormatError).
+
+    With `model_input="no-labels"` the candidate labels are left out (`p | utterance`): the
+    meaning does not depend on them (`decide` uses them afterwards), and a model that never
+    sees them cannot copy a distractor label into its output."""
     source = parse_source(text)
-    return f"{'yes' if source.pointing else 'no'} | {', '.join(source.labels)} | {source.utterance.lower()}"
+    flag = "yes" if source.pointing else "no"
+    if model_input == "no-labels":
+        return f"{flag} | {source.utterance.lower()}"
+    if model_input != "full":
+        raise ValueError(f"unknown model input format {model_input!r} (expected one of {MODEL_INPUTS})")
+    return f"{flag} | {', '.join(source.labels)} | {source.utterance.lower()}"
 
 
 def output_to_model_text(text: str) -> str:

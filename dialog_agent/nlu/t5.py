@@ -58,6 +58,7 @@ class T5NLU:
         self.tokenizer = tokenizer
         self.card = card
         self.target_field = card.get("target_field", "meaning")
+        self.model_input = card.get("model_input", "full")
         self.max_source_tokens = max_source_tokens
         default_out = 64 if self.target_field == "target" else 32
         self.decoder = FastT5Decoder(model, max_length=max_output_tokens or default_out)
@@ -92,7 +93,7 @@ class T5NLU:
         errors: list[str | None] = []
         for text in sources:
             try:
-                normalized.append(normalize_source(text))
+                normalized.append(normalize_source(text, self.model_input))
                 errors.append(None)
             except SourceFormatError as error:
                 normalized.append(None)
