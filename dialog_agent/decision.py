@@ -12,6 +12,7 @@ from typing import Callable, Sequence
 
 import prompts
 from dialog_agent.labels import counted_list, pluralize, with_article
+from dialog_agent.lexicon import is_generic_reference
 from dialog_agent.nlu_io import ApiCall, parse_meaning
 
 HintResolver = Callable[[str], "str | None"]
@@ -89,21 +90,44 @@ def decide(
 
     - p = no: always an API call without `#` (a bare `#` becomes `ungrounded_generic`).
     - p = yes and a `#` slot: the table of DESIGN §3 decides between `#label` and a response.
-    - no `#` slot: the API call as it is.
+    - p = yes, no `#` slot, and exactly one argument names exactly one candidate ("wash the
+      cup" while pointing at a cup): that argument is grounded.
+    - otherwise, no `#` slot: the API call as it is.
+    A hint that is only a generic word or a category ("#fruit") counts as no hint.
     """
     call = parse_meaning(meaning) if isinstance(meaning, str) else meaning
+    labels = [label.strip().lower() for label in candidates]
     slot = call.grounded_index
     if slot is None:
+        if pointing:
+            return _ground_named_argument(call, labels, resolve)
         return Decision(text=call.format())
     hint = call.args[slot][1:].strip() or None
+    if hint is not None and is_generic_reference(hint):
+        hint = None
     if not pointing:
         args = list(call.args)
         args[slot] = hint or ungrounded_generic
         return Decision(text=ApiCall(call.verb, tuple(args)).format())
-    labels = [label.strip().lower() for label in candidates]
     key, fields, index = clarify(labels, hint, resolve)
     if key is not None:
         return Decision(text=prompts.sentence("responses", key, **fields), response_key=key)
     args = list(call.args)
     args[slot] = "#" + labels[index]
+    return Decision(text=ApiCall(call.verb, tuple(args)).format(), grounded=index)
+
+
+def _ground_named_argument(call: ApiCall, labels: list[str], resolve: HintResolver) -> Decision:
+    """A call without `#` while pointing: ground the one argument that names exactly one
+    candidate; anything less clear stays an ungrounded call."""
+    named = [
+        (position, matches)
+        for position, arg in enumerate(call.args)
+        if (matches := [i for i, label in enumerate(labels) if hint_matches(arg, label, resolve)])
+    ]
+    if len(named) != 1 or len(named[0][1]) != 1:
+        return Decision(text=call.format())
+    position, (index,) = named[0]
+    args = list(call.args)
+    args[position] = "#" + labels[index]
     return Decision(text=ApiCall(call.verb, tuple(args)).format(), grounded=index)

@@ -16,6 +16,7 @@ import yaml
 from dialog_agent.labels import COCO_LABELS, pluralize
 
 SYNONYMS_FILE = Path(__file__).resolve().parent / "data" / "coco_synonyms.yaml"
+GENERIC_FILE = Path(__file__).resolve().parent / "data" / "generic_references.yaml"
 
 
 @lru_cache(maxsize=1)
@@ -59,3 +60,22 @@ def resolve_hint(noun: str) -> str | None:
         if tail in table:
             return table[tail]
     return None
+
+
+@lru_cache(maxsize=1)
+def _generic_words() -> frozenset[str]:
+    data = yaml.safe_load(GENERIC_FILE.read_text(encoding="utf-8")) or {}
+    return frozenset(_normalise(str(word)) for word in data.get("generic", []))
+
+
+def is_generic_reference(noun: str) -> bool:
+    """True for words that point without naming a kind ("thing", "that fruit", "this drink").
+    A phrase that names a COCO class ("soft toy" -> teddy bear) is never generic."""
+    words = _normalise(noun).split(" ")
+    while len(words) > 1 and words[0] in _DETERMINERS:
+        words = words[1:]
+    phrase = " ".join(words)
+    return phrase in _generic_words() and resolve_hint(phrase) is None
+
+
+_DETERMINERS = frozenset({"this", "that", "these", "those", "the", "a", "an", "my", "your"})

@@ -95,3 +95,31 @@ def test_articles_and_plurals():
     assert pluralize("sandwich") == "sandwiches"
     assert pluralize("bottle of water") == "bottles of water"
     assert pluralize("strawberry") == "strawberries"
+
+
+def test_category_word_as_hint_counts_as_generic_reference():
+    assert decide(True, ["orange"], "carry #fruit").text == "carry #orange"
+    assert decide(True, ["apple", "banana"], "carry #that fruit").text == (
+        "Please point exactly to the object you refer to or describe it."
+    )
+    assert decide(True, ["cup", "cup"], "take #thing").text == "Which cup do you mean?"
+
+
+def test_named_candidate_without_hash_is_grounded_while_pointing():
+    d = decide(True, ["cup"], "wash cup")
+    assert (d.text, d.grounded) == ("wash #cup", 0)
+    assert decide(True, ["wine glass"], "insert glass, cupboard", fork_lexicon).text == (
+        "insert glass, cupboard"  # fork_lexicon does not know "glass"
+    )
+    # nothing named, or two candidates of that class: the call stays as it is
+    assert decide(True, ["cup"], "open fridge").text == "open fridge"
+    assert decide(True, ["cup", "cup"], "wash cup").text == "wash cup"
+    assert decide(False, ["cup"], "wash cup").text == "wash cup"
+
+
+def test_a_phrase_naming_a_class_is_not_generic():
+    from dialog_agent.lexicon import is_generic_reference
+
+    assert is_generic_reference("that fruit") and is_generic_reference("thing")
+    assert not is_generic_reference("soft toy")  # names a teddy bear
+    assert decide(True, ["book"], "carry #soft toy").text.startswith("I cannot see the soft toy")
