@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -95,6 +96,13 @@ def summary(values_ms: Sequence[float]) -> dict[str, float]:
         "mean_ms": sum(values_ms) / len(values_ms) if values_ms else float("nan"),
         "max_ms": max(values_ms) if values_ms else float("nan"),
     }
+
+
+def _load_average() -> float | None:
+    try:
+        return os.getloadavg()[0]
+    except (AttributeError, OSError):
+        return None
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -216,6 +224,7 @@ def run(args: argparse.Namespace) -> int:
         "clarifier_share": summary(clarifier_ms),
         "clarifications_resolved": f"{resolved}/{pairs}",
         "target_p95_ms": TARGET_P95_MS,
+        "load_average_1m": _load_average(),  # > threads: the numbers include CPU contention
     }
     print(f"dialog turn benchmark: NLU {nlu_name}, clarifier {result['clarifier']}, "
           f"scene {scene.name} pointed {pointed}, beams {args.beams}, threads {args.threads}")
@@ -224,6 +233,9 @@ def run(args: argparse.Namespace) -> int:
         print(f"  {key:<16} n={s['n']:<4} p50 {s['p50_ms']:7.2f} ms   p95 {s['p95_ms']:7.2f} ms"
               f"   mean {s['mean_ms']:7.2f} ms   max {s['max_ms']:7.2f} ms")
     print(f"  clarifications that ended in an API call: {result['clarifications_resolved']}")
+    if result["load_average_1m"] is not None:
+        print(f"  load average (1 min) at the end: {result['load_average_1m']:.2f} "
+              f"on {os.cpu_count()} CPUs")
     verdict = "meets" if result["all"]["p95_ms"] <= TARGET_P95_MS else "MISSES"
     print(f"  p95 {result['all']['p95_ms']:.2f} ms {verdict} the target of {TARGET_P95_MS:.0f} ms")
     if args.json_out:
