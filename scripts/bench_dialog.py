@@ -176,6 +176,7 @@ def run(args: argparse.Namespace) -> int:
     cid = manager.start()
 
     times: dict[str, list[float]] = {"query": [], "clarification": []}
+    cpu_ms: list[float] = []  # process CPU time per turn: the work itself, without waiting
     nlu_ms: list[float] = []
     clarifier_ms: list[float] = []
     resolved = pairs = 0
@@ -193,13 +194,15 @@ def run(args: argparse.Namespace) -> int:
                     manager.state(cid).state is not DialogState.AWAITING_CLARIFICATION):
                 break  # the query was resolved at once: nothing to clarify
             timed_nlu.seconds = timed_clarifier.seconds = 0.0
-            started = time.perf_counter()
+            started, cpu_started = time.perf_counter(), time.process_time()
             turn = manager.say(cid, text)
             elapsed = (time.perf_counter() - started) * 1000
+            cpu = (time.process_time() - cpu_started) * 1000
             done += 1
             if done <= args.warmup:
                 continue
             times[kind].append(elapsed)
+            cpu_ms.append(cpu)
             nlu_ms.append(timed_nlu.seconds * 1000)
             clarifier_ms.append(timed_clarifier.seconds * 1000)
             if kind == "clarification":
@@ -220,6 +223,7 @@ def run(args: argparse.Namespace) -> int:
         "all": summary(every),
         "query": summary(times["query"]),
         "clarification": summary(times["clarification"]),
+        "cpu_time": summary(cpu_ms),
         "nlu_share": summary(nlu_ms),
         "clarifier_share": summary(clarifier_ms),
         "clarifications_resolved": f"{resolved}/{pairs}",
@@ -228,7 +232,7 @@ def run(args: argparse.Namespace) -> int:
     }
     print(f"dialog turn benchmark: NLU {nlu_name}, clarifier {result['clarifier']}, "
           f"scene {scene.name} pointed {pointed}, beams {args.beams}, threads {args.threads}")
-    for key in ("all", "query", "clarification", "nlu_share", "clarifier_share"):
+    for key in ("all", "query", "clarification", "cpu_time", "nlu_share", "clarifier_share"):
         s = result[key]
         print(f"  {key:<16} n={s['n']:<4} p50 {s['p50_ms']:7.2f} ms   p95 {s['p95_ms']:7.2f} ms"
               f"   mean {s['mean_ms']:7.2f} ms   max {s['max_ms']:7.2f} ms")
