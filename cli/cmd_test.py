@@ -51,7 +51,7 @@ def run(args: argparse.Namespace) -> int:
     from dialog_agent.stories.junit import write_junit
     from dialog_agent.stories.loader import StoryError, find_story_files, load_story
     from dialog_agent.stories.report import print_report, summary_line
-    from dialog_agent.stories.runner import default_clarifier_factory, load_error_result, run_story
+    from dialog_agent.stories.runner import default_clarifier_factory, load_error_result
 
     paths = args.paths or [DEFAULT_STORIES]
     try:
@@ -73,10 +73,10 @@ def run(args: argparse.Namespace) -> int:
         forced = args.clarifier
         base = factory
         factory = lambda _kind: base(forced)  # noqa: E731 - one-line override
-    results.extend(run_story(story, nlu, factory) for story in stories)
+    console = Console()
+    results.extend(_run_all(stories, nlu, factory, console))
     results.sort(key=lambda r: str(r.path))
 
-    console = Console()
     if args.quiet:
         for result in results:
             if not result.passed:
@@ -92,3 +92,22 @@ def run(args: argparse.Namespace) -> int:
             raise CliError(f"--junit {args.junit}: cannot write ({error.strerror or error})") from None
         console.print(f"JUnit XML: {written}", highlight=False)
     return 0 if all(result.passed for result in results) else 1
+
+
+def _run_all(stories: list, nlu: Any, factory: Any, console: Any) -> list:
+    """Run the stories; on a terminal a transient progress bar shows how far it got (a real
+    model on a busy CPU takes a while)."""
+    from rich.progress import Progress
+
+    from dialog_agent.stories.runner import run_story
+
+    if not console.is_terminal:
+        return [run_story(story, nlu, factory) for story in stories]
+    results = []
+    with Progress(console=console, transient=True) as progress:
+        task = progress.add_task("stories", total=len(stories))
+        for story in stories:
+            progress.update(task, description=story.test_id)
+            results.append(run_story(story, nlu, factory))
+            progress.advance(task)
+    return results
