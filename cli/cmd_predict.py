@@ -2,10 +2,11 @@
 
 Exactly one output line per input line, in order. A bad input line or a malformed model
 output prints an empty line (keeping the alignment) and a message on stderr naming the line
-number; the exit code is then 1. Lines are read in chunks and predicted in batches.
+number; the exit code is then 1. The lines available at once are predicted as one batch.
 """
 from __future__ import annotations
 
+import os
 import sys
 
 from cli.errors import CliError
@@ -24,15 +25,32 @@ def register(subparsers) -> None:
     parser.set_defaults(func=run)
 
 
-def _chunks(stream, size: int):
-    chunk = []
-    for line in stream:
-        chunk.append(line.rstrip("\r\n"))
-        if len(chunk) >= size:
-            yield chunk
-            chunk = []
-    if chunk:
-        yield chunk
+def _batches(stream, size: int):
+    """Lists of input lines: all complete lines available right now (at most `size`).
+
+    Reading the raw file descriptor means a producer that writes one line and waits for its
+    answer gets it at once, while a pipe full of lines is still predicted in batches."""
+    try:
+        fd = stream.fileno()
+    except (AttributeError, OSError, ValueError):
+        fd = None
+    if fd is None:  # not a real file (tests, embedding): plain line iteration
+        lines = [line.rstrip("\r\n") for line in stream]
+        for start in range(0, len(lines), size):
+            yield lines[start : start + size]
+        return
+    pending = b""
+    while True:
+        data = os.read(fd, 1 << 16)
+        if not data:
+            break
+        pending += data
+        *complete, pending = pending.split(b"\n")
+        lines = [line.decode("utf-8", errors="replace").rstrip("\r") for line in complete]
+        for start in range(0, len(lines), size):
+            yield lines[start : start + size]
+    if pending:
+        yield [pending.decode("utf-8", errors="replace").rstrip("\r")]
 
 
 def run(args) -> int:
@@ -50,10 +68,7 @@ def run(args) -> int:
         raise CliError(str(error)) from None
     failures = 0
     number = 0
-    # A single interactive line should not wait for 63 more: flush per chunk, and read
-    # line by line when stdin is a terminal.
-    size = 1 if sys.stdin.isatty() else CHUNK
-    for chunk in _chunks(sys.stdin, size):
+    for chunk in _batches(sys.stdin, CHUNK):
         for prediction in nlu.predict_detailed(chunk, num_beams=args.beams):
             number += 1
             if prediction.input_error:

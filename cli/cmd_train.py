@@ -73,6 +73,19 @@ def _check(args) -> None:
         raise CliError("--max-minutes must be positive")
 
 
+def _terminate_like_ctrl_c() -> None:
+    """`kill PID` (SIGTERM) saves the run like Ctrl-C does, so a stopped job can --resume."""
+    import signal
+
+    def handler(signum, frame):
+        raise KeyboardInterrupt
+
+    try:
+        signal.signal(signal.SIGTERM, handler)
+    except ValueError:  # not the main thread (embedded use): leave signals alone
+        pass
+
+
 def run(args) -> int:
     _check(args)
     from rich.console import Console
@@ -98,6 +111,7 @@ def run(args) -> int:
     if args.paper_recipe:
         options = paper_recipe(options)
     console = Console(stderr=True)
+    _terminate_like_ctrl_c()
     try:
         card = train(options, console=console)
     except (DataError, TrainError, CheckpointError) as error:

@@ -14,7 +14,7 @@ from nlu_tiny_data import write_tiny_dataset  # noqa: E402
 from cli.main import main  # noqa: E402
 
 TINY = ["--d-model", "64", "--d-ff", "128", "--heads", "2", "--encoder-layers", "2", "--decoder-layers", "2",
-        "--vocab-size", "300", "--batch-size", "16", "--lr", "3e-3", "--dropout", "0", "--warmup-steps", "30",
+        "--vocab-size", "450", "--batch-size", "16", "--lr", "3e-3", "--dropout", "0", "--warmup-steps", "30",
         "--threads", "1", "--no-progress"]
 
 

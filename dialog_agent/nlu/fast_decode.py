@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import torch
 import torch.nn.functional as F
 
+from dialog_agent.nlu.constraints import masks_for
 from dialog_agent.nlu.encoding import EOS_ID, PAD_ID
 
 
@@ -153,8 +154,10 @@ class FastT5Decoder:
         return torch.log_softmax(F.linear(x, self.lm_head), dim=-1)
 
     @torch.inference_mode()
-    def greedy(self, input_ids: torch.Tensor, attention_mask: torch.Tensor, max_new_tokens: int | None = None):
-        """One token list per input row (eos excluded), with its summed log-probability."""
+    def greedy(self, input_ids: torch.Tensor, attention_mask: torch.Tensor, max_new_tokens: int | None = None,
+               constraints: list | None = None):
+        """One token list per input row (eos excluded), with its summed log-probability.
+        `constraints` (one per row, see constraints.py) restrict the tokens offered."""
         steps = min(max_new_tokens or self.max_length, self.max_length)
         input_ids, attention_mask = input_ids.to(self.device), attention_mask.to(self.device)
         state = self.encode(input_ids, attention_mask)
@@ -164,9 +167,17 @@ class FastT5Decoder:
         done = torch.zeros(rows, dtype=torch.bool, device=self.device)
         scores = torch.zeros(rows, device=self.device)
         out = []
+        written: list[list[int]] = [[] for _ in range(rows)]
         for position in range(steps):
             logp = self._step(tokens, position, state, cache)
+            if constraints is not None:
+                mask = masks_for(constraints, written, logp.shape[-1])
+                if mask is not None:
+                    logp = logp + mask.to(logp.device)
             best, tokens = logp.max(dim=-1)
+            if constraints is not None:
+                for row, token in enumerate(tokens.tolist()):
+                    written[row].append(token)
             scores += torch.where(done, torch.zeros_like(best), best)
             tokens = torch.where(done, torch.full_like(tokens, PAD_ID), tokens)
             out.append(tokens)
@@ -188,11 +199,12 @@ class FastT5Decoder:
         num_beams: int = 4,
         length_penalty: float = 1.0,
         max_new_tokens: int | None = None,
+        constraints: list | None = None,
     ) -> list[list[Hypothesis]]:
         """Beam search; per input row the finished hypotheses, best first (score = summed
         log-probability / length**length_penalty, as in HF with early stopping)."""
         if num_beams <= 1:
-            return self.greedy(input_ids, attention_mask, max_new_tokens)
+            return self.greedy(input_ids, attention_mask, max_new_tokens, constraints)
         steps = min(max_new_tokens or self.max_length, self.max_length)
         input_ids, attention_mask = input_ids.to(self.device), attention_mask.to(self.device)
         batch = input_ids.shape[0]
@@ -209,6 +221,11 @@ class FastT5Decoder:
         for position in range(steps):
             logp = self._step(tokens, position, state, cache)
             vocab = logp.shape[-1]
+            if constraints is not None:
+                per_row = [constraints[r // k] for r in range(batch * k)]
+                mask = masks_for(per_row, history.tolist(), vocab)
+                if mask is not None:
+                    logp = logp + mask.to(logp.device)
             total = (beam_scores.view(-1, 1) + logp).view(batch, k * vocab)
             top_scores, top_index = total.topk(2 * k, dim=1)
             top_beam = (top_index // vocab).tolist()

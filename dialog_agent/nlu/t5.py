@@ -51,7 +51,8 @@ class T5NLU:
     """A loaded checkpoint plus its tokenizer and fast decoder."""
 
     def __init__(self, model, tokenizer: Tokenizer, card: dict, *, max_source_tokens: int = 128,
-                 max_output_tokens: int | None = None) -> None:
+                 max_output_tokens: int | None = None, span_constrained: bool | None = None) -> None:
+        from dialog_agent.nlu.constraints import SpanVocabulary
         from dialog_agent.nlu.fast_decode import FastT5Decoder
 
         self.model = model.eval()
@@ -60,12 +61,19 @@ class T5NLU:
         self.target_field = card.get("target_field", "meaning")
         self.model_input = card.get("model_input", "full")
         self.max_source_tokens = max_source_tokens
+        if span_constrained is None:
+            span_constrained = card.get("decoding", "span-constrained") == "span-constrained"
+        vocab = SpanVocabulary(tokenizer) if span_constrained and self.target_field == "meaning" else None
+        self.span_vocabulary = vocab if vocab is not None and vocab.valid else None
         default_out = 64 if self.target_field == "target" else 32
         self.decoder = FastT5Decoder(model, max_length=max_output_tokens or default_out)
 
     # -- raw model output --------------------------------------------------------------
-    def _hypotheses(self, normalized: Sequence[str], num_beams: int, batch_size: int) -> list[list[str]]:
+    def _hypotheses(self, normalized: Sequence[str], num_beams: int, batch_size: int,
+                    utterances: Sequence[str] | None = None) -> list[list[str]]:
         import torch
+
+        from dialog_agent.nlu.constraints import SpanConstraint
 
         ids = self.tokenizer.encode(normalized, max_length=self.max_source_tokens)
         order = sorted(range(len(ids)), key=lambda i: len(ids[i]))
@@ -78,10 +86,10 @@ class T5NLU:
             for row, i in enumerate(chunk):
                 input_ids[row, : len(ids[i])] = torch.tensor(ids[i])
                 mask[row, : len(ids[i])] = 1
-            if num_beams > 1:
-                hyps = self.decoder.beam(input_ids, mask, num_beams=num_beams)
-            else:
-                hyps = self.decoder.greedy(input_ids, mask)
+            constraints = None
+            if self.span_vocabulary is not None and utterances is not None:
+                constraints = [SpanConstraint(self.span_vocabulary, utterances[i]) for i in chunk]
+            hyps = self.decoder.beam(input_ids, mask, num_beams=num_beams, constraints=constraints)
             for row, i in enumerate(chunk):
                 results[i] = [model_text_to_output(self.tokenizer.decode(h.tokens)) for h in hyps[row]]
         return results
@@ -99,7 +107,8 @@ class T5NLU:
                 normalized.append(None)
                 errors.append(str(error))
         valid = [i for i, n in enumerate(normalized) if n is not None]
-        hyps = self._hypotheses([normalized[i] for i in valid], num_beams, batch_size) if valid else []
+        utterances = [parse_source(sources[i]).utterance for i in valid]
+        hyps = self._hypotheses([normalized[i] for i in valid], num_beams, batch_size, utterances) if valid else []
         by_index = dict(zip(valid, hyps))
         out = []
         for i, text in enumerate(sources):
