@@ -93,7 +93,10 @@ def decide(
     - p = yes, no `#` slot, and exactly one argument names exactly one candidate ("wash the
       cup" while pointing at a cup): that argument is grounded.
     - otherwise, no `#` slot: the API call as it is.
-    A hint that is only a generic word or a category ("#fruit") counts as no hint.
+    A hint that is only a generic word or a category ("#fruit") counts as no hint. A `#hint`
+    that names no candidate while the other argument names exactly one ("pour #coffee, cup"
+    while pointing at a cup) is read as pointing at that other argument: the user named the
+    object they point at, the model only misplaced the `#`.
     """
     call = parse_meaning(meaning) if isinstance(meaning, str) else meaning
     labels = [label.strip().lower() for label in candidates]
@@ -110,6 +113,11 @@ def decide(
         args[slot] = hint or ungrounded_generic
         return Decision(text=ApiCall(call.verb, tuple(args)).format())
     key, fields, index = clarify(labels, hint, resolve)
+    if key in ("cannot_see_hint_but_one", "only_see_list") and len(call.args) == 2:
+        unmarked = ApiCall(call.verb, tuple(arg.lstrip("#") if i == slot else arg for i, arg in enumerate(call.args)))
+        moved = _ground_named_argument(unmarked, labels, resolve, skip=slot)
+        if moved.grounded is not None:
+            return moved
     if key is not None:
         return Decision(text=prompts.sentence("responses", key, **fields), response_key=key)
     args = list(call.args)
@@ -117,12 +125,15 @@ def decide(
     return Decision(text=ApiCall(call.verb, tuple(args)).format(), grounded=index)
 
 
-def _ground_named_argument(call: ApiCall, labels: list[str], resolve: HintResolver) -> Decision:
+def _ground_named_argument(
+    call: ApiCall, labels: list[str], resolve: HintResolver, skip: int | None = None
+) -> Decision:
     """A call without `#` while pointing: ground the one argument that names exactly one
-    candidate; anything less clear stays an ungrounded call."""
+    candidate (never the argument at `skip`); anything less clear stays ungrounded."""
     named = [
         (position, matches)
         for position, arg in enumerate(call.args)
+        if position != skip
         if (matches := [i for i, label in enumerate(labels) if hint_matches(arg, label, resolve)])
     ]
     if len(named) != 1 or len(named[0][1]) != 1:

@@ -123,3 +123,12 @@ def test_a_phrase_naming_a_class_is_not_generic():
     assert is_generic_reference("that fruit") and is_generic_reference("thing")
     assert not is_generic_reference("soft toy")  # names a teddy bear
     assert decide(True, ["book"], "carry #soft toy").text.startswith("I cannot see the soft toy")
+
+
+def test_misplaced_hash_moves_to_the_argument_that_names_the_pointed_object():
+    d = decide(True, ["cup"], "pour #coffee, cup")
+    assert (d.text, d.grounded) == ("pour coffee, #cup", 0)
+    # the hinted object is really missing: the clarification stays
+    assert decide(True, ["cup"], "pour #coffee, bowl").response_key == "cannot_see_hint_but_one"
+    # the hint names a candidate twice: ask which one, never move
+    assert decide(True, ["cup", "cup"], "insert #cup, cup").response_key == "multiple_hint"
