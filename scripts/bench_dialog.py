@@ -8,6 +8,10 @@ original query). Both kinds are timed; the NLU and clarifier shares are reported
     python scripts/bench_dialog.py [--turns 200] [--scene kitchen_table] [--model DIR]
     dialog-agent bench dialog [same options]
 
+Threads: one turn is one short sequence, so torch's intra-op threads buy nothing; on a
+shared 2-core machine 2 threads made beam-4 turns 5-100x slower (OpenMP spinning against
+other processes), 1 thread kept them at ~20 ms. Hence `--threads 1` by default.
+
 `--nlu keyword` swaps the model for a keyword stand-in (not a model) to time the manager and
 clarifier alone, e.g. before the embedded model exists.
 """
@@ -118,7 +122,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="'keyword' times the manager and clarifier without a model")
     parser.add_argument("--clarifier", choices=("attribute", "clip"), default="attribute")
     parser.add_argument("--beams", type=int, default=4, help="beam size (default 4)")
-    parser.add_argument("--threads", type=int, default=2, help="torch CPU threads (default 2)")
+    parser.add_argument("--threads", type=int, default=1,
+                        help="torch CPU threads (default 1: one short sequence gains nothing "
+                             "from intra-op threads, and on a busy machine 2 threads spin)")
     parser.add_argument("--json", dest="json_out", default=None, help="write the numbers here")
 
 
