@@ -43,6 +43,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--pointing-window", type=float, default=3.0, metavar="S",
                         help="seconds after a question in which a new gesture answers it "
                         "(default: 3.0)")
+    parser.add_argument("--threads", type=int, default=1, metavar="N",
+                        help="torch CPU threads for the NLU (default 1: fastest for one "
+                        "sentence at a time)")
     parser.set_defaults(func=run)
 
 

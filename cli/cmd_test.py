@@ -29,15 +29,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--junit", metavar="FILE", help="also write the results as JUnit XML")
     parser.add_argument("--clarifier", choices=("attribute", "clip"),
                         help="use this clarifier for every story (default: each story's config)")
+    parser.add_argument("--threads", type=int, default=1, metavar="N",
+                        help="torch CPU threads (default 1: one short sentence at a time "
+                        "decodes fastest on one thread)")
     parser.add_argument("-q", "--quiet", action="store_true",
                         help="print only failures and the summary line")
     parser.set_defaults(func=run)
 
 
-def load_nlu_for(model_dir: str | None) -> Any:
+def load_nlu_for(model_dir: str | None, threads: int = 1) -> Any:
     """The NLU the stories run against; a missing or broken model is a one-line error."""
+    import torch
+
     from dialog_agent.nlu.t5 import load_nlu
 
+    torch.set_num_threads(max(1, threads))
     try:
         return load_nlu(model_dir) if model_dir else load_nlu()
     except (OSError, ValueError) as error:
@@ -67,7 +73,7 @@ def run(args: argparse.Namespace) -> int:
             stories.append(load_story(path))
         except StoryError as error:
             results.append(load_error_result(path, str(error)))
-    nlu = load_nlu_for(args.model) if stories else None
+    nlu = load_nlu_for(args.model, args.threads) if stories else None
     factory = default_clarifier_factory()
     if args.clarifier:
         forced = args.clarifier

@@ -82,9 +82,14 @@ def embedded_model_built() -> bool:
 def embedded_nlu():
     if not embedded_model_built():
         pytest.skip("embedded NLU model not built yet")
+    import torch
+
     from dialog_agent.nlu.t5 import load_nlu
 
-    return load_nlu()
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)  # one short sentence at a time: fastest on one thread
+    yield load_nlu()
+    torch.set_num_threads(threads)
 
 
 @pytest.fixture(scope="module")

@@ -281,7 +281,7 @@ def test_junit_xml_lists_passes_failures_and_errors(tmp_path):
 
 
 def test_cli_reports_and_exits_non_zero_on_failure(tmp_path, monkeypatch, capsys):
-    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model: FakeNLU())
+    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads: FakeNLU())
     monkeypatch.setattr("dialog_agent.stories.runner.default_clarifier_factory",
                         lambda: fake_factory)
     suite = tmp_path / "suite"

@@ -13,9 +13,14 @@ from cli.errors import CliError
 from dialog_agent.chat.session import ChatSession, LazyNLU, say
 
 
-def _load_nlu(model_dir: str | None):
+def _load_nlu(model_dir: str | None, threads: int = 1):
+    """Runs in the loader thread. One torch thread by default: decoding one short sentence
+    is ~100x faster on one thread than on two busy ones (measured on the shared 2 cores)."""
+    import torch
+
     from dialog_agent.nlu.t5 import load_nlu
 
+    torch.set_num_threads(max(1, threads))
     return load_nlu(model_dir) if model_dir else load_nlu()
 
 
@@ -43,7 +48,7 @@ def build_clarifier(console: Console, args: argparse.Namespace):
 
 def build_session(console: Console, args: argparse.Namespace, scene_path: Path,
                   model_description: str) -> ChatSession:
-    nlu = LazyNLU(lambda: _load_nlu(args.model), model_description).start()
+    nlu = LazyNLU(lambda: _load_nlu(args.model, args.threads), model_description).start()
     clarifier = build_clarifier(console, args)
     store = None
     if args.store:
