@@ -19,6 +19,7 @@ def register(subparsers) -> None:
     parser.add_argument("--beams", type=int, default=4, help="beam size (1 = greedy)")
     parser.add_argument("--limit", type=int, default=None, help="evaluate the first N samples only")
     parser.add_argument("--json", action="store_true", help="print the metrics as JSON")
+    parser.add_argument("--json-out", default=None, help="also write the metrics as JSON to this file")
     parser.add_argument("--threads", type=int, default=2, help="torch CPU threads")
     parser.set_defaults(func=run)
 
@@ -45,8 +46,12 @@ def run(args) -> int:
         raise CliError(str(error)) from None
     except TargetGrammarError as error:
         raise CliError(f"{args.data}: a reference target breaks the grammar ({error})") from None
+    result = {**report.as_dict(), "run": info, "model": args.model or "embedded"}
+    if args.json_out:
+        with open(args.json_out, "w", encoding="utf-8") as handle:
+            json.dump(result, handle, indent=2)
     if args.json:
-        print(json.dumps({**report.as_dict(), "run": info, "model": args.model or "embedded"}, indent=2))
+        print(json.dumps(result, indent=2))
         return 0
     console = Console()
     console.print(report_table(report, f"NLU {args.model or 'embedded'} on {info['file']} (beam {args.beams})"))

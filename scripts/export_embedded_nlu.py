@@ -41,6 +41,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.bench_json:
         card["bench"] = json.loads(Path(args.bench_json).read_text())
     card["exported_from"] = run_dir.name
+    card.setdefault("decoding", "span-constrained")
+    card.setdefault("length_penalty", 1.0)
     save_checkpoint(model, run_dir / "spiece.model", card, Path(args.out), fp16=True)
     size = sum(p.stat().st_size for p in Path(args.out).iterdir())
     print(f"wrote {args.out} ({size / 1e6:.1f} MB)")

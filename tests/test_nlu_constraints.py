@@ -61,3 +61,8 @@ def test_the_same_span_twice_cannot_end_the_call(vocab):
     assert EOS_ID not in ids
     tokens = vocab.tokenizer.encode([output_to_model_text("carry knife, stove")])[0][:-1]
     assert EOS_ID in constraint.allowed(tokens)[1]
+
+
+def test_only_verb_classes_can_be_written(vocab):
+    assert _walk(vocab, "fetch the cup", "fetch cup") is not None
+    assert _walk(vocab, "switch the oven on", "turn-on oven") is None

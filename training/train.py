@@ -333,6 +333,8 @@ def train(options: TrainOptions, console=None) -> dict:
     card_base = {
         "target_field": options.target_field,
         "model_input": options.model_input,
+        "decoding": "span-constrained" if options.target_field == "meaning" else "free",
+        "length_penalty": 1.0,
         "init": options.init,
         "options": {k: v for k, v in asdict(options).items() if k not in ("extra", "progress")},
         "data": {

@@ -9,8 +9,7 @@ drum"). So the decoder is only offered tokens that keep the output a valid meani
     VERB [# [SPAN]] [, [# [SPAN]]]      with SPAN = consecutive utterance tokens that start
                                         at a word start and end at a word end
 
-The verb is free (it is a class, not a copy; the grammar check catches a bad one), `#` at
-most once, at most two arguments, and not the same span twice (5 of 8,983 two-argument
+The verb is one of the verb classes (a token trie over their spellings), `#` at most once, at most two arguments, and not the same span twice (5 of 8,983 two-argument
 training calls repeat a span; "pour glass, glass" is a copying slip). The model's probabilities are kept as they are (masked,
 not renormalised), so beam scores still compare hypotheses by the model's own belief.
 """
@@ -29,6 +28,7 @@ class SpanVocabulary:
         self.tokenizer = tokenizer
         size = sp.get_piece_size()
         pieces = [sp.id_to_piece(i) for i in range(size)]
+        self.bare_space = sp.piece_to_id("▁")
         self.hash = sp.piece_to_id("▁#")
         self.hash_comma = sp.piece_to_id("▁#,")
         self.comma = sp.piece_to_id(",")
@@ -44,6 +44,21 @@ class SpanVocabulary:
         self.verb_continuation = continuation.tolist()  # fast per-token lookups
         self.size = size
         self.valid = self.hash != unk and self.comma != unk
+        self._verb_trie()
+
+    def _verb_trie(self) -> None:
+        """Token sequences of the verb classes: prefix -> next tokens, and the complete ones."""
+        from dialog_agent.nlu_io import verb_classes
+
+        self.verb_next: dict[tuple[int, ...], set[int]] = {}
+        self.verb_complete: set[tuple[int, ...]] = set()
+        for verb in verb_classes():
+            tokens = tuple(self.tokenizer.sp.encode(verb))
+            if any(not self.verb_continuation[t] for t in tokens[1:]):
+                continue  # would not read back as one word: leave it to the grammar check
+            for n in range(len(tokens)):
+                self.verb_next.setdefault(tokens[:n], set()).add(tokens[n])
+            self.verb_complete.add(tokens)
         self._verb_rows: dict[int, torch.Tensor] = {}
 
     @staticmethod
@@ -71,7 +86,12 @@ class SpanConstraint:
         self.vocab = vocab
         self.utterance = vocab.tokenizer.sp.encode(utterance.lower())
         u = self.utterance
-        self.starts = [j for j, tok in enumerate(u) if vocab.word_start[tok] and not vocab.punctuation[tok]]
+        # A word starts at a '▁' piece: one with letters, or a bare '▁' before letters.
+        self.starts = [
+            j for j, tok in enumerate(u)
+            if vocab.word_start[tok] and (not vocab.punctuation[tok] or (vocab.bare_space == tok and j + 1 < len(u)
+                                                                          and not vocab.punctuation[u[j + 1]]))
+        ]
         self.start_tokens = sorted({u[j] for j in self.starts})
 
     def _ends_word(self, last: int) -> bool:
@@ -80,18 +100,22 @@ class SpanConstraint:
         return nxt >= len(u) or self.vocab.word_start[u[nxt]] or self.vocab.punctuation[u[nxt]]
 
     def allowed(self, written: list[int]) -> tuple[bool, set[int]] | None:
-        """None when anything goes (the verb's first token); else (verb continuation allowed,
-        the other allowed token ids)."""
+        """None when anything goes; else (any verb continuation allowed, allowed token ids)."""
         v = self.vocab
         if not written:
-            return None
+            return (False, set(v.verb_next[()])) if v.verb_next else None
         ids: set[int] = set()
         i = 1
         while i < len(written) and v.verb_continuation[written[i]]:
             i += 1
         if i == len(written):  # still in the verb: continue it or start the first argument
-            self._argument_start(ids, hash_used=False, first=True)
-            return True, ids
+            prefix = tuple(written)
+            if prefix not in v.verb_next and prefix not in v.verb_complete and v.verb_next:
+                return True, ids  # not a known verb (a forced prefix): do not constrain further
+            ids.update(v.verb_next.get(prefix, ()))
+            if prefix in v.verb_complete or not v.verb_next:
+                self._argument_start(ids, hash_used=False, first=True)
+            return False, ids
         args_done, hash_used, current, current_hash, first = 0, False, [], False, []
         for token in written[i:]:
             if token == v.hash:

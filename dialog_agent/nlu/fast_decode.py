@@ -124,7 +124,8 @@ class FastT5Decoder:
 
     def _new_cache(self, rows: int) -> list[tuple[torch.Tensor, torch.Tensor]]:
         shape = (rows, self.heads, self.max_length, self.d_kv)
-        return [(torch.zeros(shape, device=self.device), torch.zeros(shape, device=self.device)) for _ in self.layers]
+        # Positions are written before they are read: no need to zero the buffers.
+        return [(torch.empty(shape, device=self.device), torch.empty(shape, device=self.device)) for _ in self.layers]
 
     def _step(self, tokens: torch.Tensor, position: int, state: dict, cache) -> torch.Tensor:
         """Log-probabilities of the next token for each row, given the previous `tokens`."""

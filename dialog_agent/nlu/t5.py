@@ -51,7 +51,8 @@ class T5NLU:
     """A loaded checkpoint plus its tokenizer and fast decoder."""
 
     def __init__(self, model, tokenizer: Tokenizer, card: dict, *, max_source_tokens: int = 128,
-                 max_output_tokens: int | None = None, span_constrained: bool | None = None) -> None:
+                 max_output_tokens: int | None = None, span_constrained: bool | None = None,
+                 length_penalty: float | None = None) -> None:
         from dialog_agent.nlu.constraints import SpanVocabulary
         from dialog_agent.nlu.fast_decode import FastT5Decoder
 
@@ -61,6 +62,8 @@ class T5NLU:
         self.target_field = card.get("target_field", "meaning")
         self.model_input = card.get("model_input", "full")
         self.max_source_tokens = max_source_tokens
+        # Beam scores are summed log-probabilities / length**length_penalty.
+        self.length_penalty = float(card.get("length_penalty", 1.0) if length_penalty is None else length_penalty)
         if span_constrained is None:
             span_constrained = card.get("decoding", "span-constrained") == "span-constrained"
         vocab = SpanVocabulary(tokenizer) if span_constrained and self.target_field == "meaning" else None
@@ -89,7 +92,8 @@ class T5NLU:
             constraints = None
             if self.span_vocabulary is not None and utterances is not None:
                 constraints = [SpanConstraint(self.span_vocabulary, utterances[i]) for i in chunk]
-            hyps = self.decoder.beam(input_ids, mask, num_beams=num_beams, constraints=constraints)
+            hyps = self.decoder.beam(input_ids, mask, num_beams=num_beams, constraints=constraints,
+                                     length_penalty=self.length_penalty)
             for row, i in enumerate(chunk):
                 results[i] = [model_text_to_output(self.tokenizer.decode(h.tokens)) for h in hyps[row]]
         return results
