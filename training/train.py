@@ -421,7 +421,10 @@ def train(options: TrainOptions, console=None) -> dict:
                            steps_per_s=rate, elapsed_s=round(counters["elapsed_s"], 1))
                     window_loss, window_steps, window_start = 0.0, 0, time.monotonic()
                 done = counters["step"] >= total_steps
-                out_of_time = options.max_minutes and counters["elapsed_s"] >= options.max_minutes * 60
+                out_of_time = bool(options.max_minutes and counters["elapsed_s"] >= options.max_minutes * 60)
+                if accelerator.num_processes > 1:  # all processes must stop at the same step
+                    flag = torch.tensor([float(out_of_time)], device=accelerator.device)
+                    out_of_time = bool(accelerator.reduce(flag, reduction="max").item())
                 if counters["step"] % options.eval_every == 0 or done or out_of_time:
                     _evaluate_and_keep(accelerator, validate, save_best, counters, record, progress, task)
                     if main:
