@@ -71,6 +71,9 @@ def bench_embedded(nlu, sources: list[str], repeats: int) -> tuple[dict, list[in
         batch_time = min(_time(lambda: nlu.predict_detailed(sources * 4, num_beams=beams)) for _ in range(2))
         result[beams]["throughput"] = len(sources) * 4 / batch_time
     input_lengths = [len(row) for row in nlu.tokenizer.encode([normalize_source(s, nlu.model_input) for s in sources])]
+    # What a model trained on full targets (the paper's) must write: the final target text.
+    targets = [p.text for p in nlu.predict_detailed(sources, num_beams=4)]
+    target_lengths = [len(row) for row in nlu.tokenizer.encode([t.lower() for t in targets])]  # no byte pieces for capitals
     output_lengths = []
     for source in sources:
         normalized = normalize_source(source, nlu.model_input)
@@ -79,7 +82,7 @@ def bench_embedded(nlu, sources: list[str], repeats: int) -> tuple[dict, list[in
 
         hyp = nlu.decoder.beam(torch.tensor(ids), torch.ones(1, len(ids[0]), dtype=torch.long), num_beams=4)[0][0]
         output_lengths.append(len(hyp.tokens) + 1)  # + eos
-    return result, input_lengths, output_lengths
+    return result, input_lengths, output_lengths, target_lengths
 
 
 def bench_baseline(arch: dict, input_lengths: list[int], output_lengths: list[int], count: int,
@@ -153,7 +156,7 @@ def run(args) -> int:
         raise BenchError(str(error)) from None
     params = sum(p.numel() for p in nlu.model.parameters())
     console.print(f"threads {torch.get_num_threads()}, {len(SOURCES)} utterances, torch {torch.__version__}")
-    ours, in_lengths, out_lengths = bench_embedded(nlu, SOURCES, repeats=2 if args.quick else 5)
+    ours, in_lengths, out_lengths, target_lengths = bench_embedded(nlu, SOURCES, repeats=2 if args.quick else 5)
     console.print(f"embedded done: input tokens mean {statistics.mean(in_lengths):.1f}, "
                   f"output tokens mean {statistics.mean(out_lengths):.1f}")
     rows = [("ours" if args.model is None else Path(args.model).name, params, ours)]
@@ -163,6 +166,8 @@ def run(args) -> int:
     if not args.no_large:
         large = bench_baseline(T5_LARGE, in_lengths, out_lengths, 2 if args.quick else 4, 4 if args.quick else 8)
         rows.append(("t5-large", large["params"], large))
+        full = bench_baseline(T5_LARGE, in_lengths, target_lengths, 2 if args.quick else 4, 4 if args.quick else 8)
+        rows.append(("t5-large full", full["params"], full))
         console.print("t5-large done")
 
     table = Table(title="NLU latency per utterance (ms) and batch throughput (utterances/s)")
@@ -180,12 +185,15 @@ def run(args) -> int:
         )
     console.print(table)
     console.print("ours: T5NLU.predict_detailed (fast decoder, full pipeline); t5-small / t5-large: "
-                  "random-weight architectures, HF generate, same input/output lengths; ratio = model / ours")
+                  "random-weight architectures, HF generate, same input lengths and as many output tokens as "
+                  "ours wrote; 't5-large full': as many output tokens as the final target text has (what the "
+                  "paper's model, trained on full targets, writes); ratio = model / ours")
     target_ok = ours[4]["p95"] <= 0.030
     verdict = f"beam-4 p95 {ours[4]['p95'] * 1e3:.1f} ms ({'meets' if target_ok else 'misses'} <= 30 ms)"
     if not args.no_large:
-        ratio = rows[-1][2][4]["p95"] / ours[4]["p95"]
-        verdict += f"; {ratio:.0f}x faster than t5-large at beam-4 p95 ({'meets' if ratio >= 50 else 'misses'} >= 50x)"
+        for name, _, numbers in rows[-2:]:
+            ratio = numbers[4]["p95"] / ours[4]["p95"]
+            verdict += f"; {ratio:.0f}x faster than {name} at beam-4 p95 ({'meets' if ratio >= 50 else 'misses'} >= 50x)"
     console.print(verdict)
     if args.json:
         Path(args.json).write_text(json.dumps({name: {"params": count, **{str(k): v for k, v in numbers.items()
