@@ -94,7 +94,7 @@ def decide(
       cup" while pointing at a cup): that argument is grounded.
     - otherwise, no `#` slot: the API call as it is.
     A hint that is only a generic word or a category ("#fruit") counts as no hint. A `#hint`
-    that names no candidate while the other argument names exactly one ("pour #coffee, cup"
+    that names no candidate while the other argument names one or more ("pour #coffee, cup"
     while pointing at a cup) is read as pointing at that other argument: the user named the
     object they point at, the model only misplaced the `#`.
     """
@@ -114,10 +114,11 @@ def decide(
         return Decision(text=ApiCall(call.verb, tuple(args)).format())
     key, fields, index = clarify(labels, hint, resolve)
     if key in ("cannot_see_hint_but_one", "only_see_list") and len(call.args) == 2:
-        unmarked = ApiCall(call.verb, tuple(arg.lstrip("#") if i == slot else arg for i, arg in enumerate(call.args)))
-        moved = _ground_named_argument(unmarked, labels, resolve, skip=slot)
-        if moved.grounded is not None:
-            return moved
+        other = 1 - slot
+        if any(hint_matches(call.args[other], label, resolve) for label in labels):
+            args = list(call.args)
+            args[slot], args[other] = hint, "#" + call.args[other]
+            return decide(pointing, labels, ApiCall(call.verb, tuple(args)), resolve)
     if key is not None:
         return Decision(text=prompts.sentence("responses", key, **fields), response_key=key)
     args = list(call.args)
@@ -125,15 +126,12 @@ def decide(
     return Decision(text=ApiCall(call.verb, tuple(args)).format(), grounded=index)
 
 
-def _ground_named_argument(
-    call: ApiCall, labels: list[str], resolve: HintResolver, skip: int | None = None
-) -> Decision:
+def _ground_named_argument(call: ApiCall, labels: list[str], resolve: HintResolver) -> Decision:
     """A call without `#` while pointing: ground the one argument that names exactly one
-    candidate (never the argument at `skip`); anything less clear stays ungrounded."""
+    candidate; anything less clear stays an ungrounded call."""
     named = [
         (position, matches)
         for position, arg in enumerate(call.args)
-        if position != skip
         if (matches := [i for i, label in enumerate(labels) if hint_matches(arg, label, resolve)])
     ]
     if len(named) != 1 or len(named[0][1]) != 1:

@@ -132,3 +132,8 @@ def test_misplaced_hash_moves_to_the_argument_that_names_the_pointed_object():
     assert decide(True, ["cup"], "pour #coffee, bowl").response_key == "cannot_see_hint_but_one"
     # the hint names a candidate twice: ask which one, never move
     assert decide(True, ["cup", "cup"], "insert #cup, cup").response_key == "multiple_hint"
+
+
+def test_misplaced_hash_on_an_object_seen_twice_asks_which():
+    d = decide(True, ["bowl", "bowl"], "insert #apple, bowl")
+    assert d.text == "I see multiple bowls. Which bowl do you mean?"
