@@ -226,11 +226,13 @@ class DialogManager:
     def perceive(self, conversation_id: str, update: PointingUpdate) -> Turn | None:
         """A pointing update for this conversation. It replaces the cache; when it comes
         within `pointing_window_s` after a question (update.at on the manager's clock), the
-        NLU is re-run on the original query and the resulting Turn is returned."""
+        NLU is re-run on the original query and the resulting Turn is returned. Only a
+        recognised gesture answers a question: the hand going down ("no pointing") updates
+        the cache but is no better gesture, so the question stays open."""
         with self._lock:
             conv = self._get(conversation_id)
             changed = self._apply(conv, update)
-            if not (changed and self._in_window(conv, update.at)):
+            if not (changed and update.pointing and self._in_window(conv, update.at)):
                 self._save(conv)
                 return None
             conv.rounds += 1

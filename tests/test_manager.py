@@ -95,6 +95,17 @@ def test_better_pointing_within_the_window_reruns_the_nlu():
     assert any(e.kind == PERCEPTION and e.data["ids"] == [2] for e in manager.state(cid).events)
 
 
+def test_hand_going_down_within_the_window_is_no_answer():
+    manager, nlu, provider, clock = make()
+    cid = manager.start()
+    assert manager.say(cid, "bring me that cup").kind == "question"
+    calls = len(nlu.calls)
+    no_gesture = PointingUpdate(at=clock.now + 1.0, pointing=False, candidates=())
+    assert manager.perceive(cid, no_gesture) is None
+    assert len(nlu.calls) == calls
+    assert manager.state(cid).state == DialogState.AWAITING_CLARIFICATION
+
+
 def test_pointing_after_the_window_updates_the_cache_but_does_not_rerun():
     manager, nlu, provider, clock = make(events=[(0.0, [1, 2]), (103.5, [2])])
     cid = manager.start()
