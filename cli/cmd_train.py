@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 
 from cli.errors import CliError
 
@@ -119,6 +120,8 @@ def run(args) -> int:
     except KeyboardInterrupt:
         console.print(f"interrupted: state saved in {args.out}/train_state (continue with --resume)")
         return 130
+    if os.environ.get("RANK", "0") != "0":
+        return 0  # under torchrun / accelerate launch only the main process reports
     metrics = card.get("metrics", {})
     console.print(
         f"done ({card.get('stop_reason')}): best validation complete match "

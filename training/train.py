@@ -260,7 +260,9 @@ def train(options: TrainOptions, console=None) -> dict:
         raise TrainError(f"--out {out_dir} already holds a training run (use --resume, or another directory)")
     out_dir.mkdir(parents=True, exist_ok=True)
 
-    accelerator = Accelerator()
+    # On a machine without CUDA, `cpu=True` lets accelerate see a `torchrun`/`accelerate launch`
+    # world as MULTI_CPU (gloo): two 1-thread processes train ~1.8x faster than one 2-thread one.
+    accelerator = Accelerator(cpu=not torch.cuda.is_available())
     main = accelerator.is_main_process
     spiece = out_dir / "spiece.model"
 
@@ -350,6 +352,8 @@ def train(options: TrainOptions, console=None) -> dict:
         "source_normalization": "parse_source, canonical separators, utterance lower-cased"
         + ("; candidate labels left out" if options.model_input == "no-labels" else ""),
         "output_encoding": "'#' split from its hint noun ('carry # apple')",
+        "processes": accelerator.num_processes,
+        "batch_per_step": options.batch_size * accelerator.num_processes,
     }
 
     def validate() -> float:
@@ -452,6 +456,7 @@ def train(options: TrainOptions, console=None) -> dict:
         record(event="end", reason=stop_reason, step=counters["step"], best=counters["best"])
     if log:
         log.close()
+    accelerator.wait_for_everyone()  # the other processes read the card the main one wrote
     card = json.loads((out_dir / "model_card.json").read_text())
     card["stop_reason"] = stop_reason
     if interrupted:
