@@ -396,8 +396,49 @@ class Builder:
         meaning = f"{task.verb} {arg}"
         return self._finish(pointing, labels, text, question, meaning, task, frame, form, slot, hint, rng)
 
+    def destination(self, pointing: bool, outcome: str, rng: random.Random) -> Sample | None:
+        """"bring this to the kitchen", "take the book to grandma": the destination is a room
+        or a person the camera does not see, so only the first object can be the pointed one."""
+        lang = self.lang
+        if rng.random() < 0.3:
+            person = rng.choice(lang["destination_people"])
+            dets = ["", "my"] if person in lang["bare_people"] else (
+                ["my", "the"] if person in lang["the_people"] else ["my"])
+            place_np, place_arg, verb = f"{rng.choice(dets)} {person}".strip(), person, "carry"
+            clauses = [c for c in lang["destination_clauses"]["carry"] if " into " not in c]
+        else:
+            room = rng.choice(lang["destination_rooms"])
+            place_np, place_arg = f"{rng.choice(['the', 'the', 'the', 'my'])} {room}", room
+            verb = "carry" if rng.random() < 0.7 else rng.choice(["put", "move"])
+            clauses = lang["destination_clauses"][verb]
+        thing = rng.choice(self.corpus.carryable)
+        narration = rng.choice(self.corpus.one).narration
+        task = Task(verb, (VerbForm.parse(verb if verb != "carry" else "bring"),), (thing,), "to", narration)
+        slot = hint = None
+        if pointing:
+            slot = 0
+            label = self.coco_for(thing, verb, rng)
+            if outcome == "api":
+                outcome = "api_hint" if rng.random() < 0.55 else "api_generic"
+            if outcome == "api_hint" or outcome in HINT_RESPONSES:
+                hint = self.hint_for(thing, label, rng, allow_unmapped=outcome != "api_hint")
+                np, arg = f"{rng.choice(['this', 'that', 'this', 'that', 'the'])} {hint}", "#" + hint
+            else:
+                np, arg = self.generic_reference(label, rng), "#"
+            labels = self.candidates(outcome, label, hint, rng)
+        else:
+            np = self.plain_np(thing.phrase, rng, allow_deictic=False)
+            arg = thing.phrase
+            labels = [] if rng.random() < 0.5 else [rng.choice(self.distractors) for _ in range(rng.choice([1, 2, 3]))]
+        clause = rng.choice(clauses).format(x=np, y=place_np)
+        text, frame, question = self.wrap(clause, rng, None, None)
+        meaning = f"{verb} {arg}, {place_arg}"
+        return self._finish(pointing, labels, text, question, meaning, task, frame, task.forms[0], slot, hint, rng)
+
     def two_entity(self, pointing: bool, outcome: str, rng: random.Random) -> Sample | None:
         """Two-object requests; the pointed object may be either one."""
+        if rng.random() < 0.25:
+            return self.destination(pointing, outcome, rng)
         if rng.random() < 0.2 and self.corpus.places:
             narr = rng.choice(self.corpus.one).narration
             task = Task("carry", (VerbForm.parse("bring"),), (rng.choice(self.corpus.carryable),
@@ -450,6 +491,8 @@ class Builder:
             clause = rng.choice(self.lang["carry_two_clauses"]).format(x=nps[0], y=nps[1])
         else:
             form, prep = self.two_form(task, rng)
+            if task.verb == "put" and prep in ("on", "onto") and rng.random() < 0.15:
+                prep = rng.choice(self.lang["put_alternatives"])  # "put the remote next to the tv"
             clause = two_entity_clause(form, nps[0], prep, nps[1], rng)
         text, frame, question = self.wrap(clause, rng, None, None)
         meaning = f"{task.verb} {args[0]}, {args[1]}"

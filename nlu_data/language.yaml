@@ -73,6 +73,27 @@ carry_clauses: ["give me {x}", "bring me {x}", "hand me {x}", "pass me {x}", "fe
 carry_two_clauses: ["bring {x} to {y}", "carry {x} to {y}", "take {x} to {y}",
   "bring {x} over to {y}", "carry {x} over to {y}", "take {x} over to {y}"]
 
+# Destinations outside the camera's view: rooms of a home and people. A robot is sent there
+# ("bring this to the kitchen", "take the book to grandma"); they are never pointed at and
+# never a candidate object. The argument is the bare name ("kitchen", "wife").
+destination_rooms: [kitchen, living room, bedroom, bathroom, office, hallway, dining room,
+  garage, garden, balcony, kids room, laundry room, basement, study, pantry, hall, lounge,
+  nursery, patio, guest room, attic, porch, terrace, utility room, cellar, spare room]
+destination_people: [grandma, grandpa, mom, dad, wife, husband, son, daughter, friend,
+  neighbour, guest, baby, sister, brother, boss, mum, granny, aunt, uncle, kids, children]
+# People said without "my"/"the" as often as with them.
+bare_people: [grandma, grandpa, mom, dad, mum, granny]
+# ...and those "the" fits ("the kids", not "the wife").
+the_people: [kids, children, baby, guest, neighbour, boss]
+# {x} the object, {y} the destination; keyed by the API verb they mean.
+destination_clauses:
+  carry: ["bring {x} to {y}", "take {x} to {y}", "carry {x} to {y}", "bring {x} over to {y}",
+    "take {x} over to {y}", "carry {x} into {y}", "bring {x} into {y}", "take {x} into {y}"]
+  put: ["put {x} in {y}", "leave {x} in {y}", "place {x} in {y}"]
+  move: ["move {x} to {y}", "move {x} into {y}"]
+# Prepositions a "put X on Y" request may use instead of "on" (the API call is the same).
+put_alternatives: [next to, beside, near, behind, in front of, under, by]
+
 # Generic references to the pointed object (never a hint: the slot becomes `#`).
 deictics: ["this", "that", "it", "this one", "that one", "that thing", "this thing",
   "this object", "that object", "the object", "this item", "that item", "the thing",

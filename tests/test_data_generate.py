@@ -136,3 +136,21 @@ def test_delivery_deictics_categories_and_hints_are_covered(dataset):
 def test_generate_split_is_usable_as_a_library():
     samples = generate_split(epic_dir(), "validation", 70, seed=1)
     assert len(samples) == 70 and all(s.source and s.target for s in samples)
+
+
+def test_rooms_and_people_are_destinations_never_pointed_at():
+    """"bring this to the kitchen": the room (or person) is the second argument, bare, and
+    the `#` always lands on the object, because the camera cannot see the kitchen."""
+    from nlu_data.language import language
+
+    lang = language()
+    places = set(lang["destination_rooms"]) | set(lang["destination_people"])
+    samples = [s.as_dict() for s in generate_split(epic_dir(), "train", 3000, seed=5)]
+    sent = [s for s in samples if len(parse_meaning(s["meaning"]).args) == 2
+            and parse_meaning(s["meaning"]).args[1] in places]
+    assert len(sent) >= 40
+    assert {parse_meaning(s["meaning"]).verb for s in sent} == {"carry", "put", "move"}
+    for s in sent:
+        assert parse_meaning(s["meaning"]).grounded_index in (None, 0), s
+        assert parse_meaning(s["meaning"]).args[1] in parse_source(s["source"]).utterance.lower(), s
+    assert any(parse_meaning(s["meaning"]).grounded_index == 0 for s in sent)
