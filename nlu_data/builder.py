@@ -393,6 +393,9 @@ class Builder:
             form = self.one_form(task, rng)
             clause = one_entity_clause(form, np, rng, task.verb)
             text, frame, question = self.wrap(clause, rng, None, None)
+            delivery = form in (VerbForm("get", ()), VerbForm("grab", ())) and "for me" in text
+            if task.verb == "take" and delivery:  # "get the cup for me" is "get me the cup"
+                    task = Task("carry", task.forms, task.things, None, task.narration)
         meaning = f"{task.verb} {arg}"
         return self._finish(pointing, labels, text, question, meaning, task, frame, form, slot, hint, rng)
 

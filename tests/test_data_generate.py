@@ -154,3 +154,15 @@ def test_rooms_and_people_are_destinations_never_pointed_at():
         assert parse_meaning(s["meaning"]).grounded_index in (None, 0), s
         assert parse_meaning(s["meaning"]).args[1] in parse_source(s["source"]).utterance.lower(), s
     assert any(parse_meaning(s["meaning"]).grounded_index == 0 for s in sent)
+
+
+def test_get_or_grab_it_for_me_is_always_a_delivery():
+    """"get the cup for me" and "get me the cup" mean the same: never `take` for one, `carry`
+    for the other (the model cannot learn a coin flip)."""
+    import re
+
+    samples = [s.as_dict() for s in generate_split(epic_dir(), "train", 6000, seed=2)]
+    asked = [s for s in samples if re.search(r"\b(get|grab)\b.*\bfor me\b", parse_source(s["source"]).utterance.lower())
+             and not re.search(r"\b(out|off|from)\b", parse_source(s["source"]).utterance.lower())]
+    assert len(asked) >= 20
+    assert all(s["verb"] == "carry" for s in asked), [s["source"] for s in asked if s["verb"] != "carry"][:5]
