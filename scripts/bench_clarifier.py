@@ -18,6 +18,7 @@ import tempfile
 import time
 from pathlib import Path
 from typing import Any, Callable
+from cli.bench_support import BenchError, script_main
 
 TEXTS = ("the green one", "the red cup", "the left one", "the bigger bowl", "the second one",
          "not the red one", "the white bowl on the right", "the fruit", "hmm", "the knife")
@@ -27,9 +28,6 @@ TINY_CLIP_CONFIG = {
     "text_cfg": {"context_length": 16, "vocab_size": 49408, "width": 64, "heads": 2, "layers": 2},
 }
 
-
-class BenchError(ValueError):
-    """A bad option or scene: one line for the user, no traceback."""
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -161,14 +159,8 @@ def _fresh(clip: Any) -> Any:
                          relative=clip.relative, score=clip.score, fallback=clip.fallback)
 
 
-def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    add_arguments(parser)
-    try:
-        return run(parser.parse_args())
-    except BenchError as error:
-        print(f"error: {error}")
-        return 2
+def main(argv: list[str] | None = None) -> int:
+    return script_main("bench_clarifier.py", __doc__.splitlines()[0], add_arguments, run, argv)
 
 
 if __name__ == "__main__":

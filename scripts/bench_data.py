@@ -19,10 +19,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from dialog_agent.paths import epic_dir  # noqa: E402
 from nlu_data.generate import DEFAULT_TRAIN_SIZE, generate_split, write_dataset  # noqa: E402
+from cli.bench_support import BenchError, script_main  # noqa: E402
 
-
-class BenchError(Exception):
-    """A bad option value (printed as one line by `dialog-agent bench`)."""
 
 
 def measure(size: int = DEFAULT_TRAIN_SIZE, seed: int = 0, with_hf: bool = False) -> dict:
@@ -54,14 +52,8 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    add_arguments(parser)
-    try:
-        return run(parser.parse_args())
-    except BenchError as error:
-        print(f"bench_data: error: {error}", file=sys.stderr)
-        return 2
+def main(argv: list[str] | None = None) -> int:
+    return script_main("bench_data.py", __doc__.splitlines()[0], add_arguments, run, argv)
 
 
 if __name__ == "__main__":

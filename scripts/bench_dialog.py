@@ -24,6 +24,7 @@ import sys
 import time
 from pathlib import Path
 from typing import Any, Sequence
+from cli.bench_support import BenchError, script_main
 
 TARGET_P95_MS = 50.0
 QUERIES = ("bring me that cup", "wash this cup", "give me that cup please",
@@ -31,9 +32,6 @@ QUERIES = ("bring me that cup", "wash this cup", "give me that cup please",
 CLARIFICATIONS = ("the red one", "the green one", "the left one", "the right one",
                   "the red cup", "the green cup")
 
-
-class BenchError(ValueError):
-    """A bad option, scene or missing model: one line for the user, no traceback."""
 
 
 class KeywordNLU:
@@ -253,14 +251,8 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    add_arguments(parser)
-    try:
-        return run(parser.parse_args(argv))
-    except BenchError as error:
-        print(f"bench_dialog: error: {error}", file=sys.stderr)
-        return 2
+def main(argv: list[str] | None = None) -> int:
+    return script_main("bench_dialog.py", __doc__.splitlines()[0], add_arguments, run, argv)
 
 
 if __name__ == "__main__":

@@ -19,6 +19,7 @@ import statistics
 import sys
 import time
 from pathlib import Path
+from cli.bench_support import BenchError, script_main
 
 SOURCES = [
     "yes | apple | could you bring me that?",
@@ -38,9 +39,6 @@ SOURCES = [
     "no |  | would you be so kind and cut the onion",
     "yes | wine glass | put that on the table",
 ]
-
-class BenchError(Exception):
-    """A user error (bad model directory): printed as one line by `dialog-agent bench`."""
 
 
 T5_SMALL = dict(d_model=512, d_ff=2048, d_kv=64, num_heads=8, num_layers=6, num_decoder_layers=6, vocab_size=32128)
@@ -121,13 +119,7 @@ def bench_baseline(arch: dict, input_lengths: list[int], output_lengths: list[in
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="bench_nlu.py", description=__doc__.split("\n")[0])
-    add_arguments(parser)
-    try:
-        return run(parser.parse_args(argv))
-    except BenchError as error:
-        print(f"bench_nlu.py: error: {error}", file=sys.stderr)
-        return 2
+    return script_main("bench_nlu.py", __doc__.splitlines()[0], add_arguments, run, argv)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

@@ -22,10 +22,8 @@ import os
 import tempfile
 import time
 from pathlib import Path
+from cli.bench_support import BenchError, script_main
 
-
-class BenchError(ValueError):
-    """A bad option: one line for the user, no traceback."""
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -185,14 +183,8 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    add_arguments(parser)
-    try:
-        return run(parser.parse_args())
-    except BenchError as error:
-        print(f"error: {error}")
-        return 2
+def main(argv: list[str] | None = None) -> int:
+    return script_main("bench_pointing.py", __doc__.splitlines()[0], add_arguments, run, argv)
 
 
 if __name__ == "__main__":
