@@ -25,6 +25,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--eval-json", default=None, help="output of dialog-agent eval --json")
     parser.add_argument("--bench-json", default=None, help="output of dialog-agent bench nlu --json")
     parser.add_argument("--out", default=str(EMBEDDED_NLU_DIR))
+    parser.add_argument("--train-command", default=None, help="how the run was started (kept in the card)")
+    parser.add_argument("--generate-command", default=None, help="how its dataset was generated")
+    parser.add_argument("--generator-commit", default=None, help="git commit of nlu_data/ the data came from")
     args = parser.parse_args(argv)
     run_dir = Path(args.run_dir)
     try:
@@ -40,6 +43,13 @@ def main(argv: list[str] | None = None) -> int:
         card["validation_eval"] = json.loads(Path(args.eval_json).read_text())
     if args.bench_json:
         card["bench"] = json.loads(Path(args.bench_json).read_text())
+    if args.train_command:
+        card["train_command"] = args.train_command
+    data = card.setdefault("data", {})
+    if args.generate_command:
+        data["generate_command"] = args.generate_command
+    if args.generator_commit:
+        data["generator_commit"] = args.generator_commit
     card["exported_from"] = run_dir.name
     card.setdefault("decoding", "span-constrained")
     card.setdefault("length_penalty", 1.0)
