@@ -166,3 +166,23 @@ def test_pretrained_init_from_a_local_t5_directory(tmp_path, data_dir):
     nlu = load_nlu(out)
     assert nlu.model.config.d_model == 32
     assert len(nlu.predict(["no |  | open the fridge", "yes | cup | take this"])) == 2
+
+
+@pytest.mark.parametrize("env", [{"HF_HUB_OFFLINE": "1"}, {"HF_ENDPOINT": "http://127.0.0.1:9"}])
+def test_hub_name_without_a_reachable_hub_fails_fast_with_a_clear_error(tmp_path, data_dir, monkeypatch,
+                                                                       capsys, env):
+    """Offline (as here and in CI) `--init t5-small` must say what to do, not retry for minutes."""
+    import time
+
+    monkeypatch.delenv("HF_HUB_OFFLINE", raising=False)
+    monkeypatch.setenv("HF_HOME", str(tmp_path / "empty-cache"))  # nothing cached
+    for key, value in env.items():
+        monkeypatch.setenv(key, value)
+    started = time.monotonic()
+    code = main(["train", "--data", str(data_dir), "--out", str(tmp_path / "out"), "--init", "t5-small",
+                 "--max-steps", "2", "--threads", "1", "--no-progress"])
+    assert code != 0
+    assert time.monotonic() - started < 30
+    err = capsys.readouterr().err
+    assert "--init t5-small" in err and "pass its directory" in err
+    assert "Traceback" not in err

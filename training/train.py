@@ -125,7 +125,12 @@ def _pretrained(name_or_dir: str, out_dir: Path):
 
     path = Path(name_or_dir)
     try:
-        model = T5ForConditionalGeneration.from_pretrained(name_or_dir, use_safetensors=True)
+        if path.is_dir():
+            model = T5ForConditionalGeneration.from_pretrained(name_or_dir, use_safetensors=True)
+        else:
+            model = _from_hub(T5ForConditionalGeneration, name_or_dir)
+    except TrainError:
+        raise
     except (OSError, ValueError, EnvironmentError) as error:
         first = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
         raise TrainError(f"--init {name_or_dir}: cannot load a T5 safetensors checkpoint ({first})") from None
@@ -143,6 +148,40 @@ def _pretrained(name_or_dir: str, out_dir: Path):
         except Exception as error:  # network/hub errors come in many types
             raise TrainError(f"--init {name_or_dir}: cannot fetch spiece.model ({type(error).__name__})") from None
     return model, spiece
+
+
+def _from_hub(model_class, name: str):
+    """A hub checkpoint from the local cache, else from the hub, but only when the hub answers:
+    offline, `from_pretrained` would retry for minutes before failing."""
+    try:
+        return model_class.from_pretrained(name, use_safetensors=True, local_files_only=True)
+    except (OSError, ValueError, EnvironmentError):
+        pass
+    why = hub_unreachable()
+    if why:
+        raise TrainError(
+            f"--init {name}: not a local directory, not in the Hugging Face cache, and {why}; "
+            "download the checkpoint elsewhere (config.json, model.safetensors, spiece.model) and pass its directory"
+        )
+    return model_class.from_pretrained(name, use_safetensors=True)
+
+
+def hub_unreachable(timeout_s: float = 3.0) -> str | None:
+    """Why the Hugging Face hub cannot be used now (None when it answers a TCP connect)."""
+    import os
+    import socket
+    from urllib.parse import urlparse
+
+    if os.environ.get("HF_HUB_OFFLINE", "").strip().lower() in ("1", "true", "yes", "on"):
+        return "HF_HUB_OFFLINE is set"
+    endpoint = urlparse(os.environ.get("HF_ENDPOINT", "https://huggingface.co"))
+    host = endpoint.hostname or "huggingface.co"
+    port = endpoint.port or (443 if endpoint.scheme == "https" else 80)
+    try:
+        with socket.create_connection((host, port), timeout=timeout_s):
+            return None
+    except OSError as error:
+        return f"the hub ({host}:{port}) cannot be reached ({type(error).__name__})"
 
 
 # -- batches -------------------------------------------------------------------------------
