@@ -33,6 +33,9 @@ class Decision:
     text: str
     response_key: str | None = None
     grounded: int | None = None
+    # The meaning as the decision read it: the `#` where it was taken to be (a misplaced `#`
+    # moved, a named argument grounded), with the user's words as arguments.
+    read_as: ApiCall | None = None
 
     @property
     def is_api_call(self) -> bool:
@@ -104,14 +107,14 @@ def decide(
     if slot is None:
         if pointing:
             return _ground_named_argument(call, labels, resolve)
-        return Decision(text=call.format())
+        return Decision(text=call.format(), read_as=call)
     hint = call.args[slot][1:].strip() or None
     if hint is not None and is_generic_reference(hint):
         hint = None
     if not pointing:
         args = list(call.args)
         args[slot] = hint or ungrounded_generic
-        return Decision(text=ApiCall(call.verb, tuple(args)).format())
+        return Decision(text=ApiCall(call.verb, tuple(args)).format(), read_as=call)
     key, fields, index = clarify(labels, hint, resolve)
     if key in ("cannot_see_hint_but_one", "only_see_list") and len(call.args) == 2:
         other = 1 - slot
@@ -120,10 +123,10 @@ def decide(
             args[slot], args[other] = hint, "#" + call.args[other]
             return decide(pointing, labels, ApiCall(call.verb, tuple(args)), resolve)
     if key is not None:
-        return Decision(text=prompts.sentence("responses", key, **fields), response_key=key)
+        return Decision(text=prompts.sentence("responses", key, **fields), response_key=key, read_as=call)
     args = list(call.args)
     args[slot] = "#" + labels[index]
-    return Decision(text=ApiCall(call.verb, tuple(args)).format(), grounded=index)
+    return Decision(text=ApiCall(call.verb, tuple(args)).format(), grounded=index, read_as=call)
 
 
 def _ground_named_argument(call: ApiCall, labels: list[str], resolve: HintResolver) -> Decision:
@@ -135,8 +138,11 @@ def _ground_named_argument(call: ApiCall, labels: list[str], resolve: HintResolv
         if (matches := [i for i, label in enumerate(labels) if hint_matches(arg, label, resolve)])
     ]
     if len(named) != 1 or len(named[0][1]) != 1:
-        return Decision(text=call.format())
+        return Decision(text=call.format(), read_as=call)
     position, (index,) = named[0]
     args = list(call.args)
     args[position] = "#" + labels[index]
-    return Decision(text=ApiCall(call.verb, tuple(args)).format(), grounded=index)
+    read = list(call.args)
+    read[position] = "#" + read[position]
+    return Decision(text=ApiCall(call.verb, tuple(args)).format(), grounded=index,
+                    read_as=ApiCall(call.verb, tuple(read)))

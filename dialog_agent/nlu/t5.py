@@ -15,6 +15,7 @@ from typing import Sequence
 from dialog_agent.decision import Decision, decide
 from dialog_agent.lexicon import resolve_hint
 from dialog_agent.nlu.checkpoint import CheckpointError, load_t5, read_card
+from dialog_agent.nlu.consistency import misfit
 from dialog_agent.nlu.encoding import (
     SPIECE_FILE,
     Tokenizer,
@@ -52,7 +53,7 @@ class T5NLU:
 
     def __init__(self, model, tokenizer: Tokenizer, card: dict, *, max_source_tokens: int = 128,
                  max_output_tokens: int | None = None, span_constrained: bool | None = None,
-                 length_penalty: float | None = None) -> None:
+                 length_penalty: float | None = None, fit_checks: bool | None = None) -> None:
         from dialog_agent.nlu.constraints import SpanVocabulary
         from dialog_agent.nlu.fast_decode import FastT5Decoder
 
@@ -70,6 +71,8 @@ class T5NLU:
         self.span_vocabulary = vocab if vocab is not None and vocab.valid else None
         default_out = 64 if self.target_field == "target" else 32
         self.decoder = FastT5Decoder(model, max_length=max_output_tokens or default_out)
+        # Re-rank beam hypotheses by how they fit the utterance (meaning models only).
+        self.fit_checks = self.target_field == "meaning" if fit_checks is None else fit_checks
 
     # -- raw model output --------------------------------------------------------------
     def _hypotheses(self, normalized: Sequence[str], num_beams: int, batch_size: int,
@@ -133,17 +136,30 @@ class T5NLU:
 
     # -- rendering ------------------------------------------------------------------------
     def _render(self, text: str, hypotheses: list[str]) -> NluPrediction:
+        """The best hypothesis that parses and fits the utterance (`consistency.misfit`), else
+        the best one that parses, else a malformed prediction."""
         source = parse_source(text)
         first_error = None
+        parsed: list[NluPrediction] = []
         for rank, hyp in enumerate(hypotheses):
             try:
                 decision = self._decide(source, hyp)
             except TargetGrammarError as error:
                 first_error = first_error or str(error)
                 continue
-            return NluPrediction(source=text, text=decision.text, meaning=hyp, decision=decision, rank=rank)
+            prediction = NluPrediction(source=text, text=decision.text, meaning=hyp, decision=decision, rank=rank)
+            if not self.fit_checks or self._fits(hyp, decision, source.utterance):
+                return prediction
+            parsed.append(prediction)
+        if parsed:
+            return parsed[0]
         top = hypotheses[0] if hypotheses else ""
         return NluPrediction(source=text, text="", meaning=top, malformed=first_error or "no output")
+
+    @staticmethod
+    def _fits(hyp: str, decision: Decision, utterance: str) -> bool:
+        """Check the meaning as decided (`decide` may have moved its `#`)."""
+        return misfit(decision.read_as or parse_meaning(hyp), utterance) is None
 
     def _decide(self, source, hyp: str) -> Decision:
         if self.target_field == "meaning":

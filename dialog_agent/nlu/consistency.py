@@ -1,0 +1,94 @@
+"""Does a meaning fit the words it was read from? Checks used to pick among beam hypotheses.
+
+A compact model trained on a CPU budget often has the right meaning in its beam but not on
+top: it swaps the two arguments ("insert bowl, oatmeal" for "put the oatmeal into the
+bowl"), puts the `#` on the wrong one ("insert bottle, #" for "put that bottle in the
+fridge"), or writes a bare `#` when nothing was said that refers to a pointed object. Three
+facts of how people phrase requests (and of every sample the generator writes) rule those
+out:
+
+- order: the two arguments are said in the order of the call ("put X on Y", "bring X to Y",
+  "fill X with Y", "cut this with the knife");
+- deixis: a noun said with "this"/"that" is the pointed one, so no other argument is `#`;
+- reference: a bare `#` needs a word that refers to what is pointed at ("this", "it", "that
+  thing", "the object", "what I'm pointing at");
+- content: an argument names a thing, so it is never only pronouns, particles, request
+  verbs or politeness ("put please", "take up", "carry bring", "put #, on"), and never the
+  API verb itself ("water #water" for "could you water that").
+
+`misfit` returns the first rule a meaning breaks (None when it fits). The runtime takes the
+best beam hypothesis that parses and fits; when none fits it falls back to the best one
+that parses, so the checks can only re-order what the model proposed.
+"""
+from __future__ import annotations
+
+import re
+
+from dialog_agent.lexicon import is_generic_reference
+from dialog_agent.nlu_io import ApiCall
+
+_WORD = re.compile(r"[a-z0-9]+(?:'[a-z]+)?")
+DEICTIC_DETERMINERS = frozenset({"this", "that", "these", "those"})
+DEICTIC_FILLERS = frozenset({"here", "there", "one", "over"})
+# Words that can stand for the pointed object on their own.
+REFERRING_WORDS = frozenset({"this", "that", "these", "those", "it", "them", "one", "thing", "things",
+                             "object", "objects", "item", "items", "pointing", "here", "there", "something"})
+
+
+def words(text: str) -> list[str]:
+    return _WORD.findall(text.lower())
+
+
+def _starts(span: list[str], utterance: list[str]) -> list[int]:
+    n = len(span)
+    return [i for i in range(len(utterance) - n + 1) if n and utterance[i : i + n] == span]
+
+
+def _deictic_before(start: int, utterance: list[str]) -> bool:
+    """"that bottle", "this here bottle", "that there bottle", "that red bottle" is not
+    checked (an adjective would be part of the span the model copies)."""
+    i = start - 1
+    while i >= 0 and utterance[i] in ("here", "there"):
+        i -= 1
+    return i >= 0 and utterance[i] in DEICTIC_DETERMINERS
+
+
+# Words that cannot make up an argument on their own.
+NON_CONTENT = frozenset("""
+i me my you your we us our it its this that these those them they he she him her here there
+a an the some any one ones what which who
+up down on off in into onto out over to from with at by for of about inside under behind next near
+bring give hand pass fetch get grab take pick put place carry move set leave lay want need like
+would could will should must might please kindly thanks thank just now then first next
+hey robot ok okay oh um uh so well try help go let's lets do be is are am was
+""".split())
+
+
+def misfit(call: ApiCall, utterance: str) -> str | None:
+    """The first rule `call` breaks for `utterance` ("content", "order", "deixis",
+    "reference"), or None."""
+    said = words(utterance)
+    spans = [words(arg.lstrip("#")) for arg in call.args]
+    for span in spans:
+        if span and (all(w in NON_CONTENT for w in span) or " ".join(span) == call.verb):
+            return "content"
+    starts = [_starts(span, said) for span in spans]
+    if len(call.args) == 2 and starts[0] and starts[1]:
+        if min(starts[0]) >= max(starts[1]):
+            return "order"
+    slot = call.grounded_index
+    deictic = [any(_deictic_before(s, said) for s in found) for found in starts]
+    if slot is not None and len(call.args) == 2:
+        other = 1 - slot
+        if deictic[other] and not (spans[slot] and deictic[slot]):
+            return "deixis"
+    if slot is not None and not spans[slot]:
+        if not REFERRING_WORDS.intersection(said) and not _says_generic(said):
+            return "reference"
+    return None
+
+
+def _says_generic(said: list[str]) -> bool:
+    """"the drink", "the kitchen tool": a category word refers to the pointed object too."""
+    return any(is_generic_reference(" ".join(said[i : i + n])) for n in (1, 2, 3) for i in range(len(said) - n + 1))
+

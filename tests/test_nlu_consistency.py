@@ -1,0 +1,71 @@
+"""Picking among beam hypotheses by how they fit the words: order, deixis, reference, content."""
+import sys
+from pathlib import Path
+
+import pytest
+
+from dialog_agent.nlu.consistency import misfit
+from dialog_agent.nlu_io import parse_meaning
+
+sys.path.insert(0, str(Path(__file__).parent))
+
+
+@pytest.mark.parametrize("meaning, utterance, rule", [
+    ("insert bowl, oatmeal", "please put the oatmeal into the bowl", "order"),
+    ("insert oatmeal, bowl", "please put the oatmeal into the bowl", None),
+    ("insert bottle, #", "put that bottle in the fridge", "deixis"),
+    ("insert #bottle, fridge", "put that bottle in the fridge", None),
+    ("carry #, cup", "bring that cup to the kitchen", "deixis"),
+    ("put knife, #spoon", "could you quickly put the knife on that spoon?", None),
+    ("carry banana, #", "bring the banana to the kitchen", "reference"),
+    ("carry #banana, kitchen", "bring the banana to the kitchen", None),
+    ("put #", "put down the drink", None),  # a category word refers to the pointed object
+    ("carry #", "what I'm pointing at, bring it", None),
+    ("put please", "can you please put tarragon", "content"),
+    ("take up", "pick it up", "content"),
+    ("put #, on", "put that on the charger", "content"),
+    ("water #water", "could you water that", "content"),
+    ("water #", "could you water that", None),
+    ("carry #, kitchen", "bring this to the kitchen", None),
+    ("put lid, container lid", "lay some lid on the container lid!", None),  # same word twice
+])
+def test_misfit_names_the_rule_a_meaning_breaks(meaning, utterance, rule):
+    assert misfit(parse_meaning(meaning), utterance) == rule
+
+
+def test_the_meaning_is_checked_as_decide_read_it():
+    """"pour #wine, glass" for "pour some wine into this glass" while pointing at a wine
+    glass: `decide` grounds the glass (wine is no candidate), and read that way it fits."""
+    from dialog_agent.decision import decide
+    from dialog_agent.lexicon import resolve_hint
+
+    call = parse_meaning("pour #wine, glass")
+    assert misfit(call, "pour some wine into this glass") == "deixis"
+    decision = decide(True, ["wine glass"], call, resolve_hint)
+    assert decision.text == "pour wine, #wine glass"
+    assert decision.read_as.format() == "pour wine, #glass"
+    assert misfit(decision.read_as, "pour some wine into this glass") is None
+    clarified = decide(True, ["bowl", "bowl"], parse_meaning("insert #apple, bowl"), resolve_hint)
+    assert clarified.response_key == "multiple_hint"
+    assert clarified.read_as.format() == "insert apple, #bowl"
+
+
+def test_the_nlu_takes_the_best_hypothesis_that_fits(tmp_path):
+    from test_nlu_end_to_end import TINY  # noqa: F401  (same tiny recipe)
+    from nlu_tiny_data import write_tiny_dataset
+
+    from cli.main import main
+    from dialog_agent.nlu.t5 import load_nlu
+
+    data = write_tiny_dataset(tmp_path / "data")
+    out = tmp_path / "model"
+    assert main(["train", "--data", str(data), "--out", str(out), "--max-steps", "2", *TINY]) == 0
+    nlu = load_nlu(out)
+    source = "yes | bottle | put that bottle in the fridge"
+    beam = ["insert bottle, #", "insert #bottle, fridge"]
+    picked = nlu._render(source, beam)
+    assert (picked.text, picked.rank) == ("insert #bottle, fridge", 1)
+    nothing_fits = nlu._render(source, ["insert bottle, #", "insert fridge, #bottle"])
+    assert (nothing_fits.text, nothing_fits.rank) == ("insert bottle, #bottle", 0)  # best that parses
+    nlu.fit_checks = False
+    assert nlu._render(source, beam).rank == 0
