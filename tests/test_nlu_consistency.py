@@ -27,6 +27,9 @@ sys.path.insert(0, str(Path(__file__).parent))
     ("water #water", "could you water that", "content"),
     ("water #", "could you water that", None),
     ("carry #, kitchen", "bring this to the kitchen", None),
+    ("cut knife, #", "cut this with the knife", "order"),  # a bare # is where "this" was said
+    ("cut #, knife", "cut this with the knife", None),
+    ("put knife, #", "put the knife on that", None),
     ("put lid, container lid", "lay some lid on the container lid!", None),  # same word twice
 ])
 def test_misfit_names_the_rule_a_meaning_breaks(meaning, utterance, rule):

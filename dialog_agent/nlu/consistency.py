@@ -8,7 +8,7 @@ facts of how people phrase requests (and of every sample the generator writes) r
 out:
 
 - order: the two arguments are said in the order of the call ("put X on Y", "bring X to Y",
-  "fill X with Y", "cut this with the knife");
+  "fill X with Y", "cut this with the knife"; a bare `#` stands where "this"/"it" was said);
 - deixis: a noun said with "this"/"that" is the pointed one, so no other argument is `#`;
 - reference: a bare `#` needs a word that refers to what is pointed at ("this", "it", "that
   thing", "the object", "what I'm pointing at");
@@ -44,6 +44,11 @@ def _starts(span: list[str], utterance: list[str]) -> list[int]:
     return [i for i in range(len(utterance) - n + 1) if n and utterance[i : i + n] == span]
 
 
+def _referring(said: list[str]) -> list[int]:
+    """Where a bare `#` may have been said: the positions of referring words."""
+    return [i for i, w in enumerate(said) if w in REFERRING_WORDS]
+
+
 def _deictic_before(start: int, utterance: list[str]) -> bool:
     """"that bottle", "this here bottle", "that there bottle", "that red bottle" is not
     checked (an adjective would be part of the span the model copies)."""
@@ -72,7 +77,7 @@ def misfit(call: ApiCall, utterance: str) -> str | None:
     for span in spans:
         if span and (all(w in NON_CONTENT for w in span) or " ".join(span) == call.verb):
             return "content"
-    starts = [_starts(span, said) for span in spans]
+    starts = [_starts(span, said) if span else _referring(said) for span in spans]
     if len(call.args) == 2 and starts[0] and starts[1]:
         if min(starts[0]) >= max(starts[1]):
             return "order"
