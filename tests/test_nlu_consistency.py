@@ -13,7 +13,8 @@ sys.path.insert(0, str(Path(__file__).parent))
 @pytest.mark.parametrize("meaning, utterance, rule", [
     ("insert bowl, oatmeal", "please put the oatmeal into the bowl", "order"),
     ("insert oatmeal, bowl", "please put the oatmeal into the bowl", None),
-    ("insert bottle, #", "put that bottle in the fridge", "deixis"),
+    ("insert bottle, #", "put that bottle in the fridge", "order"),  # "that" came first
+    ("insert #apple, bowl", "put the apple in that bowl", "deixis"),
     ("insert #bottle, fridge", "put that bottle in the fridge", None),
     ("carry #, cup", "bring that cup to the kitchen", "deixis"),
     ("put knife, #spoon", "could you quickly put the knife on that spoon?", None),
