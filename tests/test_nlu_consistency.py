@@ -32,6 +32,13 @@ sys.path.insert(0, str(Path(__file__).parent))
     ("cut #, knife", "cut this with the knife", None),
     ("put knife, #", "put the knife on that", None),
     ("put lid, container lid", "lay some lid on the container lid!", None),  # same word twice
+    ("carry #hair, living room", "bring the hair dryer into the living room", "partial"),
+    ("carry #hair dryer, living room", "bring the hair dryer into the living room", None),
+    ("put mitt, oven", "okay, just put the oven mitt on the oven.", "partial"),
+    ("put oven mitt, oven", "okay, just put the oven mitt on the oven.", None),
+    ("wash #knife", "clean this knife, it's dirty", None),  # a comma ends the phrase
+    ("throw #banana", "throw the banana away", None),
+    ("put #remote, tv", "put the remote next to the tv", None),
 ])
 def test_misfit_names_the_rule_a_meaning_breaks(meaning, utterance, rule):
     assert misfit(parse_meaning(meaning), utterance) == rule

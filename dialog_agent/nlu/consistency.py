@@ -12,6 +12,8 @@ out:
 - deixis: a noun said with "this"/"that" is the pointed one, so no other argument is `#`;
 - reference: a bare `#` needs a word that refers to what is pointed at ("this", "it", "that
   thing", "the object", "what I'm pointing at");
+- whole phrase: an argument is the whole noun phrase said, not part of it ("hair" of "the
+  hair dryer", "mitt" of "the oven mitt");
 - content: an argument names a thing, so it is never only pronouns, particles, request
   verbs or politeness ("put please", "take up", "carry bring", "put #, on"), and never the
   API verb itself ("water #water" for "could you water that").
@@ -28,6 +30,9 @@ from dialog_agent.lexicon import is_generic_reference
 from dialog_agent.nlu_io import ApiCall
 
 _WORD = re.compile(r"[a-z0-9]+(?:'[a-z]+)?")
+_TOKEN = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|[,.!?;:]")  # words and the breaks between phrases
+DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "some",
+                         "this", "that", "these", "those"})
 DEICTIC_DETERMINERS = frozenset({"this", "that", "these", "those"})
 DEICTIC_FILLERS = frozenset({"here", "there", "one", "over"})
 # Words that can stand for the pointed object on their own.
@@ -42,6 +47,19 @@ def words(text: str) -> list[str]:
 def _starts(span: list[str], utterance: list[str]) -> list[int]:
     n = len(span)
     return [i for i in range(len(utterance) - n + 1) if n and utterance[i : i + n] == span]
+
+
+def _content(word: str) -> bool:
+    return word not in NON_CONTENT and word not in DETERMINERS and word[0].isalnum()
+
+
+def _cut_short(start: int, length: int, said: list[str]) -> bool:
+    """Is the span at `start` only part of its noun phrase? "hair" of "the hair dryer" (a
+    noun follows), "mitt" of "the oven mitt" (a modifier sits between determiner and span)."""
+    end = start + length
+    if end < len(said) and _content(said[end]):
+        return True
+    return start >= 2 and _content(said[start - 1]) and said[start - 2] in DETERMINERS
 
 
 def _referring(said: list[str]) -> list[int]:
@@ -66,17 +84,25 @@ up down on off in into onto out over to from with at by for of about inside unde
 bring give hand pass fetch get grab take pick put place carry move set leave lay want need like
 would could will should must might please kindly thanks thank just now then first next
 hey robot ok okay oh um uh so well try help go let's lets do be is are am was
+away back aside around apart together again too also later soon right already instead anyway
+quickly carefully gently slowly fast quick very bit little sir mate buddy dear
+beside besides against below above between outside across along through toward towards past
+front underneath atop beneath within
 """.split())
 
 
 def misfit(call: ApiCall, utterance: str) -> str | None:
-    """The first rule `call` breaks for `utterance` ("content", "order", "deixis",
-    "reference"), or None."""
-    said = words(utterance)
+    """The first rule `call` breaks for `utterance` ("content", "partial", "order",
+    "deixis", "reference"), or None."""
+    said = _TOKEN.findall(utterance.lower())
     spans = [words(arg.lstrip("#")) for arg in call.args]
     for span in spans:
         if span and (all(w in NON_CONTENT for w in span) or " ".join(span) == call.verb):
             return "content"
+    for span in spans:
+        found = _starts(span, said)
+        if found and all(_cut_short(s, len(span), said) for s in found):
+            return "partial"
     starts = [_starts(span, said) if span else _referring(said) for span in spans]
     if len(call.args) == 2 and starts[0] and starts[1]:
         if min(starts[0]) >= max(starts[1]):
