@@ -39,6 +39,11 @@ sys.path.insert(0, str(Path(__file__).parent))
     ("wash #knife", "clean this knife, it's dirty", None),  # a comma ends the phrase
     ("throw #banana", "throw the banana away", None),
     ("put #remote, tv", "put the remote next to the tv", None),
+    ("carry #teddy bear", "next, carry that teddy bear over to the dishwasher.", "dropped"),
+    ("carry #teddy bear, dishwasher", "next, carry that teddy bear over to the dishwasher.", None),
+    ("move #", "move this a bit to the left", None),  # a direction is no argument
+    ("turn-on #", "now turn on this plant!", None),
+    ("eat #", "i want to eat that", None),
 ])
 def test_misfit_names_the_rule_a_meaning_breaks(meaning, utterance, rule):
     assert misfit(parse_meaning(meaning), utterance) == rule

@@ -12,6 +12,7 @@ out:
 - deixis: a noun said with "this"/"that" is the pointed one, so no other argument is `#`;
 - reference: a bare `#` needs a word that refers to what is pointed at ("this", "it", "that
   thing", "the object", "what I'm pointing at");
+- nothing dropped: "to the kitchen", "into my bag" is an argument of its own;
 - whole phrase: an argument is the whole noun phrase said, not part of it ("hair" of "the
   hair dryer", "mitt" of "the oven mitt");
 - content: an argument names a thing, so it is never only pronouns, particles, request
@@ -62,6 +63,29 @@ def _cut_short(start: int, length: int, said: list[str]) -> bool:
     return start >= 2 and _content(said[start - 1]) and said[start - 2] in DETERMINERS
 
 
+PLACE_PREPOSITIONS = frozenset({"to", "into", "onto", "in", "on", "inside", "under", "with", "from",
+                                "beside", "behind", "near", "against"})
+
+
+DIRECTIONS = frozenset({"left", "right", "side", "top", "bottom", "middle", "edge", "corner", "end", "way"})
+
+
+def _dropped(span: list[str], said: list[str]) -> bool:
+    """A one-argument call for "bring the cup to the kitchen": a preposition + determiner +
+    noun ("to the kitchen", "into my bag") that no argument covers is a dropped argument."""
+    covered = {i for s in _starts(span, said) for i in range(s, s + len(span))}
+    for i in range(len(said) - 2):
+        if not span and said[i + 1] in DEICTIC_DETERMINERS:
+            continue  # "turn on this plant": the bare `#` is that phrase
+        if said[i + 2] in DIRECTIONS:
+            continue  # "move this a bit to the left": a direction, not a place argument
+        if said[i] in PLACE_PREPOSITIONS and said[i + 1] in DETERMINERS and _content(said[i + 2]) \
+                and said[i + 2] not in REFERRING_WORDS and not is_generic_reference(said[i + 2]) \
+                and i + 2 not in covered:
+            return True
+    return False
+
+
 def _referring(said: list[str]) -> list[int]:
     """Where a bare `#` may have been said: the positions of referring words."""
     return [i for i, w in enumerate(said) if w in REFERRING_WORDS]
@@ -92,8 +116,8 @@ front underneath atop beneath within
 
 
 def misfit(call: ApiCall, utterance: str) -> str | None:
-    """The first rule `call` breaks for `utterance` ("content", "partial", "order",
-    "deixis", "reference"), or None."""
+    """The first rule `call` breaks for `utterance` ("content", "partial", "dropped",
+    "order", "deixis", "reference"), or None."""
     said = _TOKEN.findall(utterance.lower())
     spans = [words(arg.lstrip("#")) for arg in call.args]
     for span in spans:
@@ -103,6 +127,8 @@ def misfit(call: ApiCall, utterance: str) -> str | None:
         found = _starts(span, said)
         if found and all(_cut_short(s, len(span), said) for s in found):
             return "partial"
+    if len(call.args) == 1 and _dropped(spans[0], said):
+        return "dropped"
     starts = [_starts(span, said) if span else _referring(said) for span in spans]
     if len(call.args) == 2 and starts[0] and starts[1]:
         if min(starts[0]) >= max(starts[1]):
