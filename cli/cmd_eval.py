@@ -21,6 +21,9 @@ def register(subparsers) -> None:
     parser.add_argument("--json", action="store_true", help="print the metrics as JSON")
     parser.add_argument("--json-out", default=None, help="also write the metrics as JSON to this file")
     parser.add_argument("--threads", type=int, default=2, help="torch CPU threads")
+    parser.add_argument("--no-fit-checks", action="store_true",
+                        help="take the best hypothesis that parses, without the fit re-ranking "
+                        "(dialog_agent/nlu/consistency.py): to measure what the re-ranking adds")
     parser.set_defaults(func=run)
 
 
@@ -41,11 +44,14 @@ def run(args) -> int:
     torch.set_num_threads(args.threads)
     try:
         nlu = load_nlu(args.model)
+        if args.no_fit_checks:
+            nlu.fit_checks = False
         report, info = evaluate(nlu, args.data, num_beams=args.beams, limit=args.limit, split=args.split)
     except (CheckpointError, DataError) as error:
         raise CliError(str(error)) from None
     except TargetGrammarError as error:
         raise CliError(f"{args.data}: a reference target breaks the grammar ({error})") from None
+    info["fit_checks"] = nlu.fit_checks
     result = {**report.as_dict(), "run": info, "model": args.model or "embedded"}
     if args.json_out:
         with open(args.json_out, "w", encoding="utf-8") as handle:
@@ -54,7 +60,8 @@ def run(args) -> int:
         print(json.dumps(result, indent=2))
         return 0
     console = Console()
-    console.print(report_table(report, f"NLU {args.model or 'embedded'} on {info['file']} (beam {args.beams})"))
+    ranking = "" if nlu.fit_checks else ", no fit checks"
+    console.print(report_table(report, f"NLU {args.model or 'embedded'} on {info['file']} (beam {args.beams}{ranking})"))
     console.print(
         f"malformed outputs: {report.malformed} of {report.total}; "
         f"{info['seconds']} s ({1000 * info['seconds'] / max(info['samples'], 1):.1f} ms/sample)"

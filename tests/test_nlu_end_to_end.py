@@ -93,6 +93,10 @@ def test_eval_json_reports_table4_metrics(trained, data_dir, capsys):
     assert subsets["API call"]["n"] + subsets["clarification"]["n"] == 16
     assert subsets["all"]["complete"] >= 90.0
     assert report["malformed"] == 0
+    assert report["run"]["fit_checks"] is True
+    assert main(["eval", "--model", str(trained), "--data", str(data_dir), "--json", "--threads", "1",
+                 "--no-fit-checks"]) == 0
+    assert json.loads(capsys.readouterr().out)["run"]["fit_checks"] is False
 
 
 def test_predict_keeps_lines_aligned_and_names_bad_lines(trained, monkeypatch, capsys):
