@@ -3,9 +3,9 @@
 A compact model trained on a CPU budget often has the right meaning in its beam but not on
 top: it swaps the two arguments ("insert bowl, oatmeal" for "put the oatmeal into the
 bowl"), puts the `#` on the wrong one ("insert bottle, #" for "put that bottle in the
-fridge"), or writes a bare `#` when nothing was said that refers to a pointed object. Three
-facts of how people phrase requests (and of every sample the generator writes) rule those
-out:
+fridge"), writes a bare `#` when nothing was said that refers to a pointed object, or copies
+only part of a noun phrase. These facts of how people phrase requests (and of every sample
+the generator writes) rule those out:
 
 - order: the two arguments are said in the order of the call ("put X on Y", "bring X to Y",
   "fill X with Y", "cut this with the knife"; a bare `#` stands where "this"/"it" was said);
@@ -35,10 +35,27 @@ _TOKEN = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|[,.!?;:]")  # words and the breaks b
 DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "some",
                          "this", "that", "these", "those"})
 DEICTIC_DETERMINERS = frozenset({"this", "that", "these", "those"})
-DEICTIC_FILLERS = frozenset({"here", "there", "one", "over"})
 # Words that can stand for the pointed object on their own.
 REFERRING_WORDS = frozenset({"this", "that", "these", "those", "it", "them", "one", "thing", "things",
                              "object", "objects", "item", "items", "pointing", "here", "there", "something"})
+# Words that cannot make up an argument on their own.
+NON_CONTENT = frozenset("""
+i me my you your we us our it its this that these those them they he she him her here there
+a an the some any one ones what which who
+up down on off in into onto out over to from with at by for of about inside under behind next near
+bring give hand pass fetch get grab take pick put place carry move set leave lay want need like
+would could will should must might please kindly thanks thank just now then first next
+hey robot ok okay oh um uh so well try help go let's lets do be is are am was
+away back aside around apart together again too also later soon right already instead anyway
+quickly carefully gently slowly fast quick very bit little sir mate buddy dear
+beside besides against below above between outside across along through toward towards past
+front underneath atop beneath within
+""".split())
+# Prepositions that introduce a second object ("to the kitchen", "into my bag").
+PLACE_PREPOSITIONS = frozenset({"to", "into", "onto", "in", "on", "inside", "under", "with", "from",
+                                "beside", "behind", "near", "against"})
+# "to the left": a direction, not a place to take something to.
+DIRECTIONS = frozenset({"left", "right", "side", "top", "bottom", "middle", "edge", "corner", "end", "way"})
 
 
 def words(text: str) -> list[str]:
@@ -63,13 +80,6 @@ def _cut_short(start: int, length: int, said: list[str]) -> bool:
     return start >= 2 and _content(said[start - 1]) and said[start - 2] in DETERMINERS
 
 
-PLACE_PREPOSITIONS = frozenset({"to", "into", "onto", "in", "on", "inside", "under", "with", "from",
-                                "beside", "behind", "near", "against"})
-
-
-DIRECTIONS = frozenset({"left", "right", "side", "top", "bottom", "middle", "edge", "corner", "end", "way"})
-
-
 def _dropped(span: list[str], said: list[str]) -> bool:
     """A one-argument call for "bring the cup to the kitchen": a preposition + determiner +
     noun ("to the kitchen", "into my bag") that no argument covers is a dropped argument."""
@@ -92,27 +102,12 @@ def _referring(said: list[str]) -> list[int]:
 
 
 def _deictic_before(start: int, utterance: list[str]) -> bool:
-    """"that bottle", "this here bottle", "that there bottle", "that red bottle" is not
-    checked (an adjective would be part of the span the model copies)."""
+    """Is the span said with a deictic determiner: "that bottle", "this here bottle"? (In
+    "that red bottle" the adjective belongs to the span the model copies.)"""
     i = start - 1
     while i >= 0 and utterance[i] in ("here", "there"):
         i -= 1
     return i >= 0 and utterance[i] in DEICTIC_DETERMINERS
-
-
-# Words that cannot make up an argument on their own.
-NON_CONTENT = frozenset("""
-i me my you your we us our it its this that these those them they he she him her here there
-a an the some any one ones what which who
-up down on off in into onto out over to from with at by for of about inside under behind next near
-bring give hand pass fetch get grab take pick put place carry move set leave lay want need like
-would could will should must might please kindly thanks thank just now then first next
-hey robot ok okay oh um uh so well try help go let's lets do be is are am was
-away back aside around apart together again too also later soon right already instead anyway
-quickly carefully gently slowly fast quick very bit little sir mate buddy dear
-beside besides against below above between outside across along through toward towards past
-front underneath atop beneath within
-""".split())
 
 
 def misfit(call: ApiCall, utterance: str) -> str | None:
