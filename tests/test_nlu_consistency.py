@@ -36,6 +36,8 @@ sys.path.insert(0, str(Path(__file__).parent))
     ("carry #hair dryer, living room", "bring the hair dryer into the living room", None),
     ("put mitt, oven", "okay, just put the oven mitt on the oven.", "partial"),
     ("put oven mitt, oven", "okay, just put the oven mitt on the oven.", None),
+    ("open cooker", "open up slow cooker.", "partial"),
+    ("cut broccoli", "i would like you to cut broccoli", None),  # "cut" is the verb, no modifier
     ("wash #knife", "clean this knife, it's dirty", None),  # a comma ends the phrase
     ("throw #banana", "throw the banana away", None),
     ("put #remote, tv", "put the remote next to the tv", None),

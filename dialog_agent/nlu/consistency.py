@@ -54,6 +54,9 @@ front underneath atop beneath within
 # Prepositions that introduce a second object ("to the kitchen", "into my bag").
 PLACE_PREPOSITIONS = frozenset({"to", "into", "onto", "in", "on", "inside", "under", "with", "from",
                                 "beside", "behind", "near", "against"})
+# Words a noun phrase follows: "the oven mitt", "pick up bread crumb", "open up slow cooker".
+PHRASE_OPENERS = DETERMINERS | {"up", "down", "out", "off", "on", "in", "into", "onto", "from",
+                                "with", "away", "over"}
 # "to the left": a direction, not a place to take something to.
 DIRECTIONS = frozenset({"left", "right", "side", "top", "bottom", "middle", "edge", "corner", "end", "way"})
 
@@ -73,11 +76,12 @@ def _content(word: str) -> bool:
 
 def _cut_short(start: int, length: int, said: list[str]) -> bool:
     """Is the span at `start` only part of its noun phrase? "hair" of "the hair dryer" (a
-    noun follows), "mitt" of "the oven mitt" (a modifier sits between determiner and span)."""
+    noun follows), "mitt" of "the oven mitt" (a modifier sits between the phrase's opening
+    word and the span)."""
     end = start + length
     if end < len(said) and _content(said[end]):
         return True
-    return start >= 2 and _content(said[start - 1]) and said[start - 2] in DETERMINERS
+    return start >= 2 and _content(said[start - 1]) and said[start - 2] in PHRASE_OPENERS
 
 
 def _dropped(span: list[str], said: list[str]) -> bool:
