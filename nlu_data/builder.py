@@ -8,6 +8,7 @@ the wanted one is thrown away by the caller.
 from __future__ import annotations
 
 import random
+from typing import Callable
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -329,6 +330,20 @@ class Builder:
         rng.shuffle(labels)
         return labels
 
+    def pointed_reference(self, thing: Thing, verb: str, outcome: str, rng: random.Random,
+                          determiner: Callable[[], str], second: bool = False):
+        """How the user refers to the pointed object, the same for every kind of request:
+        a hint with a determiner ("that cup", `#cup`) or a generic reference ("this", `#`).
+        Returns (noun phrase, meaning argument, hint or None, outcome, COCO label); "api"
+        becomes "api_hint" or "api_generic"."""
+        label = self.coco_for(thing, verb, rng, second=second)
+        if outcome == "api":
+            outcome = "api_hint" if rng.random() < 0.55 else "api_generic"
+        if outcome == "api_hint" or outcome in HINT_RESPONSES:
+            hint = self.hint_for(thing, label, rng, allow_unmapped=outcome != "api_hint")
+            return f"{determiner()} {hint}", "#" + hint, hint, outcome, label
+        return self.generic_reference(label, rng), "#", None, outcome, label
+
     # ---- samples ----------------------------------------------------------------------
     def _finish(self, pointing, labels, utterance, question, meaning, task, frame, form, slot, hint,
                 rng) -> Sample | None:
@@ -371,17 +386,9 @@ class Builder:
             kind = "food" if thing.category in ("fruits and nuts", "prepared food", "baked goods and grains") else (
                 "drink" if thing.category == "drinks" else None)
         else:
-            label = self.coco_for(thing, task.verb, rng)
-            if outcome == "api":
-                outcome = "api_hint" if rng.random() < 0.55 else "api_generic"
-            uses_hint = outcome == "api_hint" or outcome in HINT_RESPONSES
-            if uses_hint:
-                hint = self.hint_for(thing, label, rng, allow_unmapped=outcome != "api_hint")
-                det = "the" if rng.random() < 0.25 else rng.choice(self.lang["deictic_determiners"])
-                np = f"{det} {hint}"
-                arg = "#" + hint
-            else:
-                hint, np, arg = None, self.generic_reference(label, rng), "#"
+            np, arg, hint, outcome, label = self.pointed_reference(
+                thing, task.verb, outcome, rng,
+                lambda: "the" if rng.random() < 0.25 else rng.choice(self.lang["deictic_determiners"]))
             labels = self.candidates(outcome, label, hint, rng)
             slot = 0
             kind = "drink" if label in DRINK_LABELS else ("food" if label in FOOD_LABELS else None)
@@ -395,7 +402,7 @@ class Builder:
             text, frame, question = self.wrap(clause, rng, None, None)
             delivery = form in (VerbForm("get", ()), VerbForm("grab", ())) and "for me" in text
             if task.verb == "take" and delivery:  # "get the cup for me" is "get me the cup"
-                    task = Task("carry", task.forms, task.things, None, task.narration)
+                task = Task("carry", task.forms, task.things, None, task.narration)
         meaning = f"{task.verb} {arg}"
         return self._finish(pointing, labels, text, question, meaning, task, frame, form, slot, hint, rng)
 
@@ -420,14 +427,8 @@ class Builder:
         slot = hint = None
         if pointing:
             slot = 0
-            label = self.coco_for(thing, verb, rng)
-            if outcome == "api":
-                outcome = "api_hint" if rng.random() < 0.55 else "api_generic"
-            if outcome == "api_hint" or outcome in HINT_RESPONSES:
-                hint = self.hint_for(thing, label, rng, allow_unmapped=outcome != "api_hint")
-                np, arg = f"{rng.choice(['this', 'that', 'this', 'that', 'the'])} {hint}", "#" + hint
-            else:
-                np, arg = self.generic_reference(label, rng), "#"
+            np, arg, hint, outcome, label = self.pointed_reference(
+                thing, verb, outcome, rng, lambda: rng.choice(["this", "that", "this", "that", "the"]))
             labels = self.candidates(outcome, label, hint, rng)
         else:
             np = self.plain_np(thing.phrase, rng, allow_deictic=False)
@@ -456,20 +457,13 @@ class Builder:
         if pointing:
             slot = 0 if rng.random() < 0.6 else 1
             thing = task.things[slot]
-            label = self.coco_for(thing, task.verb, rng, second=slot == 1)
-            if outcome == "api":
-                outcome = "api_hint" if rng.random() < 0.55 else "api_generic"
-            if outcome == "api_hint" or outcome in HINT_RESPONSES:
-                hint = self.hint_for(thing, label, rng, allow_unmapped=outcome != "api_hint")
-                # Both objects with "the": the pointed one is the first (the thing moved).
-                det = "the" if slot == 0 and rng.random() < 0.25 else rng.choice(["this", "that", "this", "that", "this here"])
-                pointed_np = f"{det} {hint}"
-                pointed_arg = "#" + hint
-            else:
-                pointed_np = self.generic_reference(label, rng)
-                if slot == 1 and pointed_np in ("it", "this", "that") and rng.random() < 0.5:
-                    pointed_np = rng.choice(["this one", "that one", "that thing", "this thing"])
-                pointed_arg = "#"
+            # Both objects with "the": the pointed one is the first (the thing moved).
+            pointed_np, pointed_arg, hint, outcome, label = self.pointed_reference(
+                thing, task.verb, outcome, rng,
+                lambda: "the" if slot == 0 and rng.random() < 0.25 else rng.choice(["this", "that", "this", "that", "this here"]),
+                second=slot == 1)
+            if hint is None and slot == 1 and pointed_np in ("it", "this", "that") and rng.random() < 0.5:
+                pointed_np = rng.choice(["this one", "that one", "that thing", "this thing"])
             labels = self.candidates(outcome, label, hint, rng)
             other = task.things[1 - slot]
             if outcome == "api_hint" and other.coco and rng.random() < 0.3 and not hint_matches(hint, other.coco, resolve_hint):
