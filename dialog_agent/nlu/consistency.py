@@ -84,10 +84,11 @@ def _cut_short(start: int, length: int, said: list[str]) -> bool:
     return start >= 2 and _content(said[start - 1]) and said[start - 2] in PHRASE_OPENERS
 
 
-def _dropped(span: list[str], said: list[str]) -> bool:
+def _dropped(span: list[str], found: list[int], said: list[str]) -> bool:
     """A one-argument call for "bring the cup to the kitchen": a preposition + determiner +
-    noun ("to the kitchen", "into my bag") that no argument covers is a dropped argument."""
-    covered = {i for s in _starts(span, said) for i in range(s, s + len(span))}
+    noun ("to the kitchen", "into my bag") that no argument covers is a dropped argument.
+    `found`: where `span` was said."""
+    covered = {i for s in found for i in range(s, s + len(span))}
     for i in range(len(said) - 2):
         if not span and said[i + 1] in DEICTIC_DETERMINERS:
             continue  # "turn on this plant": the bare `#` is that phrase
@@ -122,13 +123,13 @@ def misfit(call: ApiCall, utterance: str) -> str | None:
     for span in spans:
         if span and (all(w in NON_CONTENT for w in span) or " ".join(span) == call.verb):
             return "content"
-    for span in spans:
-        found = _starts(span, said)
-        if found and all(_cut_short(s, len(span), said) for s in found):
+    found = [_starts(span, said) for span in spans]
+    for span, where in zip(spans, found):
+        if where and all(_cut_short(s, len(span), said) for s in where):
             return "partial"
-    if len(call.args) == 1 and _dropped(spans[0], said):
+    if len(call.args) == 1 and _dropped(spans[0], found[0], said):
         return "dropped"
-    starts = [_starts(span, said) if span else _referring(said) for span in spans]
+    starts = [where if span else _referring(said) for span, where in zip(spans, found)]
     if len(call.args) == 2 and starts[0] and starts[1]:
         if min(starts[0]) >= max(starts[1]):
             return "order"
