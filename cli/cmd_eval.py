@@ -22,8 +22,8 @@ def register(subparsers) -> None:
     parser.add_argument("--json-out", default=None, help="also write the metrics as JSON to this file")
     parser.add_argument("--threads", type=int, default=2, help="torch CPU threads")
     parser.add_argument("--no-fit-checks", action="store_true",
-                        help="take the best hypothesis that parses, without the fit re-ranking "
-                        "(dialog_agent/nlu/consistency.py): to measure what the re-ranking adds")
+                        help="take the best hypothesis that parses, without the fit re-ranking and "
+                        "whole-phrase mending (dialog_agent/nlu/consistency.py): to measure what they add")
     parser.set_defaults(func=run)
 
 

@@ -1,10 +1,11 @@
-"""Picking among beam hypotheses by how they fit the words: order, deixis, reference, content."""
+"""Picking among beam hypotheses by how they fit the words (order, deixis, reference, content,
+whole phrase), and mending a hypothesis that copied only part of a noun phrase."""
 import sys
 from pathlib import Path
 
 import pytest
 
-from dialog_agent.nlu.consistency import misfit
+from dialog_agent.nlu.consistency import misfit, whole_phrases
 from dialog_agent.nlu_io import parse_meaning
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -37,6 +38,9 @@ sys.path.insert(0, str(Path(__file__).parent))
     ("put mitt, oven", "okay, just put the oven mitt on the oven.", "partial"),
     ("put oven mitt, oven", "okay, just put the oven mitt on the oven.", None),
     ("open cooker", "open up slow cooker.", "partial"),
+    ("open bag", "open up the toast bread bag, please.", "partial"),  # two modifiers
+    ("open bread bag", "open up the toast bread bag, please.", "partial"),
+    ("pour sauce, #", "do me a favour and pour sauce over this", None),  # "and" ends a phrase
     ("cut broccoli", "i would like you to cut broccoli", None),  # "cut" is the verb, no modifier
     ("wash #knife", "clean this knife, it's dirty", None),  # a comma ends the phrase
     ("throw #banana", "throw the banana away", None),
@@ -49,6 +53,23 @@ sys.path.insert(0, str(Path(__file__).parent))
 ])
 def test_misfit_names_the_rule_a_meaning_breaks(meaning, utterance, rule):
     assert misfit(parse_meaning(meaning), utterance) == rule
+
+
+@pytest.mark.parametrize("meaning, utterance, mended", [
+    ("carry lid, hallway", "carry the pot lid to the hallway please", "carry pot lid, hallway"),
+    ("open bag", "Open up the toast bread bag, please.", "open toast bread bag"),
+    ("adjust flame", "Adjust the flame intensity, please.", "adjust flame intensity"),
+    ("carry soy milk", "my soy milk carton, please, would you.", "carry soy milk carton"),
+    ("carry #hair, kitchen", "bring the hair dryer to the kitchen", "carry #hair dryer, kitchen"),
+    ("carry slow, pot", "bring a pot to the slow cooker", "carry slow cooker, pot"),  # still misfits: order
+    ("carry pot lid, hallway", "carry the pot lid to the hallway please", None),  # nothing cut short
+    ("squeeze juice", "squeeze lemon juice", None),  # no opening word: "squeeze" may be the verb
+    ("put lid, oven", "put the lid on the oven lid", "put lid, oven lid"),  # "the lid" is whole already
+    ("carry lid", "bring the pot lid or the pan lid", None),  # which one was meant is not ours to guess
+])
+def test_a_cut_short_argument_grows_to_the_whole_phrase(meaning, utterance, mended):
+    grown = whole_phrases(parse_meaning(meaning), utterance)
+    assert (grown.format() if grown else None) == mended
 
 
 def test_the_meaning_is_checked_as_decide_read_it():
@@ -87,3 +108,27 @@ def test_the_nlu_takes_the_best_hypothesis_that_fits(tmp_path):
     assert (nothing_fits.text, nothing_fits.rank) == ("insert bottle, #bottle", 0)  # best that parses
     nlu.fit_checks = False
     assert nlu._render(source, beam).rank == 0
+
+
+def test_the_nlu_mends_a_cut_short_hypothesis_before_taking_a_worse_one(tmp_path):
+    """The top hypothesis copied "lid" of "the pot lid": the mended "carry pot lid, hallway"
+    is used (rank 0, the original kept in `mended_from`), not the lower one that drops the
+    hallway; when mending cannot make it fit, the next hypothesis that fits is used."""
+    from test_nlu_end_to_end import TINY  # noqa: F401  (same tiny recipe)
+    from nlu_tiny_data import write_tiny_dataset
+
+    from cli.main import main
+    from dialog_agent.nlu.t5 import load_nlu
+
+    data = write_tiny_dataset(tmp_path / "data")
+    out = tmp_path / "model"
+    assert main(["train", "--data", str(data), "--out", str(out), "--max-steps", "2", *TINY]) == 0
+    nlu = load_nlu(out)
+    source = "no | cup | carry the pot lid to the hallway please"
+    picked = nlu._render(source, ["carry lid, hallway", "carry pot lid"])
+    assert (picked.text, picked.rank, picked.mended_from) == ("carry pot lid, hallway", 0, "carry lid, hallway")
+    assert picked.meaning == "carry pot lid, hallway"
+    unmendable = nlu._render("no | | bring a pot to the slow cooker", ["carry slow, pot", "carry pot, slow cooker"])
+    assert (unmendable.text, unmendable.rank, unmendable.mended_from) == ("carry pot, slow cooker", 1, None)
+    nlu.fit_checks = False
+    assert nlu._render(source, ["carry lid, hallway"]).text == "carry lid, hallway"

@@ -22,6 +22,11 @@ the generator writes) rule those out:
 `misfit` returns the first rule a meaning breaks (None when it fits). The runtime takes the
 best beam hypothesis that parses and fits; when none fits it falls back to the best one
 that parses, so the checks can only re-order what the model proposed.
+
+`whole_phrases` mends the one error the model makes most often on compound nouns it has
+seen rarely: it copies the head and drops the modifier ("lid" of "the pot lid", "bread" of
+"toast bread"). The mended call is the same meaning with each cut-short argument grown to
+the whole phrase that was said; the runtime uses it only when it then fits.
 """
 from __future__ import annotations
 
@@ -41,7 +46,7 @@ REFERRING_WORDS = frozenset({"this", "that", "these", "those", "it", "them", "on
 # Words that cannot make up an argument on their own.
 NON_CONTENT = frozenset("""
 i me my you your we us our it its this that these those them they he she him her here there
-a an the some any one ones what which who
+a an the some any one ones what which who and or but nor
 up down on off in into onto out over to from with at by for of about inside under behind next near
 bring give hand pass fetch get grab take pick put place carry move set leave lay want need like
 would could will should must might please kindly thanks thank just now then first next
@@ -76,12 +81,51 @@ def _content(word: str) -> bool:
 
 def _cut_short(start: int, length: int, said: list[str]) -> bool:
     """Is the span at `start` only part of its noun phrase? "hair" of "the hair dryer" (a
-    noun follows), "mitt" of "the oven mitt" (a modifier sits between the phrase's opening
-    word and the span)."""
+    noun follows), "mitt" of "the oven mitt", "bag" of "the toast bread bag" (modifiers sit
+    between the phrase's opening word and the span)."""
     end = start + length
     if end < len(said) and _content(said[end]):
         return True
-    return start >= 2 and _content(said[start - 1]) and said[start - 2] in PHRASE_OPENERS
+    first = start
+    while first >= 1 and _content(said[first - 1]):
+        first -= 1
+    return first < start and first >= 1 and said[first - 1] in PHRASE_OPENERS
+
+
+def _whole_span(start: int, length: int, said: list[str]) -> tuple[int, int]:
+    """The whole noun phrase around a cut-short span, as (start, end): nouns that follow
+    ("hair" -> "hair dryer"), and modifiers back to the phrase's opening word ("mitt" of "the
+    oven mitt" -> "oven mitt"; "juice" of "squeeze lemon juice" stays, no opener)."""
+    end = start + length
+    while end < len(said) and _content(said[end]):
+        end += 1
+    first = start
+    while first >= 1 and _content(said[first - 1]):
+        first -= 1
+    if first < start and (first == 0 or said[first - 1] not in PHRASE_OPENERS):
+        first = start  # no opening word before the modifiers: they may be the verb
+    return first, end
+
+
+def whole_phrases(call: ApiCall, utterance: str) -> ApiCall | None:
+    """`call` with every argument that is only part of its noun phrase grown to the whole
+    phrase ("carry lid, hallway" for "carry the pot lid to the hallway" -> "carry pot lid,
+    hallway"); None when no argument is cut short (or a cut-short one is said twice)."""
+    said = _TOKEN.findall(utterance.lower())
+    args = list(call.args)
+    changed = False
+    for k, arg in enumerate(call.args):
+        span = words(arg.lstrip("#"))
+        where = _starts(span, said)
+        if not span or not where or not all(_cut_short(s, len(span), said) for s in where):
+            continue
+        if len(where) > 1:
+            return None  # which of the two phrases was meant is not ours to guess
+        first, end = _whole_span(where[0], len(span), said)
+        grown = " ".join(said[first:end])
+        args[k] = ("#" if arg.startswith("#") else "") + grown
+        changed = True
+    return ApiCall(call.verb, tuple(args)) if changed else None
 
 
 def _dropped(span: list[str], found: list[int], said: list[str]) -> bool:

@@ -3,8 +3,10 @@
 The model writes a meaning (`carry #`, `carry #apple`); `decision.decide` turns it into the
 final target for the source's candidate labels, so the clarification sentences are always
 exactly those of `prompts/`. Beam search returns several hypotheses: we take the best one
-that parses, so a malformed top hypothesis costs nothing when the second one is fine; only
-when none parses is the output reported as malformed (never passed on as if it were valid).
+that parses and fits the words (`consistency`), so a malformed or misread top hypothesis
+costs nothing when the second one is fine; a hypothesis that copied only part of a noun
+phrase is mended to the whole phrase. Only when none parses is the output reported as
+malformed (never passed on as if it were valid).
 """
 from __future__ import annotations
 
@@ -15,7 +17,7 @@ from typing import Sequence
 from dialog_agent.decision import Decision, decide
 from dialog_agent.lexicon import resolve_hint
 from dialog_agent.nlu.checkpoint import CheckpointError, load_t5, read_card
-from dialog_agent.nlu.consistency import misfit
+from dialog_agent.nlu.consistency import misfit, whole_phrases
 from dialog_agent.nlu.encoding import (
     SPIECE_FILE,
     Tokenizer,
@@ -32,7 +34,9 @@ class NluPrediction:
 
     `input_error` is set when the source line itself is bad; `malformed` when no beam
     hypothesis passed the grammar (`meaning` then holds the raw top output). `rank` is the
-    position of the beam hypothesis that was used (0 = the best one).
+    position of the beam hypothesis that was used (0 = the best one). `mended_from` holds
+    that hypothesis when a cut-short argument was grown to its whole phrase ("carry lid"
+    -> "carry pot lid" for "bring the pot lid"); `meaning` is then the mended one.
     """
 
     source: str
@@ -42,6 +46,7 @@ class NluPrediction:
     malformed: str | None = None
     input_error: str | None = None
     rank: int = 0
+    mended_from: str | None = None
 
     @property
     def ok(self) -> bool:
@@ -136,8 +141,9 @@ class T5NLU:
 
     # -- rendering ------------------------------------------------------------------------
     def _render(self, text: str, hypotheses: list[str]) -> NluPrediction:
-        """The best hypothesis that parses and fits the utterance (`consistency.misfit`), else
-        the best one that parses, else a malformed prediction."""
+        """In beam order, the first hypothesis that parses and fits the utterance
+        (`consistency.misfit`) or fits once its cut-short arguments are grown to the whole
+        phrase; else the best one that parses; else a malformed prediction."""
         source = parse_source(text)
         first_error = None
         parsed: list[NluPrediction] = []
@@ -150,11 +156,32 @@ class T5NLU:
             prediction = NluPrediction(source=text, text=decision.text, meaning=hyp, decision=decision, rank=rank)
             if not self.fit_checks or self._fits(hyp, decision, source.utterance):
                 return prediction
+            mended = self._mended(source, hyp, decision)
+            if mended is not None:
+                meaning, decision = mended
+                return NluPrediction(source=text, text=decision.text, meaning=meaning, decision=decision,
+                                     rank=rank, mended_from=hyp)
             parsed.append(prediction)
         if parsed:
             return parsed[0]
         top = hypotheses[0] if hypotheses else ""
         return NluPrediction(source=text, text="", meaning=top, malformed=first_error or "no output")
+
+    def _mended(self, source, hyp: str, decision: Decision) -> tuple[str, Decision] | None:
+        """`hyp` with its cut-short arguments grown to the whole phrase said
+        (`consistency.whole_phrases`), when that mended meaning parses and fits."""
+        call = parse_meaning(hyp)
+        if misfit(decision.read_as or call, source.utterance) != "partial":
+            return None
+        grown = whole_phrases(call, source.utterance)
+        if grown is None:
+            return None
+        meaning = grown.format()
+        try:
+            mended = self._decide(source, meaning)
+        except TargetGrammarError:
+            return None
+        return (meaning, mended) if self._fits(meaning, mended, source.utterance) else None
 
     @staticmethod
     def _fits(hyp: str, decision: Decision, utterance: str) -> bool:
