@@ -50,6 +50,13 @@ sys.path.insert(0, str(Path(__file__).parent))
     ("move #", "move this a bit to the left", None),  # a direction is no argument
     ("turn-on #", "now turn on this plant!", None),
     ("eat #", "i want to eat that", None),
+    ("search find", "find my keys", "not a thing"),  # an article follows: "find" is the verb
+    ("search keys", "find my keys", None),
+    ("carry water", "water the plants", "not a thing"),
+    ("put book", "if you could put the book that would be great", None),  # "that" opens a clause
+    ("throw #empty", "throw that away, it's empty", "not a thing"),  # says what it is
+    ("move #, left", "move this a bit to the left", "content"),  # a direction is no thing
+    ("cut #sandwich, half", "cut the sandwich in half", "content"),
 ])
 def test_misfit_names_the_rule_a_meaning_breaks(meaning, utterance, rule):
     assert misfit(parse_meaning(meaning), utterance) == rule

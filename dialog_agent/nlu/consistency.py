@@ -16,8 +16,12 @@ the generator writes) rule those out:
 - whole phrase: an argument is the whole noun phrase said, not part of it ("hair" of "the
   hair dryer", "mitt" of "the oven mitt");
 - content: an argument names a thing, so it is never only pronouns, particles, request
-  verbs or politeness ("put please", "take up", "carry bring", "put #, on"), and never the
-  API verb itself ("water #water" for "could you water that").
+  verbs or politeness ("put please", "take up", "carry bring", "put #, on"), never a
+  direction ("the left", "in half"), and never the API verb itself ("water #water" for
+  "could you water that");
+- a thing, not a verb or a property: a word an article follows is the verb ("find" of
+  "find my keys", "water" of "water the plants"), a word after "it's" says what something
+  is ("dirty" of "it's dirty").
 
 `misfit` returns the first rule a meaning breaks (None when it fits). The runtime takes the
 best beam hypothesis that parses and fits; when none fits it falls back to the best one
@@ -62,8 +66,14 @@ PLACE_PREPOSITIONS = frozenset({"to", "into", "onto", "in", "on", "inside", "und
 # Words a noun phrase follows: "the oven mitt", "pick up bread crumb", "open up slow cooker".
 PHRASE_OPENERS = DETERMINERS | {"up", "down", "out", "off", "on", "in", "into", "onto", "from",
                                 "with", "away", "over"}
-# "to the left": a direction, not a place to take something to.
-DIRECTIONS = frozenset({"left", "right", "side", "top", "bottom", "middle", "edge", "corner", "end", "way"})
+# "to the left", "in half": a direction or a manner, not a place or a thing.
+DIRECTIONS = frozenset({"left", "right", "side", "top", "bottom", "middle", "edge", "corner", "end", "way",
+                        "half", "halves"})
+# Determiners that only ever open a noun phrase ("that" also opens a clause: "... the book
+# that would be great").
+ARTICLES = frozenset({"the", "a", "an", "my", "your", "our", "their", "his", "some"})
+# "it's dirty": what follows says what something is, it names no thing.
+COPULAS = frozenset({"is", "are", "was", "were", "it's", "that's", "they're", "looks", "seems"})
 
 
 def words(text: str) -> list[str]:
@@ -128,6 +138,15 @@ def whole_phrases(call: ApiCall, utterance: str) -> ApiCall | None:
     return ApiCall(call.verb, tuple(args)) if changed else None
 
 
+def _is_verb_or_predicate(start: int, length: int, said: list[str]) -> bool:
+    """Is the span said as a verb ("find" of "find my keys", "water" of "water the plants": an
+    article follows) or as what something is ("dirty" of "it's dirty")?"""
+    end = start + length
+    if end < len(said) and said[end] in ARTICLES:
+        return True
+    return start >= 1 and said[start - 1] in COPULAS
+
+
 def _dropped(span: list[str], found: list[int], said: list[str]) -> bool:
     """A one-argument call for "bring the cup to the kitchen": a preposition + determiner +
     noun ("to the kitchen", "into my bag") that no argument covers is a dropped argument.
@@ -160,8 +179,8 @@ def _deictic_before(start: int, utterance: list[str]) -> bool:
 
 
 def misfit(call: ApiCall, utterance: str) -> str | None:
-    """The first rule `call` breaks for `utterance` ("content", "partial", "dropped",
-    "order", "deixis", "reference"), or None."""
+    """The first rule `call` breaks for `utterance` ("content", "partial", "not a thing",
+    "dropped", "order", "deixis", "reference"), or None."""
     said = _TOKEN.findall(utterance.lower())
     spans = [words(arg.lstrip("#")) for arg in call.args]
     for span in spans:
@@ -169,8 +188,12 @@ def misfit(call: ApiCall, utterance: str) -> str | None:
             return "content"
     found = [_starts(span, said) for span in spans]
     for span, where in zip(spans, found):
+        if span and all(w in DIRECTIONS for w in span):
+            return "content"
         if where and all(_cut_short(s, len(span), said) for s in where):
             return "partial"
+        if where and all(_is_verb_or_predicate(s, len(span), said) for s in where):
+            return "not a thing"
     if len(call.args) == 1 and _dropped(spans[0], found[0], said):
         return "dropped"
     starts = [where if span else _referring(said) for span, where in zip(spans, found)]
