@@ -5,6 +5,7 @@ tests check the provider's own work -- reading, timing, detector calls, cache en
 bad input -- without mediapipe; test_pointing_mediapipe.py runs the real estimator.
 """
 import json
+from pathlib import Path
 
 import pytest
 
@@ -78,6 +79,18 @@ def test_poll_replays_the_file_at_its_own_speed_and_reports_the_gesture(video, t
     assert provider.poll(1000.0) is None  # nothing new: returned once only
     assert provider.ended and provider.error is None
     provider.close()
+    assert Path(provider.image_path()).exists()  # a frame_dir the caller gave is kept
+
+
+def test_the_frame_directory_it_made_itself_is_removed_on_close(video):
+    path, dets = video
+    provider = VideoProvider(str(path), detector=FileDetections(dets), keypoints=Scripted(SEQ.frames))
+    provider.poll(0.0)
+    provider.poll(60.0)
+    frame = Path(provider.image_path())
+    assert frame.exists() and frame.parent.name.startswith("dialog-agent-frames-")
+    provider.close()
+    assert not frame.parent.exists()
 
 
 def test_frames_without_a_person_are_a_no_pointing_state(video):

@@ -14,6 +14,7 @@ and the provider then simply reports no pointing.
 """
 from __future__ import annotations
 
+import shutil
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -102,6 +103,9 @@ class VideoProvider:
             gesture=gesture or GestureConfig(fps=self.fps), consensus=consensus,
             detect_every=detect_every,
         )
+        # Frames of published gestures are written here for the clarifier; a directory we made
+        # ourselves is removed again by close().
+        self._owns_frame_dir = not frame_dir
         self._frame_dir = Path(frame_dir) if frame_dir else Path(tempfile.mkdtemp(prefix="dialog-agent-frames-"))
         self._frame_dir.mkdir(parents=True, exist_ok=True)
         self._index = -1
@@ -152,9 +156,13 @@ class VideoProvider:
         return list(self._updates)
 
     def close(self) -> None:
+        """Release the video and the estimator; remove the frame directory if we made it
+        (a `frame_dir` the caller gave is left as it is)."""
         self._cap.release()
         if self._keypoints is not None and hasattr(self._keypoints, "close"):
             self._keypoints.close()
+        if self._owns_frame_dir:
+            shutil.rmtree(self._frame_dir, ignore_errors=True)
 
     # ------------------------------------------------------------ internals
     def keypoint_source(self) -> KeypointSource:
