@@ -2,12 +2,13 @@
 
 At a few million parameters the cost of HF `generate` is its Python machinery (logits
 processors, cache objects, mask building), not arithmetic: 70 ms for a 10-token beam search
-where the matrix products need a few. This module runs the HF encoder once, precomputes the
+where the matrix products need a few. This module runs the encoder once with plain tensor
+ops (HF's encoder forward spends 40% of its time on bookkeeping at this size), precomputes the
 cross-attention keys/values of every decoder layer, and then runs the decoder one token at a
-time with plain tensor ops on a preallocated self-attention cache. The arithmetic is exactly
-T5's (RMS norm, unscaled attention with relative position bias, ReLU or gated FFN, tied output
-scaled by d_model**-0.5 when the config says so); `tests/test_nlu_decode.py` checks it
-against HF generate.
+time on a preallocated self-attention cache. The arithmetic is exactly T5's (RMS norm,
+unscaled attention with relative position bias, ReLU or gated FFN, tied output scaled by
+d_model**-0.5 when the config says so); `tests/test_nlu_end_to_end.py` checks it against
+HF generate.
 """
 from __future__ import annotations
 
@@ -20,16 +21,36 @@ from dialog_agent.nlu.constraints import masks_for
 from dialog_agent.nlu.encoding import EOS_ID, PAD_ID
 
 
+def _transposed(module) -> torch.Tensor:
+    """A module's weight in float32; a linear layer's as a contiguous (in, out) matrix. At
+    a few rows per step the products are bound by reading the weights, and `x @ W` with W
+    stored this way reads them up to a third faster than `F.linear(x, W)` on these CPUs."""
+    weight = module.weight.detach().float()
+    return weight.t().contiguous() if weight.dim() == 2 else weight
+
+
 @dataclass
 class _Layer:
     self_norm: torch.Tensor
-    qkv: torch.Tensor  # (3*inner, d)
+    qkv: torch.Tensor  # (d, 3*inner)
     self_out: torch.Tensor
     cross_norm: torch.Tensor
     cross_q: torch.Tensor
     cross_k: torch.Tensor
     cross_v: torch.Tensor
     cross_out: torch.Tensor
+    ff_norm: torch.Tensor
+    wi: torch.Tensor | None
+    wi_0: torch.Tensor | None
+    wi_1: torch.Tensor | None
+    wo: torch.Tensor
+
+
+@dataclass
+class _EncoderLayer:
+    self_norm: torch.Tensor
+    qkv: torch.Tensor  # (d, 3*inner)
+    self_out: torch.Tensor
     ff_norm: torch.Tensor
     wi: torch.Tensor | None
     wi_0: torch.Tensor | None
@@ -64,12 +85,17 @@ class FastT5Decoder:
         with torch.no_grad():
             self.embed = model.decoder.embed_tokens.weight.detach().float()
             self.device = self.embed.device
-            self.lm_head = model.lm_head.weight.detach().float()
+            self.lm_head = model.lm_head.weight.detach().float().t().contiguous()  # (d, vocab)
             self.final_norm = model.decoder.final_layer_norm.weight.detach().float()
             self.layers = [self._layer(block) for block in model.decoder.block]
             attention = model.decoder.block[0].layer[0].SelfAttention
             bias = attention.compute_bias(max_length, max_length, device=self.embed.device)
             self.position_bias = bias[0].detach().float()  # (heads, q, k)
+            self.encoder_embed = model.encoder.embed_tokens.weight.detach().float()
+            self.encoder_layers = [self._encoder_layer(block) for block in model.encoder.block]
+            self.encoder_norm = model.encoder.final_layer_norm.weight.detach().float()
+        self._encoder_attention = model.encoder.block[0].layer[0].SelfAttention
+        self._encoder_bias = torch.zeros((self.heads, 0, 0), device=self.device)
 
     @staticmethod
     def _layer(block) -> _Layer:
@@ -77,13 +103,13 @@ class FastT5Decoder:
         cross = block.layer[1].EncDecAttention
         ff = block.layer[2].DenseReluDense
 
-        def w(module):
-            return module.weight.detach().float()
+        def w(module):  # a norm's weight, or a linear's weight as (in, out): see _transposed
+            return _transposed(module)
 
         gated = hasattr(ff, "wi_0")
         return _Layer(
             self_norm=w(block.layer[0].layer_norm),
-            qkv=torch.cat([w(self_attn.q), w(self_attn.k), w(self_attn.v)], dim=0),
+            qkv=torch.cat([w(self_attn.q), w(self_attn.k), w(self_attn.v)], dim=1),
             self_out=w(self_attn.o),
             cross_norm=w(block.layer[1].layer_norm),
             cross_q=w(cross.q), cross_k=w(cross.k), cross_v=w(cross.v),
@@ -95,6 +121,42 @@ class FastT5Decoder:
             wo=w(ff.wo),
         )
 
+    @staticmethod
+    def _encoder_layer(block) -> _EncoderLayer:
+        attention = block.layer[0].SelfAttention
+        ff = block.layer[1].DenseReluDense
+
+        def w(module):  # a norm's weight, or a linear's weight as (in, out): see _transposed
+            return _transposed(module)
+
+        gated = hasattr(ff, "wi_0")
+        return _EncoderLayer(
+            self_norm=w(block.layer[0].layer_norm),
+            qkv=torch.cat([w(attention.q), w(attention.k), w(attention.v)], dim=1),
+            self_out=w(attention.o),
+            ff_norm=w(block.layer[1].layer_norm),
+            wi=None if gated else w(ff.wi),
+            wi_0=w(ff.wi_0) if gated else None,
+            wi_1=w(ff.wi_1) if gated else None,
+            wo=w(ff.wo),
+        )
+
+    def _encoder_position_bias(self, length: int) -> torch.Tensor:
+        """(heads, length, length). Bidirectional relative bias depends only on the offset, so
+        the bias of a shorter input is the top-left corner of a longer one's."""
+        if self._encoder_bias.shape[-1] < length:
+            size = max(length, 2 * self._encoder_bias.shape[-1], 32)
+            with torch.no_grad():
+                self._encoder_bias = self._encoder_attention.compute_bias(size, size, device=self.device)[0].float()
+        return self._encoder_bias[:, :length, :length]
+
+    def _ff(self, h: torch.Tensor, layer) -> torch.Tensor:
+        if self.gated:
+            h = self.act(torch.matmul(h, layer.wi_0)) * torch.matmul(h, layer.wi_1)
+        else:
+            h = self.act(torch.matmul(h, layer.wi))
+        return torch.matmul(h, layer.wo)
+
     def _norm(self, x: torch.Tensor, weight: torch.Tensor) -> torch.Tensor:
         return weight * (x * torch.rsqrt(x.pow(2).mean(-1, keepdim=True) + self.eps))
 
@@ -104,11 +166,20 @@ class FastT5Decoder:
 
     def encode(self, input_ids: torch.Tensor, attention_mask: torch.Tensor) -> dict:
         """Run the encoder and prepare the per-layer cross-attention keys and values."""
-        hidden = self.model.encoder(input_ids=input_ids, attention_mask=attention_mask)[0].float()
-        mask = torch.zeros(attention_mask.shape, dtype=hidden.dtype, device=self.device)
-        mask.masked_fill_(attention_mask == 0, torch.finfo(hidden.dtype).min)
+        rows, length = input_ids.shape
+        mask = torch.zeros(attention_mask.shape, dtype=self.encoder_embed.dtype, device=self.device)
+        mask.masked_fill_(attention_mask == 0, torch.finfo(mask.dtype).min)
+        bias = self._encoder_position_bias(length)[None] + mask[:, None, None, :]
+        x = F.embedding(input_ids, self.encoder_embed)
+        for layer in self.encoder_layers:
+            h = self._norm(x, layer.self_norm)
+            q, k, v = (self._split(t) for t in torch.matmul(h, layer.qkv).chunk(3, dim=-1))
+            attn = F.scaled_dot_product_attention(q, k, v, attn_mask=bias, scale=1.0)
+            x = x + torch.matmul(attn.transpose(1, 2).reshape(rows, length, -1), layer.self_out)
+            x = x + self._ff(self._norm(x, layer.ff_norm), layer)
+        hidden = self._norm(x, self.encoder_norm)
         cross = [
-            (self._split(F.linear(hidden, layer.cross_k)), self._split(F.linear(hidden, layer.cross_v)))
+            (self._split(torch.matmul(hidden, layer.cross_k)), self._split(torch.matmul(hidden, layer.cross_v)))
             for layer in self.layers
         ]
         return {"cross": cross, "mask": mask[:, None, None, :]}
@@ -134,25 +205,20 @@ class FastT5Decoder:
         end = position + 1
         for layer, (k_cache, v_cache), (cross_k, cross_v) in zip(self.layers, cache, state["cross"]):
             h = self._norm(x, layer.self_norm)
-            q, k, v = (self._split(t) for t in F.linear(h, layer.qkv).chunk(3, dim=-1))
+            q, k, v = (self._split(t) for t in torch.matmul(h, layer.qkv).chunk(3, dim=-1))
             k_cache[:, :, position : position + 1] = k
             v_cache[:, :, position : position + 1] = v
             attn = F.scaled_dot_product_attention(
                 q, k_cache[:, :, :end], v_cache[:, :, :end], attn_mask=bias, scale=1.0
             )
-            x = x + F.linear(attn.transpose(1, 2).reshape(x.shape[0], 1, -1), layer.self_out)
+            x = x + torch.matmul(attn.transpose(1, 2).reshape(x.shape[0], 1, -1), layer.self_out)
             h = self._norm(x, layer.cross_norm)
-            q = self._split(F.linear(h, layer.cross_q))
+            q = self._split(torch.matmul(h, layer.cross_q))
             attn = F.scaled_dot_product_attention(q, cross_k, cross_v, attn_mask=state["mask"], scale=1.0)
-            x = x + F.linear(attn.transpose(1, 2).reshape(x.shape[0], 1, -1), layer.cross_out)
-            h = self._norm(x, layer.ff_norm)
-            if self.gated:
-                h = self.act(F.linear(h, layer.wi_0)) * F.linear(h, layer.wi_1)
-            else:
-                h = self.act(F.linear(h, layer.wi))
-            x = x + F.linear(h, layer.wo)
+            x = x + torch.matmul(attn.transpose(1, 2).reshape(x.shape[0], 1, -1), layer.cross_out)
+            x = x + self._ff(self._norm(x, layer.ff_norm), layer)
         x = self._norm(x[:, 0], self.final_norm) * self.output_scale
-        return torch.log_softmax(F.linear(x, self.lm_head), dim=-1)
+        return torch.log_softmax(torch.matmul(x, self.lm_head), dim=-1)
 
     @torch.inference_mode()
     def greedy(self, input_ids: torch.Tensor, attention_mask: torch.Tensor, max_new_tokens: int | None = None,
