@@ -20,6 +20,18 @@ def _positive(name: str, allow_zero: bool = False):
     return parse
 
 
+def _fraction(name: str):
+    def parse(value: str) -> float:
+        try:
+            number = float(value)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be a number, got {value!r}") from None
+        if not 0.0 <= number <= 1.0:
+            raise argparse.ArgumentTypeError(f"{name} must be between 0 and 1, got {value!r}")
+        return number
+    return parse
+
+
 def register(subparsers) -> None:
     parser = subparsers.add_parser("data", help="generate the NLU dataset or print its statistics")
     sub = parser.add_subparsers(dest="data_command", metavar="ACTION")
@@ -34,6 +46,9 @@ def register(subparsers) -> None:
                      help="validation samples (default 3,000)")
     gen.add_argument("--epic-dir", type=Path, default=None,
                      help="directory of the EPIC-KITCHENS-100 CSV files (default: shared data)")
+    gen.add_argument("--verb-balance", type=_fraction("--verb-balance"), default=1.0,
+                     help="a verb class's share goes with (its narrations)**B: 1 = EPIC frequency "
+                     "(default), 0 = every verb class alike; lower gives rare requests more samples")
     gen.add_argument("--overwrite", action="store_true", help="replace an existing dataset")
     gen.add_argument("--no-hf", action="store_true", help="skip the `datasets` copy under DIR/hf")
     gen.set_defaults(func=generate_command)
@@ -66,14 +81,16 @@ def generate_command(args) -> int:
     console = Console()
     start = time.perf_counter()
     try:
-        splits = {"train": generate_split(epic, "train", size, args.seed)}
-        splits["validation"] = generate_split(epic, "validation", val_size, args.seed) if val_size else []
+        splits = {"train": generate_split(epic, "train", size, args.seed, args.verb_balance)}
+        splits["validation"] = (generate_split(epic, "validation", val_size, args.seed, args.verb_balance)
+                                if val_size else [])
     except NarrationFileError as error:
         raise CliError(str(error)) from None
     except (ValueError, RuntimeError) as error:
         raise CliError(f"cannot generate from {epic}: {error}") from None
     try:
-        write_dataset(out, splits, args.seed, overwrite=args.overwrite, with_hf=not args.no_hf)
+        write_dataset(out, splits, args.seed, overwrite=args.overwrite, with_hf=not args.no_hf,
+                      verb_balance=args.verb_balance)
     except (FileExistsError, OSError) as error:
         raise CliError(f"--out {out}: {error}") from None
     seconds = time.perf_counter() - start

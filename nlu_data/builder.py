@@ -154,11 +154,38 @@ class Corpus:
         return curated or (VerbForm.parse(key),)
 
 
+class TaskPicker:
+    """Draws tasks so that a verb class's share goes with (its number of narrations)**balance.
+
+    EPIC-KITCHENS narrates what a cook does, so "take" and "put" outnumber "peel" 40 to 1
+    and "water" 600 to 1; a model trained on narration frequency barely learns the rare
+    requests. `balance` 1.0 keeps the narration frequency (exactly `rng.choice(tasks)`, same
+    draws), 0.0 gives every verb class the same share, in between flattens the tail."""
+
+    def __init__(self, tasks: list[Task], balance: float = 1.0) -> None:
+        if not 0.0 <= balance <= 1.0:
+            raise ValueError(f"verb balance must be between 0 and 1, got {balance}")
+        self.tasks = tasks
+        self.balance = balance
+        groups: dict[str, list[Task]] = {}
+        for task in tasks:
+            groups.setdefault(task.verb, []).append(task)
+        self.groups = [groups[verb] for verb in sorted(groups)]
+        self.weights = [(float(len(group)) ** balance, group) for group in self.groups]
+
+    def __call__(self, rng: random.Random) -> Task:
+        if self.balance == 1.0:
+            return rng.choice(self.tasks)
+        return rng.choice(_weighted(rng, self.weights))
+
+
 class Builder:
     """Turns (corpus, wanted outcome, rng) into a Sample or None."""
 
-    def __init__(self, corpus: Corpus) -> None:
+    def __init__(self, corpus: Corpus, verb_balance: float = 1.0) -> None:
         self.corpus = corpus
+        self.pick_one = TaskPicker(corpus.one, verb_balance)
+        self.pick_two = TaskPicker(corpus.two, verb_balance)
         lang = language()
         self.lang = lang
         self.pools = {k: tuple(v) for k, v in lang["coco_pools"].items()}
@@ -371,7 +398,7 @@ class Builder:
     def one_entity(self, pointing: bool, outcome: str, rng: random.Random) -> Sample | None:
         """One-object requests; `outcome` is "api" (p=no), "api_hint"/"api_generic" or a
         response key (p=yes)."""
-        task = rng.choice(self.corpus.one)
+        task = self.pick_one(rng)
         carry = rng.random() < (0.3 if pointing else 0.18)
         if carry:
             task = Task("carry", self.carry_forms, (rng.choice(self.corpus.carryable),), None, task.narration)
@@ -450,7 +477,7 @@ class Builder:
             if task.things[0].phrase == task.things[1].phrase:
                 return None
         else:
-            task = rng.choice(self.corpus.two)
+            task = self.pick_two(rng)
         slot = None
         hint = None
         nps, args, labels = [], [], []

@@ -105,14 +105,15 @@ class SplitGenerator:
         return samples
 
 
-def generate_split(epic: Path, split: str, size: int, seed: int) -> list[Sample]:
-    """All samples of one split, built from that split's narration file only."""
+def generate_split(epic: Path, split: str, size: int, seed: int, verb_balance: float = 1.0) -> list[Sample]:
+    """All samples of one split, built from that split's narration file only
+    (`verb_balance`: see builder.TaskPicker)."""
     narrations = read_narrations(epic / SPLIT_FILES[split])
     verbs = read_verb_classes(epic / "verb_classes.csv")
     nouns = read_noun_classes(epic / "noun_classes.csv")
     corpus = Corpus(narrations, verbs, nouns)
     rng = random.Random(f"dialog-agent-nlu/{seed}/{split}")
-    return SplitGenerator(Builder(corpus), rng).generate(size)
+    return SplitGenerator(Builder(corpus, verb_balance), rng).generate(size)
 
 
 def _jsonl(samples: list[Sample]) -> bytes:
@@ -124,7 +125,7 @@ def holds_dataset(out: Path) -> bool:
 
 
 def write_dataset(out: Path, splits: dict[str, list[Sample]], seed: int, *, overwrite: bool,
-                  with_hf: bool = True) -> dict:
+                  with_hf: bool = True, verb_balance: float = 1.0) -> dict:
     """Write JSONL, meta.json and the `datasets` copy into a temp dir beside `out`, then
     move it in: an interrupted run leaves no half dataset behind."""
     out = Path(out)
@@ -138,8 +139,8 @@ def write_dataset(out: Path, splits: dict[str, list[Sample]], seed: int, *, over
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
     try:
-        meta = {"generator_version": GENERATOR_VERSION, "seed": seed, "sizes": {}, "sha256": {},
-                "categories": {}}
+        meta = {"generator_version": GENERATOR_VERSION, "seed": seed, "verb_balance": verb_balance,
+                "sizes": {}, "sha256": {}, "categories": {}}
         for split, samples in splits.items():
             data = _jsonl(samples)
             (tmp / f"{split}.jsonl").write_bytes(data)

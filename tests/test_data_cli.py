@@ -77,7 +77,8 @@ def test_overwrite_never_replaces_a_folder_of_other_files(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("option, value", [("--size", "many"), ("--size", "0"), ("--seed", "-1"),
-                                           ("--val-size", "1.5")])
+                                           ("--val-size", "1.5"), ("--verb-balance", "2"),
+                                           ("--verb-balance", "half")])
 def test_bad_option_values_are_rejected(tmp_path, capsys, option, value):
     with pytest.raises(SystemExit) as stop:
         main(["data", "generate", "--out", str(tmp_path / "o"), option, value])

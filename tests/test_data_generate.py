@@ -166,3 +166,22 @@ def test_get_or_grab_it_for_me_is_always_a_delivery():
              and not re.search(r"\b(out|off|from)\b", parse_source(s["source"]).utterance.lower())]
     assert len(asked) >= 20
     assert all(s["verb"] == "carry" for s in asked), [s["source"] for s in asked if s["verb"] != "carry"][:5]
+
+
+def test_verb_balance_gives_rare_verb_classes_more_samples_and_one_keeps_the_old_draws():
+    """EPIC narrates "take" and "put" far more often than "peel" or "water": a lower
+    --verb-balance moves samples from the frequent classes to the rare ones; 1.0 is the
+    narration frequency, draw for draw."""
+    def verbs(samples):
+        return Counter(s.meaning.split(" ")[0] for s in samples if not s.meaning.startswith("carry"))
+
+    natural = generate_split(epic_dir(), "train", 1500, seed=2)
+    assert [s.source for s in generate_split(epic_dir(), "train", 1500, seed=2, verb_balance=1.0)] == \
+        [s.source for s in natural]
+    flat = generate_split(epic_dir(), "train", 1500, seed=2, verb_balance=0.3)
+    frequent = ("put", "take", "insert")
+    share = lambda counts: sum(counts[v] for v in frequent) / sum(counts.values())  # noqa: E731
+    assert share(verbs(flat)) < 0.75 * share(verbs(natural))
+    assert len(verbs(flat)) > len(verbs(natural))  # more verb classes show up at all
+    with pytest.raises(ValueError, match="verb balance"):
+        generate_split(epic_dir(), "train", 10, seed=2, verb_balance=1.5)
