@@ -96,25 +96,26 @@ def _cut_short(start: int, length: int, said: list[str]) -> bool:
     end = start + length
     if end < len(said) and _content(said[end]):
         return True
+    return _modifiers_from(start, said) < start
+
+
+def _modifiers_from(start: int, said: list[str]) -> int:
+    """Where the modifiers before the span at `start` begin, when a phrase's opening word
+    precedes them ("the toast bread bag": at "toast"); `start` when none do (in "squeeze
+    lemon juice" nothing opens the phrase, and "squeeze" may be the verb)."""
     first = start
     while first >= 1 and _content(said[first - 1]):
         first -= 1
-    return first < start and first >= 1 and said[first - 1] in PHRASE_OPENERS
+    return first if first >= 1 and said[first - 1] in PHRASE_OPENERS else start
 
 
 def _whole_span(start: int, length: int, said: list[str]) -> tuple[int, int]:
-    """The whole noun phrase around a cut-short span, as (start, end): nouns that follow
-    ("hair" -> "hair dryer"), and modifiers back to the phrase's opening word ("mitt" of "the
-    oven mitt" -> "oven mitt"; "juice" of "squeeze lemon juice" stays, no opener)."""
+    """The whole noun phrase around a cut-short span, as (start, end): the nouns that follow
+    ("hair" -> "hair dryer") and the modifiers before ("mitt" -> "oven mitt")."""
     end = start + length
     while end < len(said) and _content(said[end]):
         end += 1
-    first = start
-    while first >= 1 and _content(said[first - 1]):
-        first -= 1
-    if first < start and (first == 0 or said[first - 1] not in PHRASE_OPENERS):
-        first = start  # no opening word before the modifiers: they may be the verb
-    return first, end
+    return _modifiers_from(start, said), end
 
 
 def whole_phrases(call: ApiCall, utterance: str) -> ApiCall | None:
