@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import argparse
-import os
 
 from cli.errors import CliError
 
@@ -120,7 +119,7 @@ def run(args) -> int:
     except KeyboardInterrupt:
         console.print(f"interrupted: state saved in {args.out}/train_state (continue with --resume)")
         return 130
-    if os.environ.get("RANK", "0") != "0":
+    if not card.get("main_process", True):
         return 0  # under torchrun / accelerate launch only the main process reports
     metrics = card.get("metrics", {})
     console.print(

@@ -498,6 +498,7 @@ def train(options: TrainOptions, console=None) -> dict:
     accelerator.wait_for_everyone()  # the other processes read the card the main one wrote
     card = json.loads((out_dir / "model_card.json").read_text())
     card["stop_reason"] = stop_reason
+    card["main_process"] = main  # under torchrun / accelerate launch only the main one reports
     if interrupted:
         raise KeyboardInterrupt
     return card
