@@ -57,6 +57,10 @@ sys.path.insert(0, str(Path(__file__).parent))
     ("throw #empty", "throw that away, it's empty", "not a thing"),  # says what it is
     ("move #, left", "move this a bit to the left", "content"),  # a direction is no thing
     ("cut #sandwich, half", "cut the sandwich in half", "content"),
+    ("carry glass", "bring me a glass of water", "partial"),  # "of water" is part of the phrase
+    ("carry glass of water", "bring me a glass of water", None),
+    ("carry cup of coffee, coffee", "bring me a cup of coffee", "overlap"),
+    ("put lid, container lid", "put the lid on the container lid", None),  # "the lid" stands apart
 ])
 def test_misfit_names_the_rule_a_meaning_breaks(meaning, utterance, rule):
     assert misfit(parse_meaning(meaning), utterance) == rule
@@ -69,6 +73,7 @@ def test_misfit_names_the_rule_a_meaning_breaks(meaning, utterance, rule):
     ("carry soy milk", "my soy milk carton, please, would you.", "carry soy milk carton"),
     ("carry #hair, kitchen", "bring the hair dryer to the kitchen", "carry #hair dryer, kitchen"),
     ("carry slow, pot", "bring a pot to the slow cooker", "carry slow cooker, pot"),  # still misfits: order
+    ("carry cup", "i would like a cup of coffee, bring me one", "carry cup of coffee"),
     ("carry pot lid, hallway", "carry the pot lid to the hallway please", None),  # nothing cut short
     ("squeeze juice", "squeeze lemon juice", None),  # no opening word: "squeeze" may be the verb
     ("put lid, oven", "put the lid on the oven lid", "put lid, oven lid"),  # "the lid" is whole already

@@ -14,7 +14,8 @@ the generator writes) rule those out:
   thing", "the object", "what I'm pointing at");
 - nothing dropped: "to the kitchen", "into my bag" is an argument of its own;
 - whole phrase: an argument is the whole noun phrase said, not part of it ("hair" of "the
-  hair dryer", "mitt" of "the oven mitt");
+  hair dryer", "mitt" of "the oven mitt", "cup" of "a cup of coffee");
+- no overlap: the two arguments are different words ("carry cup of coffee, coffee");
 - content: an argument names a thing, so it is never only pronouns, particles, request
   verbs or politeness ("put please", "take up", "carry bring", "put #, on"), never a
   direction ("the left", "in half"), and never the API verb itself ("water #water" for
@@ -96,7 +97,19 @@ def _cut_short(start: int, length: int, said: list[str]) -> bool:
     end = start + length
     if end < len(said) and _content(said[end]):
         return True
+    if _of_phrase_end(end, said) > end:
+        return True
     return _modifiers_from(start, said) < start
+
+
+def _of_phrase_end(end: int, said: list[str]) -> int:
+    """Where "of ..." after a span ends: "a cup" + "of coffee", "a slice" + "of pizza"
+    (`end` when no "of" and noun follow)."""
+    if end + 1 < len(said) and said[end] == "of" and _content(said[end + 1]):
+        end += 1
+        while end < len(said) and _content(said[end]):
+            end += 1
+    return end
 
 
 def _modifiers_from(start: int, said: list[str]) -> int:
@@ -115,7 +128,7 @@ def _whole_span(start: int, length: int, said: list[str]) -> tuple[int, int]:
     end = start + length
     while end < len(said) and _content(said[end]):
         end += 1
-    return _modifiers_from(start, said), end
+    return _modifiers_from(start, said), _of_phrase_end(end, said)
 
 
 def whole_phrases(call: ApiCall, utterance: str) -> ApiCall | None:
@@ -181,7 +194,7 @@ def _deictic_before(start: int, utterance: list[str]) -> bool:
 
 def misfit(call: ApiCall, utterance: str) -> str | None:
     """The first rule `call` breaks for `utterance` ("content", "partial", "not a thing",
-    "dropped", "order", "deixis", "reference"), or None."""
+    "overlap", "dropped", "order", "deixis", "reference"), or None."""
     said = _TOKEN.findall(utterance.lower())
     spans = [words(arg.lstrip("#")) for arg in call.args]
     for span in spans:
@@ -195,6 +208,9 @@ def misfit(call: ApiCall, utterance: str) -> str | None:
             return "partial"
         if where and all(_is_verb_or_predicate(s, len(span), said) for s in where):
             return "not a thing"
+    if len(call.args) == 2 and found[0] and found[1] and not any(
+            a + len(spans[0]) <= b or b + len(spans[1]) <= a for a in found[0] for b in found[1]):
+        return "overlap"
     if len(call.args) == 1 and _dropped(spans[0], found[0], said):
         return "dropped"
     starts = [where if span else _referring(said) for span, where in zip(spans, found)]
