@@ -31,23 +31,8 @@ def _transposed(module) -> torch.Tensor:
 
 @dataclass
 class _Layer:
-    self_norm: torch.Tensor
-    qkv: torch.Tensor  # (d, 3*inner)
-    self_out: torch.Tensor
-    cross_norm: torch.Tensor
-    cross_q: torch.Tensor
-    cross_k: torch.Tensor
-    cross_v: torch.Tensor
-    cross_out: torch.Tensor
-    ff_norm: torch.Tensor
-    wi: torch.Tensor | None
-    wi_0: torch.Tensor | None
-    wi_1: torch.Tensor | None
-    wo: torch.Tensor
+    """One T5 block's weights: self-attention, cross-attention (decoder blocks only), FFN."""
 
-
-@dataclass
-class _EncoderLayer:
     self_norm: torch.Tensor
     qkv: torch.Tensor  # (d, 3*inner)
     self_out: torch.Tensor
@@ -56,6 +41,37 @@ class _EncoderLayer:
     wi_0: torch.Tensor | None
     wi_1: torch.Tensor | None
     wo: torch.Tensor
+    cross_norm: torch.Tensor | None = None
+    cross_q: torch.Tensor | None = None
+    cross_k: torch.Tensor | None = None
+    cross_v: torch.Tensor | None = None
+    cross_out: torch.Tensor | None = None
+
+
+def _layer(block) -> _Layer:
+    """The weights of an encoder block ([self, ff]) or a decoder block ([self, cross, ff]),
+    linear ones as (in, out) matrices (see _transposed)."""
+    w = _transposed
+    attention = block.layer[0].SelfAttention
+    ff_block = block.layer[-1]
+    ff = ff_block.DenseReluDense
+    gated = hasattr(ff, "wi_0")
+    layer = _Layer(
+        self_norm=w(block.layer[0].layer_norm),
+        qkv=torch.cat([w(attention.q), w(attention.k), w(attention.v)], dim=1),
+        self_out=w(attention.o),
+        ff_norm=w(ff_block.layer_norm),
+        wi=None if gated else w(ff.wi),
+        wi_0=w(ff.wi_0) if gated else None,
+        wi_1=w(ff.wi_1) if gated else None,
+        wo=w(ff.wo),
+    )
+    if len(block.layer) == 3:
+        cross = block.layer[1].EncDecAttention
+        layer.cross_norm = w(block.layer[1].layer_norm)
+        layer.cross_q, layer.cross_k, layer.cross_v = w(cross.q), w(cross.k), w(cross.v)
+        layer.cross_out = w(cross.o)
+    return layer
 
 
 @dataclass
@@ -87,59 +103,15 @@ class FastT5Decoder:
             self.device = self.embed.device
             self.lm_head = model.lm_head.weight.detach().float().t().contiguous()  # (d, vocab)
             self.final_norm = model.decoder.final_layer_norm.weight.detach().float()
-            self.layers = [self._layer(block) for block in model.decoder.block]
+            self.layers = [_layer(block) for block in model.decoder.block]
             attention = model.decoder.block[0].layer[0].SelfAttention
             bias = attention.compute_bias(max_length, max_length, device=self.embed.device)
             self.position_bias = bias[0].detach().float()  # (heads, q, k)
             self.encoder_embed = model.encoder.embed_tokens.weight.detach().float()
-            self.encoder_layers = [self._encoder_layer(block) for block in model.encoder.block]
+            self.encoder_layers = [_layer(block) for block in model.encoder.block]
             self.encoder_norm = model.encoder.final_layer_norm.weight.detach().float()
         self._encoder_attention = model.encoder.block[0].layer[0].SelfAttention
         self._encoder_bias = torch.zeros((self.heads, 0, 0), device=self.device)
-
-    @staticmethod
-    def _layer(block) -> _Layer:
-        self_attn = block.layer[0].SelfAttention
-        cross = block.layer[1].EncDecAttention
-        ff = block.layer[2].DenseReluDense
-
-        def w(module):  # a norm's weight, or a linear's weight as (in, out): see _transposed
-            return _transposed(module)
-
-        gated = hasattr(ff, "wi_0")
-        return _Layer(
-            self_norm=w(block.layer[0].layer_norm),
-            qkv=torch.cat([w(self_attn.q), w(self_attn.k), w(self_attn.v)], dim=1),
-            self_out=w(self_attn.o),
-            cross_norm=w(block.layer[1].layer_norm),
-            cross_q=w(cross.q), cross_k=w(cross.k), cross_v=w(cross.v),
-            cross_out=w(cross.o),
-            ff_norm=w(block.layer[2].layer_norm),
-            wi=None if gated else w(ff.wi),
-            wi_0=w(ff.wi_0) if gated else None,
-            wi_1=w(ff.wi_1) if gated else None,
-            wo=w(ff.wo),
-        )
-
-    @staticmethod
-    def _encoder_layer(block) -> _EncoderLayer:
-        attention = block.layer[0].SelfAttention
-        ff = block.layer[1].DenseReluDense
-
-        def w(module):  # a norm's weight, or a linear's weight as (in, out): see _transposed
-            return _transposed(module)
-
-        gated = hasattr(ff, "wi_0")
-        return _EncoderLayer(
-            self_norm=w(block.layer[0].layer_norm),
-            qkv=torch.cat([w(attention.q), w(attention.k), w(attention.v)], dim=1),
-            self_out=w(attention.o),
-            ff_norm=w(block.layer[1].layer_norm),
-            wi=None if gated else w(ff.wi),
-            wi_0=w(ff.wi_0) if gated else None,
-            wi_1=w(ff.wi_1) if gated else None,
-            wo=w(ff.wo),
-        )
 
     def _encoder_position_bias(self, length: int) -> torch.Tensor:
         """(heads, length, length). Bidirectional relative bias depends only on the offset, so
