@@ -57,6 +57,7 @@ sys.path.insert(0, str(Path(__file__).parent))
     ("throw #empty", "throw that away, it's empty", "not a thing"),  # says what it is
     ("move #, left", "move this a bit to the left", "content"),  # a direction is no thing
     ("cut #sandwich, half", "cut the sandwich in half", "content"),
+    ("wash side", "wash the side for me", None),  # the side of a pan is a thing
     ("carry glass", "bring me a glass of water", "partial"),  # "of water" is part of the phrase
     ("carry glass of water", "bring me a glass of water", None),
     ("carry cup of coffee, coffee", "bring me a cup of coffee", "overlap"),
@@ -74,6 +75,9 @@ def test_misfit_names_the_rule_a_meaning_breaks(meaning, utterance, rule):
     ("carry #hair, kitchen", "bring the hair dryer to the kitchen", "carry #hair dryer, kitchen"),
     ("carry slow, pot", "bring a pot to the slow cooker", "carry slow cooker, pot"),  # still misfits: order
     ("carry cup", "i would like a cup of coffee, bring me one", "carry cup of coffee"),
+    ("put the", "please put the muffin now!", "put muffin"),  # only the article was copied
+    ("open my", "would you open up my tabasco?", "open tabasco"),
+    ("wash for", "wash the side for me", None),  # "for" is no noun: nothing to grow
     ("carry pot lid, hallway", "carry the pot lid to the hallway please", None),  # nothing cut short
     ("squeeze juice", "squeeze lemon juice", None),  # no opening word: "squeeze" may be the verb
     ("put lid, oven", "put the lid on the oven lid", "put lid, oven lid"),  # "the lid" is whole already

@@ -28,10 +28,11 @@ the generator writes) rule those out:
 best beam hypothesis that parses and fits; when none fits it falls back to the best one
 that parses, so the checks can only re-order what the model proposed.
 
-`whole_phrases` mends the one error the model makes most often on compound nouns it has
-seen rarely: it copies the head and drops the modifier ("lid" of "the pot lid", "bread" of
-"toast bread"). The mended call is the same meaning with each cut-short argument grown to
-the whole phrase that was said; the runtime uses it only when it then fits.
+`whole_phrases` mends the errors the model makes most often on nouns it has seen rarely: it
+copies the head of a compound and drops the modifier ("lid" of "the pot lid", "bread" of
+"toast bread"), or copies only the article before a rare noun ("put the" for "put the
+muffin"). The mended call is the same meaning with each such argument grown to the whole
+phrase that was said; the runtime uses it only when it then fits.
 """
 from __future__ import annotations
 
@@ -67,9 +68,10 @@ PLACE_PREPOSITIONS = frozenset({"to", "into", "onto", "in", "on", "inside", "und
 # Words a noun phrase follows: "the oven mitt", "pick up bread crumb", "open up slow cooker".
 PHRASE_OPENERS = DETERMINERS | {"up", "down", "out", "off", "on", "in", "into", "onto", "from",
                                 "with", "away", "over"}
-# "to the left", "in half": a direction or a manner, not a place or a thing.
-DIRECTIONS = frozenset({"left", "right", "side", "top", "bottom", "middle", "edge", "corner", "end", "way",
-                        "half", "halves"})
+# "to the left": a direction, not a place to take something to.
+DIRECTIONS = frozenset({"left", "right", "side", "top", "bottom", "middle", "edge", "corner", "end", "way"})
+# "to the left", "in half": never a thing on their own ("the side" of a pan may be).
+NOT_THINGS = frozenset({"left", "right", "half", "halves"})
 # Determiners that only ever open a noun phrase ("that" also opens a clause: "... the book
 # that would be great").
 ARTICLES = frozenset({"the", "a", "an", "my", "your", "our", "their", "his", "some"})
@@ -134,15 +136,27 @@ def _whole_span(start: int, length: int, said: list[str]) -> tuple[int, int]:
 def whole_phrases(call: ApiCall, utterance: str) -> ApiCall | None:
     """`call` with every argument that is only part of its noun phrase grown to the whole
     phrase ("carry lid, hallway" for "carry the pot lid to the hallway" -> "carry pot lid,
-    hallway"); None when no argument is cut short (or a cut-short one is said twice)."""
+    hallway"), and every argument that is only the article moved to the noun phrase it opens
+    ("put the" for "put the muffin now" -> "put muffin": a word the model has rarely seen
+    is hard to copy); None when nothing needs mending (or a cut-short one is said twice)."""
     said = _TOKEN.findall(utterance.lower())
     args = list(call.args)
     changed = False
     for k, arg in enumerate(call.args):
         span = words(arg.lstrip("#"))
         where = _starts(span, said)
-        if not span or not where or not all(_cut_short(s, len(span), said) for s in where):
+        if not span or not where:
             continue
+        if all(w in ARTICLES for w in span):  # "put the" for "put the muffin": the noun after it
+            first = where[0] + len(span)
+            if len(where) > 1 or first >= len(said) or not _content(said[first]):
+                continue
+            first, end = _whole_span(first, 1, said)
+            args[k] = ("#" if arg.startswith("#") else "") + " ".join(said[first:end])
+            changed = True
+            continue
+        if not (_content(span[0]) and _content(span[-1])) or not all(_cut_short(s, len(span), said) for s in where):
+            continue  # only a noun phrase grows: "for" of "wash the side for me" is none
         if len(where) > 1:
             return None  # which of the two phrases was meant is not ours to guess
         first, end = _whole_span(where[0], len(span), said)
@@ -202,7 +216,7 @@ def misfit(call: ApiCall, utterance: str) -> str | None:
             return "content"
     found = [_starts(span, said) for span in spans]
     for span, where in zip(spans, found):
-        if span and all(w in DIRECTIONS for w in span):
+        if span and all(w in NOT_THINGS for w in span):
             return "content"
         if where and all(_cut_short(s, len(span), said) for s in where):
             return "partial"

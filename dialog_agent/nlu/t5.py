@@ -171,7 +171,7 @@ class T5NLU:
         """`hyp` with its cut-short arguments grown to the whole phrase said
         (`consistency.whole_phrases`), when that mended meaning parses and fits."""
         call = parse_meaning(hyp)
-        if misfit(decision.read_as or call, source.utterance) != "partial":
+        if misfit(decision.read_as or call, source.utterance) not in ("partial", "content"):
             return None
         grown = whole_phrases(call, source.utterance)
         if grown is None:
