@@ -17,6 +17,7 @@ from dialog_agent.labels import COCO_LABELS, pluralize
 
 SYNONYMS_FILE = Path(__file__).resolve().parent / "data" / "coco_synonyms.yaml"
 GENERIC_FILE = Path(__file__).resolve().parent / "data" / "generic_references.yaml"
+ROOMS_FILE = Path(__file__).resolve().parent / "data" / "rooms.yaml"
 
 
 @lru_cache(maxsize=1)
@@ -60,6 +61,21 @@ def resolve_hint(noun: str) -> str | None:
         if tail in table:
             return table[tail]
     return None
+
+
+@lru_cache(maxsize=1)
+def rooms() -> tuple[str, ...]:
+    """The rooms of a home a robot can be sent to (`data/rooms.yaml`), in file order."""
+    data = yaml.safe_load(ROOMS_FILE.read_text(encoding="utf-8")) or {}
+    return tuple(_normalise(str(room)) for room in data.get("rooms", []))
+
+
+def is_room(noun: str) -> bool:
+    """"the kitchen", "kids room": a place to send things to, not a container."""
+    words = _normalise(noun).split(" ")
+    while len(words) > 1 and words[0] in _DETERMINERS:
+        words = words[1:]
+    return " ".join(words) in rooms()
 
 
 @lru_cache(maxsize=1)

@@ -26,7 +26,11 @@ class Frame:
 
 @lru_cache(maxsize=1)
 def language() -> dict[str, Any]:
-    return yaml.safe_load(LANGUAGE_FILE.read_text(encoding="utf-8"))
+    from dialog_agent.lexicon import rooms
+
+    data = yaml.safe_load(LANGUAGE_FILE.read_text(encoding="utf-8"))
+    data["destination_rooms"] = list(rooms())
+    return data
 
 
 def _frames(section: str, prefix: str = "") -> tuple[Frame, ...]:

@@ -75,10 +75,9 @@ carry_two_clauses: ["bring {x} to {y}", "carry {x} to {y}", "take {x} to {y}",
 
 # Destinations outside the camera's view: rooms of a home and people. A robot is sent there
 # ("bring this to the kitchen", "take the book to grandma"); they are never pointed at and
-# never a candidate object. The argument is the bare name ("kitchen", "wife").
-destination_rooms: [kitchen, living room, bedroom, bathroom, office, hallway, dining room,
-  garage, garden, balcony, kids room, laundry room, basement, study, pantry, hall, lounge,
-  nursery, patio, guest room, attic, porch, terrace, utility room, cellar, spare room]
+# never a candidate object. The argument is the bare name ("kitchen", "wife"). The rooms
+# live in dialog_agent/data/rooms.yaml (the NLU runtime needs them too) and are loaded
+# into `destination_rooms`.
 destination_people: [grandma, grandpa, mom, dad, wife, husband, son, daughter, friend,
   neighbour, guest, baby, sister, brother, boss, mum, granny, aunt, uncle, kids, children]
 # People said without "my"/"the" as often as with them.

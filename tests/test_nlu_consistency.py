@@ -58,6 +58,9 @@ sys.path.insert(0, str(Path(__file__).parent))
     ("move #, left", "move this a bit to the left", "content"),  # a direction is no thing
     ("cut #sandwich, half", "cut the sandwich in half", "content"),
     ("wash side", "wash the side for me", None),  # the side of a pan is a thing
+    ("insert box, hall", "place the box in the hall", "room"),  # nothing is inserted into a room
+    ("put box, hall", "place the box in the hall", None),
+    ("insert box, bin", "place the box in the bin", None),
     ("carry glass", "bring me a glass of water", "partial"),  # "of water" is part of the phrase
     ("carry glass of water", "bring me a glass of water", None),
     ("carry cup of coffee, coffee", "bring me a cup of coffee", "overlap"),

@@ -16,6 +16,7 @@ the generator writes) rule those out:
 - whole phrase: an argument is the whole noun phrase said, not part of it ("hair" of "the
   hair dryer", "mitt" of "the oven mitt", "cup" of "a cup of coffee");
 - no overlap: the two arguments are different words ("carry cup of coffee, coffee");
+- a room is no container: "put the box in the hall" is `put`, never `insert`;
 - content: an argument names a thing, so it is never only pronouns, particles, request
   verbs or politeness ("put please", "take up", "carry bring", "put #, on"), never a
   direction ("the left", "in half"), and never the API verb itself ("water #water" for
@@ -38,7 +39,7 @@ from __future__ import annotations
 
 import re
 
-from dialog_agent.lexicon import is_generic_reference
+from dialog_agent.lexicon import is_generic_reference, is_room
 from dialog_agent.nlu_io import ApiCall
 
 _WORD = re.compile(r"[a-z0-9]+(?:'[a-z]+)?")
@@ -208,7 +209,7 @@ def _deictic_before(start: int, utterance: list[str]) -> bool:
 
 def misfit(call: ApiCall, utterance: str) -> str | None:
     """The first rule `call` breaks for `utterance` ("content", "partial", "not a thing",
-    "overlap", "dropped", "order", "deixis", "reference"), or None."""
+    "overlap", "room", "dropped", "order", "deixis", "reference"), or None."""
     said = _TOKEN.findall(utterance.lower())
     spans = [words(arg.lstrip("#")) for arg in call.args]
     for span in spans:
@@ -225,6 +226,8 @@ def misfit(call: ApiCall, utterance: str) -> str | None:
     if len(call.args) == 2 and found[0] and found[1] and not any(
             a + len(spans[0]) <= b or b + len(spans[1]) <= a for a in found[0] for b in found[1]):
         return "overlap"
+    if call.verb == "insert" and len(call.args) == 2 and is_room(call.args[1].lstrip("#")):
+        return "room"
     if len(call.args) == 1 and _dropped(spans[0], found[0], said):
         return "dropped"
     starts = [where if span else _referring(said) for span, where in zip(spans, found)]
