@@ -72,10 +72,7 @@ def rooms() -> tuple[str, ...]:
 
 def is_room(noun: str) -> bool:
     """"the kitchen", "kids room": a place to send things to, not a container."""
-    words = _normalise(noun).split(" ")
-    while len(words) > 1 and words[0] in _DETERMINERS:
-        words = words[1:]
-    return " ".join(words) in rooms()
+    return _without_determiners(noun) in rooms()
 
 
 @lru_cache(maxsize=1)
@@ -87,11 +84,16 @@ def _generic_words() -> frozenset[str]:
 def is_generic_reference(noun: str) -> bool:
     """True for words that point without naming a kind ("thing", "that fruit", "this drink").
     A phrase that names a COCO class ("soft toy" -> teddy bear) is never generic."""
+    phrase = _without_determiners(noun)
+    return phrase in _generic_words() and resolve_hint(phrase) is None
+
+
+def _without_determiners(noun: str) -> str:
+    """"that fruit" -> "fruit", "the kids room" -> "kids room" (normalised; a lone "that" stays)."""
     words = _normalise(noun).split(" ")
     while len(words) > 1 and words[0] in _DETERMINERS:
         words = words[1:]
-    phrase = " ".join(words)
-    return phrase in _generic_words() and resolve_hint(phrase) is None
+    return " ".join(words)
 
 
 _DETERMINERS = frozenset({"this", "that", "these", "those", "the", "a", "an", "my", "your"})

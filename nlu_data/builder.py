@@ -170,8 +170,7 @@ class TaskPicker:
         groups: dict[str, list[Task]] = {}
         for task in tasks:
             groups.setdefault(task.verb, []).append(task)
-        self.groups = [groups[verb] for verb in sorted(groups)]
-        self.weights = [(float(len(group)) ** balance, group) for group in self.groups]
+        self.weights = [(float(len(groups[verb])) ** balance, groups[verb]) for verb in sorted(groups)]
 
     def __call__(self, rng: random.Random) -> Task:
         if self.balance == 1.0:

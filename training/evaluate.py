@@ -19,7 +19,7 @@ def evaluate(nlu, data: Path, *, num_beams: int = 4, limit: int | None = None, s
     report = score([s.source for s in samples], [s.target for s in samples], [p.text for p in predictions])
     info = {"file": str(path), "samples": len(samples), "beams": num_beams, "seconds": round(seconds, 2),
             "fallback_rank_used": sum(p.rank > 0 for p in predictions),
-            "mended": sum(getattr(p, "mended_from", None) is not None for p in predictions)}
+            "mended": sum(p.mended_from is not None for p in predictions)}
     return report, info
 
 

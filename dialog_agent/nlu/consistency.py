@@ -80,6 +80,10 @@ ARTICLES = frozenset({"the", "a", "an", "my", "your", "our", "their", "his", "so
 COPULAS = frozenset({"is", "are", "was", "were", "it's", "that's", "they're", "looks", "seems"})
 
 
+# The rules `whole_phrases` can mend: a short-copied argument.
+MENDABLE = frozenset({"partial", "content"})
+
+
 def words(text: str) -> list[str]:
     return _WORD.findall(text.lower())
 
@@ -97,12 +101,7 @@ def _cut_short(start: int, length: int, said: list[str]) -> bool:
     """Is the span at `start` only part of its noun phrase? "hair" of "the hair dryer" (a
     noun follows), "mitt" of "the oven mitt", "bag" of "the toast bread bag" (modifiers sit
     between the phrase's opening word and the span)."""
-    end = start + length
-    if end < len(said) and _content(said[end]):
-        return True
-    if _of_phrase_end(end, said) > end:
-        return True
-    return _modifiers_from(start, said) < start
+    return _whole_span(start, length, said) != (start, start + length)
 
 
 def _of_phrase_end(end: int, said: list[str]) -> int:
@@ -149,20 +148,17 @@ def whole_phrases(call: ApiCall, utterance: str) -> ApiCall | None:
         if not span or not where:
             continue
         if all(w in ARTICLES for w in span):  # "put the" for "put the muffin": the noun after it
-            first = where[0] + len(span)
-            if len(where) > 1 or first >= len(said) or not _content(said[first]):
+            noun = where[0] + len(span)
+            if len(where) > 1 or noun >= len(said) or not _content(said[noun]):
                 continue
-            first, end = _whole_span(first, 1, said)
-            args[k] = ("#" if arg.startswith("#") else "") + " ".join(said[first:end])
-            changed = True
-            continue
-        if not (_content(span[0]) and _content(span[-1])) or not all(_cut_short(s, len(span), said) for s in where):
-            continue  # only a noun phrase grows: "for" of "wash the side for me" is none
-        if len(where) > 1:
-            return None  # which of the two phrases was meant is not ours to guess
-        first, end = _whole_span(where[0], len(span), said)
-        grown = " ".join(said[first:end])
-        args[k] = ("#" if arg.startswith("#") else "") + grown
+            first, end = _whole_span(noun, 1, said)
+        else:
+            if not (_content(span[0]) and _content(span[-1])) or not all(_cut_short(s, len(span), said) for s in where):
+                continue  # only a noun phrase grows: "for" of "wash the side for me" is none
+            if len(where) > 1:
+                return None  # which of the two phrases was meant is not ours to guess
+            first, end = _whole_span(where[0], len(span), said)
+        args[k] = ("#" if arg.startswith("#") else "") + " ".join(said[first:end])
         changed = True
     return ApiCall(call.verb, tuple(args)) if changed else None
 

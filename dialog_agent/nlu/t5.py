@@ -17,7 +17,7 @@ from typing import Sequence
 from dialog_agent.decision import Decision, decide
 from dialog_agent.lexicon import resolve_hint
 from dialog_agent.nlu.checkpoint import CheckpointError, load_t5, read_card
-from dialog_agent.nlu.consistency import misfit, whole_phrases
+from dialog_agent.nlu.consistency import MENDABLE, misfit, whole_phrases
 from dialog_agent.nlu.encoding import (
     SPIECE_FILE,
     Tokenizer,
@@ -154,9 +154,12 @@ class T5NLU:
                 first_error = first_error or str(error)
                 continue
             prediction = NluPrediction(source=text, text=decision.text, meaning=hyp, decision=decision, rank=rank)
-            if not self.fit_checks or self._fits(hyp, decision, source.utterance):
+            if not self.fit_checks:
                 return prediction
-            mended = self._mended(source, hyp, decision)
+            rule = self._misfit(hyp, decision, source.utterance)
+            if rule is None:
+                return prediction
+            mended = self._mended(source, hyp) if rule in MENDABLE else None
             if mended is not None:
                 meaning, decision = mended
                 return NluPrediction(source=text, text=decision.text, meaning=meaning, decision=decision,
@@ -167,13 +170,10 @@ class T5NLU:
         top = hypotheses[0] if hypotheses else ""
         return NluPrediction(source=text, text="", meaning=top, malformed=first_error or "no output")
 
-    def _mended(self, source, hyp: str, decision: Decision) -> tuple[str, Decision] | None:
-        """`hyp` with its cut-short arguments grown to the whole phrase said
+    def _mended(self, source, hyp: str) -> tuple[str, Decision] | None:
+        """`hyp` with its short-copied arguments grown to the whole phrase said
         (`consistency.whole_phrases`), when that mended meaning parses and fits."""
-        call = parse_meaning(hyp)
-        if misfit(decision.read_as or call, source.utterance) not in ("partial", "content"):
-            return None
-        grown = whole_phrases(call, source.utterance)
+        grown = whole_phrases(parse_meaning(hyp), source.utterance)
         if grown is None:
             return None
         meaning = grown.format()
@@ -181,12 +181,12 @@ class T5NLU:
             mended = self._decide(source, meaning)
         except TargetGrammarError:
             return None
-        return (meaning, mended) if self._fits(meaning, mended, source.utterance) else None
+        return (meaning, mended) if self._misfit(meaning, mended, source.utterance) is None else None
 
     @staticmethod
-    def _fits(hyp: str, decision: Decision, utterance: str) -> bool:
-        """Check the meaning as decided (`decide` may have moved its `#`)."""
-        return misfit(decision.read_as or parse_meaning(hyp), utterance) is None
+    def _misfit(hyp: str, decision: Decision, utterance: str) -> str | None:
+        """The fit rule the meaning breaks, checked as decided (`decide` may have moved its `#`)."""
+        return misfit(decision.read_as or parse_meaning(hyp), utterance)
 
     def _decide(self, source, hyp: str) -> Decision:
         if self.target_field == "meaning":
