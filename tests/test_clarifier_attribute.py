@@ -122,14 +122,9 @@ def test_an_unreadable_image_falls_back_on_the_attributes(clarifier, tmp_path):
 
 
 def test_the_clarifier_bench_reports_latencies(tmp_path):
-    import importlib.util
-    from pathlib import Path
-
-    script = Path(__file__).resolve().parents[1] / "scripts" / "bench_clarifier.py"
-    spec = importlib.util.spec_from_file_location("bench_clarifier", script)
-    bench = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(bench)
     import argparse
+
+    from dialog_agent.bench import clarifier as bench
 
     parser = argparse.ArgumentParser()
     bench.add_arguments(parser)

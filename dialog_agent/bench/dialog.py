@@ -1,0 +1,260 @@
+"""Benchmark one dialog turn (NLU + clarifier + state update) with the embedded defaults.
+
+Target (issue 4): p95 <= 50 ms per turn on 2 CPU cores. A turn is one `manager.say(...)`:
+a query that gets a follow-up question ("bring me that cup" on two pointed cups), or the
+clarification that resolves it ("the green one": clarifier on the crops + NLU re-run on the
+original query). Both kinds are timed; the NLU and clarifier shares are reported too.
+
+    python scripts/bench_dialog.py [--turns 200] [--scene kitchen_table] [--model DIR]
+    dialog-agent bench dialog [same options]
+
+Threads: one turn is one short sequence, so torch's intra-op threads buy nothing; on a
+shared 2-core machine 2 threads made beam-4 turns 5-100x slower (OpenMP spinning against
+other processes), 1 thread kept them at ~20 ms. Hence `--threads 1` by default.
+
+`--nlu keyword` swaps the model for a keyword stand-in (not a model) to time the manager and
+clarifier alone, e.g. before the embedded model exists.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any, Sequence
+
+from dialog_agent.bench.support import BenchError, script_main
+
+TARGET_P95_MS = 50.0
+QUERIES = ("bring me that cup", "wash this cup", "give me that cup please",
+           "pour the milk into that cup", "bring me this", "take that")
+CLARIFICATIONS = ("the red one", "the green one", "the left one", "the right one",
+                  "the red cup", "the green cup")
+
+
+
+class KeywordNLU:
+    """A stand-in that reads a keyword meaning and lets `decide` render it (no model)."""
+
+    VERBS = {"bring": "carry", "give": "carry", "wash": "wash", "pour": "pour", "take": "take"}
+
+    def predict(self, sources: Sequence[str], *, num_beams: int = 4) -> list[str]:
+        from dialog_agent.decision import decide
+        from dialog_agent.labels import COCO_LABELS
+        from dialog_agent.nlu_io import parse_source
+
+        outputs = []
+        for text in sources:
+            source = parse_source(text)
+            words = source.utterance.lower().split()
+            verb = next((self.VERBS[w] for w in words if w in self.VERBS), "take")
+            slot = "#"
+            for i, word in enumerate(words[:-1]):
+                if word in ("this", "that") and words[i + 1] in COCO_LABELS:
+                    slot = "#" + words[i + 1]
+            meaning = f"pour milk, {slot}" if verb == "pour" else f"{verb} {slot}"
+            outputs.append(decide(source.pointing, source.labels, meaning).text)
+        return outputs
+
+
+class Timed:
+    """Wraps an object and adds the seconds spent in the named methods to `seconds`."""
+
+    def __init__(self, inner: Any, methods: Sequence[str]) -> None:
+        self._inner = inner
+        self.seconds = 0.0
+        for name in methods:
+            if callable(getattr(inner, name, None)):
+                setattr(self, name, self._wrap(getattr(inner, name)))
+
+    def _wrap(self, method):
+        def timed(*args, **kwargs):
+            started = time.perf_counter()
+            try:
+                return method(*args, **kwargs)
+            finally:
+                self.seconds += time.perf_counter() - started
+        return timed
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._inner, name)
+
+
+def percentile(values: Sequence[float], q: float) -> float:
+    """Nearest-rank percentile (no interpolation: a reported p95 is a measured turn)."""
+    ordered = sorted(values)
+    if not ordered:
+        return float("nan")
+    rank = max(1, int(-(-q * len(ordered) // 100)))  # ceil(q/100 * n)
+    return ordered[min(rank, len(ordered)) - 1]
+
+
+def summary(values_ms: Sequence[float]) -> dict[str, float]:
+    return {
+        "n": len(values_ms),
+        "p50_ms": percentile(values_ms, 50),
+        "p95_ms": percentile(values_ms, 95),
+        "mean_ms": sum(values_ms) / len(values_ms) if values_ms else float("nan"),
+        "max_ms": max(values_ms) if values_ms else float("nan"),
+    }
+
+
+def _load_average() -> float | None:
+    try:
+        return os.getloadavg()[0]
+    except (AttributeError, OSError):
+        return None
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--turns", type=int, default=200, help="timed turns (default 200)")
+    parser.add_argument("--warmup", type=int, default=10, help="untimed turns first (default 10)")
+    parser.add_argument("--scene", default="kitchen_table",
+                        help="demo scene name or scene JSON file (default kitchen_table)")
+    parser.add_argument("--point", default="3,4",
+                        help="ids pointed at, comma-separated (default 3,4: the two cups)")
+    parser.add_argument("--model", default=None, help="NLU checkpoint directory "
+                        "(default: the embedded model)")
+    parser.add_argument("--nlu", choices=("model", "keyword"), default="model",
+                        help="'keyword' times the manager and clarifier without a model")
+    parser.add_argument("--clarifier", choices=("attribute", "clip"), default="attribute")
+    parser.add_argument("--beams", type=int, default=4, help="beam size (default 4)")
+    parser.add_argument("--threads", type=int, default=1,
+                        help="torch CPU threads (default 1: one short sequence gains nothing "
+                             "from intra-op threads, and on a busy machine 2 threads spin)")
+    parser.add_argument("--json", dest="json_out", default=None, help="write the numbers here")
+
+
+def _scene_path(name: str) -> Path:
+    path = Path(name)
+    if path.suffix == ".json" or path.exists():
+        return path
+    from dialog_agent.scenes import demo_scene_path
+
+    return demo_scene_path(name)
+
+
+def _load_nlu(args: argparse.Namespace) -> tuple[Any, str]:
+    if args.nlu == "keyword":
+        return KeywordNLU(), "keyword stand-in (no model)"
+    import torch
+
+    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.paths import EMBEDDED_NLU_DIR
+
+    torch.set_num_threads(args.threads)
+    where = args.model or str(EMBEDDED_NLU_DIR)
+    try:
+        return (load_nlu(args.model) if args.model else load_nlu()), where
+    except (ValueError, OSError) as error:
+        missing = "embedded NLU model" if not args.model else "NLU model"
+        raise BenchError(
+            f"the {missing} cannot be loaded from {where} ({error}); train one "
+            "(dialog-agent train) or pass --model DIR; --nlu keyword times the manager alone"
+        ) from None
+
+
+def run(args: argparse.Namespace) -> int:
+    from dialog_agent.clarifiers import make_clarifier
+    from dialog_agent.manager import DialogManager, DialogState
+    from dialog_agent.perception.scene_file import SceneFileError, SceneFileProvider, load_scene
+
+    if args.turns < 2:
+        raise BenchError("--turns must be at least 2")
+    if args.beams < 1:
+        raise BenchError("--beams must be at least 1")
+    try:
+        scene = load_scene(_scene_path(args.scene))
+        pointed = [int(v) for v in args.point.split(",") if v.strip()]
+        provider = SceneFileProvider(scene)
+        provider.point(pointed, at=0.0)
+    except (SceneFileError, ValueError) as error:
+        raise BenchError(f"--scene/--point: {error}") from None
+    nlu, nlu_name = _load_nlu(args)
+    timed_nlu = Timed(nlu, ("predict", "predict_detailed"))
+    clarifier = make_clarifier(kind=args.clarifier)
+    timed_clarifier = Timed(clarifier, ("clarify",))
+    timed_clarifier.name = getattr(clarifier, "name", args.clarifier)
+    manager = DialogManager(timed_nlu, timed_clarifier, provider, num_beams=args.beams)
+    cid = manager.start()
+
+    times: dict[str, list[float]] = {"query": [], "clarification": []}
+    cpu_ms: list[float] = []  # process CPU time per turn: the work itself, without waiting
+    nlu_ms: list[float] = []
+    clarifier_ms: list[float] = []
+    resolved = pairs = 0
+    done = timed = 0  # turns run / turns recorded (after the warm-up)
+    pair = 0
+    while timed < args.turns:
+        if manager.state(cid).state not in (DialogState.IDLE, DialogState.RESOLVED,
+                                             DialogState.GAVE_UP):
+            manager.reset(cid)
+        steps = (("query", QUERIES[pair % len(QUERIES)]),
+                 ("clarification", CLARIFICATIONS[pair % len(CLARIFICATIONS)]))
+        pair += 1
+        for kind, text in steps:
+            if kind == "clarification" and (
+                    manager.state(cid).state is not DialogState.AWAITING_CLARIFICATION):
+                break  # the query was resolved at once: nothing to clarify
+            timed_nlu.seconds = timed_clarifier.seconds = 0.0
+            started, cpu_started = time.perf_counter(), time.process_time()
+            turn = manager.say(cid, text)
+            elapsed = (time.perf_counter() - started) * 1000
+            cpu = (time.process_time() - cpu_started) * 1000
+            done += 1
+            if done <= args.warmup:
+                continue
+            times[kind].append(elapsed)
+            cpu_ms.append(cpu)
+            nlu_ms.append(timed_nlu.seconds * 1000)
+            clarifier_ms.append(timed_clarifier.seconds * 1000)
+            if kind == "clarification":
+                pairs += 1
+                resolved += turn.kind == "api_call"
+            timed += 1
+            if timed >= args.turns:
+                break
+
+    every = times["query"] + times["clarification"]
+    result = {
+        "nlu": nlu_name,
+        "clarifier": timed_clarifier.name,
+        "scene": str(scene.path),
+        "pointed": pointed,
+        "beams": args.beams,
+        "threads": args.threads,
+        "all": summary(every),
+        "query": summary(times["query"]),
+        "clarification": summary(times["clarification"]),
+        "cpu_time": summary(cpu_ms),
+        "nlu_share": summary(nlu_ms),
+        "clarifier_share": summary(clarifier_ms),
+        "clarifications_resolved": f"{resolved}/{pairs}",
+        "target_p95_ms": TARGET_P95_MS,
+        "load_average_1m": _load_average(),  # > threads: the numbers include CPU contention
+    }
+    print(f"dialog turn benchmark: NLU {nlu_name}, clarifier {result['clarifier']}, "
+          f"scene {scene.name} pointed {pointed}, beams {args.beams}, threads {args.threads}")
+    for key in ("all", "query", "clarification", "cpu_time", "nlu_share", "clarifier_share"):
+        s = result[key]
+        print(f"  {key:<16} n={s['n']:<4} p50 {s['p50_ms']:7.2f} ms   p95 {s['p95_ms']:7.2f} ms"
+              f"   mean {s['mean_ms']:7.2f} ms   max {s['max_ms']:7.2f} ms")
+    print(f"  clarifications that ended in an API call: {result['clarifications_resolved']}")
+    if result["load_average_1m"] is not None:
+        print(f"  load average (1 min) at the end: {result['load_average_1m']:.2f} "
+              f"on {os.cpu_count()} CPUs")
+    verdict = "meets" if result["all"]["p95_ms"] <= TARGET_P95_MS else "MISSES"
+    print(f"  p95 {result['all']['p95_ms']:.2f} ms {verdict} the target of {TARGET_P95_MS:.0f} ms")
+    if args.json_out:
+        Path(args.json_out).write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    return script_main("bench_dialog.py", __doc__.splitlines()[0], add_arguments, run, argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,199 @@
+"""Benchmark: NLU latency per utterance and batch throughput, embedded model vs T5 baselines.
+
+    dialog-agent bench nlu [--quick] [--model DIR] [--threads N]
+    python scripts/bench_nlu.py [same options]
+
+The embedded model runs the whole pipeline a caller gets (`T5NLU.predict_detailed`: source
+parsing, tokenization, encoder, fast decoder, grammar check, rendering). The t5-small and
+t5-large *architectures* (random weights, built from their configs: no download) run the
+standard `model.generate` on the same inputs: same batch, same input lengths, and as many
+generated tokens per utterance as the embedded model wrote for it (forced with min/max new
+tokens) -- a random model would otherwise stop at a random length. That is conservative for
+the baselines: a model trained on full targets writes longer outputs than our meanings.
+t5-large is slow on 2 cores, so it gets few repetitions (fewer still with --quick).
+"""
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+from dialog_agent.bench.support import BenchError, script_main
+
+SOURCES = [
+    "yes | apple | could you bring me that?",
+    "yes | cup, cup | give me the cup",
+    "no |  | open the fridge please",
+    "yes | banana | I'm hungry, hand me this fruit",
+    "no | bowl | wash the frying pan",
+    "yes | bowl, cup | put the spoon in this",
+    "yes | knife, fork, spoon | take that prong",
+    "no |  | pour some milk into the bowl",
+    "yes | bottle | pour this into the glass",
+    "yes |  | pick up that thing",
+    "yes | cell phone, remote | bring me the remote",
+    "no | | turn on the oven",
+    "yes | cup, bowl, cup | can you take this one?",
+    "yes | orange | please peel this",
+    "no |  | would you be so kind and cut the onion",
+    "yes | wine glass | put that on the table",
+]
+
+
+T5_SMALL = dict(d_model=512, d_ff=2048, d_kv=64, num_heads=8, num_layers=6, num_decoder_layers=6, vocab_size=32128)
+T5_LARGE = dict(d_model=1024, d_ff=4096, d_kv=64, num_heads=16, num_layers=24, num_decoder_layers=24,
+                vocab_size=32128)
+
+
+def _percentile(values: list[float], q: float) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, int(round(q * (len(ordered) - 1))))]
+
+
+def _time(fn) -> float:
+    started = time.perf_counter()
+    fn()
+    return time.perf_counter() - started
+
+
+def bench_embedded(nlu, sources: list[str], repeats: int) -> tuple[dict, list[int], list[int]]:
+    """Latency per utterance (greedy, beam 4) and batch throughput of the real pipeline."""
+    from dialog_agent.nlu.encoding import normalize_source
+
+    result = {}
+    for beams in (1, 4):
+        nlu.predict_detailed(sources[:2], num_beams=beams)  # warm-up
+        times = [_time(lambda s=s: nlu.predict_detailed([s], num_beams=beams)) for _ in range(repeats) for s in sources]
+        result[beams] = {"p50": _percentile(times, 0.5), "p95": _percentile(times, 0.95)}
+        batch_time = min(_time(lambda: nlu.predict_detailed(sources * 4, num_beams=beams)) for _ in range(2))
+        result[beams]["throughput"] = len(sources) * 4 / batch_time
+    input_lengths = [len(row) for row in nlu.tokenizer.encode([normalize_source(s, nlu.model_input) for s in sources])]
+    # What a model trained on full targets (the paper's) must write: the final target text.
+    targets = [p.text for p in nlu.predict_detailed(sources, num_beams=4)]
+    target_lengths = [len(row) for row in nlu.tokenizer.encode([t.lower() for t in targets])]  # no byte pieces for capitals
+    output_lengths = []
+    for source in sources:
+        normalized = normalize_source(source, nlu.model_input)
+        ids = nlu.tokenizer.encode([normalized])
+        import torch
+
+        hyp = nlu.decoder.beam(torch.tensor(ids), torch.ones(1, len(ids[0]), dtype=torch.long), num_beams=4)[0][0]
+        output_lengths.append(len(hyp.tokens) + 1)  # + eos
+    return result, input_lengths, output_lengths, target_lengths
+
+
+def bench_baseline(arch: dict, input_lengths: list[int], output_lengths: list[int], count: int,
+                   batch_rows: int) -> dict:
+    """HF generate on a random-weight T5 of this architecture, same lengths as the embedded run."""
+    import torch
+    from transformers import T5Config, T5ForConditionalGeneration
+
+    torch.manual_seed(0)
+    model = T5ForConditionalGeneration(T5Config(**arch, decoder_start_token_id=0, pad_token_id=0,
+                                                eos_token_id=1)).eval()
+    params = sum(p.numel() for p in model.parameters())
+    result: dict = {"params": params}
+    cases = list(zip(input_lengths, output_lengths))[:count]
+
+    def run(rows: list[tuple[int, int]], beams: int) -> None:
+        width = max(n for n, _ in rows)
+        ids = torch.randint(3, arch["vocab_size"], (len(rows), width))
+        mask = torch.zeros_like(ids)
+        for row, (n, _) in enumerate(rows):
+            mask[row, :n] = 1
+        new = max(m for _, m in rows)
+        with torch.inference_mode():
+            model.generate(input_ids=ids, attention_mask=mask, num_beams=beams, do_sample=False,
+                           min_new_tokens=new, max_new_tokens=new)
+
+    for beams in (1, 4):
+        run(cases[:1], beams)  # warm-up
+        times = [_time(lambda c=c: run([c], beams)) for c in cases]
+        batch = (cases * ((batch_rows // len(cases)) + 1))[:batch_rows]
+        batch_time = _time(lambda: run(batch, beams))
+        result[beams] = {"p50": _percentile(times, 0.5), "p95": _percentile(times, 0.95),
+                         "throughput": len(batch) / batch_time}
+    del model
+    return result
+
+
+def main(argv: list[str] | None = None) -> int:
+    return script_main("bench_nlu.py", __doc__.splitlines()[0], add_arguments, run, argv)
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--model", default=None, help="checkpoint directory (default: the embedded model)")
+    parser.add_argument("--quick", action="store_true", help="fewer repetitions (t5-large: 2 utterances)")
+    parser.add_argument("--threads", type=int, default=2, help="torch CPU threads")
+    parser.add_argument("--no-large", action="store_true", help="skip the t5-large architecture")
+    parser.add_argument("--json", default=None, help="also write the numbers to this JSON file")
+
+
+def run(args) -> int:
+    import json
+
+    import torch
+    from rich.console import Console
+    from rich.table import Table
+
+    from dialog_agent.nlu.checkpoint import CheckpointError
+    from dialog_agent.nlu.t5 import load_nlu
+
+    torch.set_num_threads(args.threads)
+    console = Console()
+    try:
+        nlu = load_nlu(args.model)
+    except CheckpointError as error:
+        raise BenchError(str(error)) from None
+    params = sum(p.numel() for p in nlu.model.parameters())
+    console.print(f"threads {torch.get_num_threads()}, {len(SOURCES)} utterances, torch {torch.__version__}")
+    ours, in_lengths, out_lengths, target_lengths = bench_embedded(nlu, SOURCES, repeats=2 if args.quick else 5)
+    console.print(f"embedded done: input tokens mean {statistics.mean(in_lengths):.1f}, "
+                  f"output tokens mean {statistics.mean(out_lengths):.1f}")
+    rows = [("ours" if args.model is None else Path(args.model).name, params, ours)]
+    small = bench_baseline(T5_SMALL, in_lengths, out_lengths, 6 if args.quick else len(SOURCES), 16)
+    rows.append(("t5-small", small["params"], small))
+    console.print("t5-small done")
+    if not args.no_large:
+        large = bench_baseline(T5_LARGE, in_lengths, out_lengths, 2 if args.quick else 4, 4 if args.quick else 8)
+        rows.append(("t5-large", large["params"], large))
+        full = bench_baseline(T5_LARGE, in_lengths, target_lengths, 2 if args.quick else 4, 4 if args.quick else 8)
+        rows.append(("t5-large full", full["params"], full))
+        console.print("t5-large done")
+
+    table = Table(title="NLU latency per utterance (ms) and batch throughput (utterances/s)")
+    for column in ("model", "params", "greedy p50", "greedy p95", "beam4 p50", "beam4 p95",
+                   "batch greedy/s", "batch beam4/s", "beam4 p95 ratio"):
+        table.add_column(column, justify="right" if column != "model" else "left")
+    base = ours[4]["p95"]
+    for name, count, numbers in rows:
+        table.add_row(
+            name, f"{count / 1e6:.1f}M",
+            f"{numbers[1]['p50'] * 1e3:.1f}", f"{numbers[1]['p95'] * 1e3:.1f}",
+            f"{numbers[4]['p50'] * 1e3:.1f}", f"{numbers[4]['p95'] * 1e3:.1f}",
+            f"{numbers[1]['throughput']:.1f}", f"{numbers[4]['throughput']:.1f}",
+            f"{numbers[4]['p95'] / base:.1f}x",
+        )
+    console.print(table)
+    console.print("ours: T5NLU.predict_detailed (fast decoder, full pipeline); t5-small / t5-large: "
+                  "random-weight architectures, HF generate, same input lengths and as many output tokens as "
+                  "ours wrote; 't5-large full': as many output tokens as the final target text has (what the "
+                  "paper's model, trained on full targets, writes); ratio = model / ours")
+    target_ok = ours[4]["p95"] <= 0.030
+    verdict = f"beam-4 p95 {ours[4]['p95'] * 1e3:.1f} ms ({'meets' if target_ok else 'misses'} <= 30 ms)"
+    if not args.no_large:
+        for name, _, numbers in rows[-2:]:
+            ratio = numbers[4]["p95"] / ours[4]["p95"]
+            verdict += f"; {ratio:.0f}x faster than {name} at beam-4 p95 ({'meets' if ratio >= 50 else 'misses'} >= 50x)"
+    console.print(verdict)
+    if args.json:
+        Path(args.json).write_text(json.dumps({name: {"params": count, **{str(k): v for k, v in numbers.items()
+                                                                          if k != "params"}}
+                                               for name, count, numbers in rows}, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
