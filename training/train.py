@@ -19,79 +19,14 @@ import json
 import math
 import random
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from training.data import DataError, dataset_metadata, file_sha256, read_jsonl, split_file
+from training.options import TrainError, TrainOptions, check_options, paper_recipe  # noqa: F401 (re-exported)
 
 STATE_DIR = "train_state"
 LOG_FILE = "train_log.jsonl"
-
-
-@dataclass
-class TrainOptions:
-    data: str
-    out: str
-    init: str = "scratch"
-    target_field: str = "meaning"
-    model_input: str = "no-labels"  # or "full": what of the source the model reads
-    # compact scratch architecture
-    d_model: int = 256
-    d_ff: int = 1024
-    num_heads: int = 4
-    encoder_layers: int = 4
-    decoder_layers: int = 3
-    vocab_size: int = 2000
-    dropout: float = 0.1
-    feed_forward_proj: str = "relu"
-    # optimisation
-    optimizer: str = "adamw"
-    lr: float | None = None  # None: 1e-3 scratch, 2.5e-4 pretrained
-    weight_decay: float = 0.01
-    batch_size: int = 32
-    warmup_steps: int = 300
-    schedule: str = "cosine"
-    min_lr_ratio: float = 0.05
-    epochs: float = 10.0
-    max_steps: int | None = None
-    max_minutes: float | None = None
-    freeze_embeddings: bool = False
-    freeze_encoder_blocks: int = 0
-    grad_clip: float = 1.0
-    # validation
-    eval_every: int = 500
-    eval_samples: int = 1000
-    eval_beams: int = 1
-    seed: int = 0
-    limit_train: int | None = None
-    max_source_tokens: int = 128
-    max_target_tokens: int = 64
-    threads: int | None = None
-    resume: bool = False
-    progress: bool = True
-    extra: dict = field(default_factory=dict)
-
-    def resolved_lr(self) -> float:
-        if self.lr is not None:
-            return self.lr
-        return 1e-3 if self.init == "scratch" else 2.5e-4
-
-
-def paper_recipe(options: TrainOptions) -> TrainOptions:
-    """Sect. 3.2 of the paper: Adam, lr 2.5e-4, batch 32, embeddings + 2 encoder blocks frozen."""
-    options.optimizer = "adam"
-    options.lr = 2.5e-4
-    options.batch_size = 32
-    options.weight_decay = 0.0
-    options.freeze_embeddings = True
-    options.freeze_encoder_blocks = 2
-    options.schedule = "constant"
-    options.warmup_steps = 0
-    return options
-
-
-class TrainError(ValueError):
-    """A training run that cannot start (bad option, checkpoint, or data)."""
 
 
 # -- model + tokenizer -------------------------------------------------------------------
@@ -119,7 +54,7 @@ def _scratch_model(options: TrainOptions, vocab_size: int):
     return T5ForConditionalGeneration(config)
 
 
-def _pretrained(name_or_dir: str, out_dir: Path):
+def _pretrained(name_or_dir: str):
     """A pretrained T5 + its spiece.model, from a local directory or a hub name (safetensors only)."""
     from transformers import T5ForConditionalGeneration
 
@@ -263,27 +198,61 @@ def _load_state(out_dir: Path, model, optimizer) -> dict:
 
 # -- the run ---------------------------------------------------------------------------------
 def train(options: TrainOptions, console=None) -> dict:
-    """Train, validate, keep the best checkpoint in `options.out`. Returns the final card."""
+    """Train, validate, keep the best checkpoint in `options.out`. Returns the final card.
+
+    The steps, in order: check the options, seed, read the data, claim the output directory,
+    start accelerate, build the model and tokenizer, tokenize, build the optimizer (and
+    restore a saved run), then loop over batches, validating and saving as it goes.
+    """
     import torch
     from accelerate import Accelerator
 
-    from dialog_agent.nlu.checkpoint import read_card, save_checkpoint
-    from dialog_agent.nlu.encoding import Tokenizer, normalize_source, output_to_model_text
-    from dialog_agent.nlu.t5 import T5NLU
-    from training.metrics import complete_match
-    from training.tokenizer import train_tokenizer
-
-    if options.target_field not in ("meaning", "target"):
-        raise TrainError(f"--target-field must be 'meaning' or 'target', got {options.target_field!r}")
-    if options.model_input not in ("no-labels", "full"):
-        raise TrainError(f"--model-input must be 'no-labels' or 'full', got {options.model_input!r}")
-    if options.target_field == "target" and options.model_input == "no-labels":
-        raise TrainError("--target-field target needs --model-input full (the targets name the candidate labels)")
+    check_options(options)
     if options.threads:
         torch.set_num_threads(options.threads)
     torch.manual_seed(options.seed)
     random.seed(options.seed)
-    out_dir = Path(options.out)
+    data = _read_data(options)
+    out_dir = _claim_out_dir(options)
+    # On a machine without CUDA, `cpu=True` lets accelerate see a `torchrun`/`accelerate launch`
+    # world as MULTI_CPU (gloo): two 1-thread processes train ~1.8x faster than one 2-thread one.
+    accelerator = Accelerator(cpu=not torch.cuda.is_available())
+    sources, targets = _model_texts(options, data)
+    spiece = out_dir / "spiece.model"
+    model, tokenizer = _model_and_tokenizer(options, sources + targets, spiece, accelerator)
+    _freeze(options, model)
+    src_ids = tokenizer.encode(sources, max_length=options.max_source_tokens)
+    tgt_ids = tokenizer.encode(targets, max_length=options.max_target_tokens)
+    trainable = [p for p in model.parameters() if p.requires_grad]
+    optimizer = _optimizer(options, trainable)
+    counters = {"step": 0, "epoch": 0, "batch_in_epoch": 0, "elapsed_s": 0.0, "best": None, "best_step": None}
+    if options.resume:
+        counters = _load_state(out_dir, model, optimizer)
+    steps_per_epoch = math.ceil(len(src_ids) / (options.batch_size * accelerator.num_processes))
+    total_steps = options.max_steps or max(1, int(options.epochs * steps_per_epoch))
+    model, optimizer = accelerator.prepare(model, optimizer)
+    run = _Run(options, accelerator, model, optimizer, trainable, tokenizer, spiece, out_dir,
+               data, counters, total_steps, _card_base(options, data, accelerator))
+    stop_reason, interrupted = _loop(run, src_ids, tgt_ids, console)
+    card = _finish(run, stop_reason)
+    if interrupted:
+        raise KeyboardInterrupt
+    return card
+
+
+@dataclass
+class _Data:
+    """The samples of a run and where they come from."""
+
+    path: Path
+    train_file: Path
+    val_file: Path
+    train_set: list
+    val_set: list
+    val_subset: list  # the fixed validation subset (seeded)
+
+
+def _read_data(options: TrainOptions) -> _Data:
     data_path = Path(options.data)
     train_file = split_file(data_path, "train")
     val_file = split_file(data_path, "validation") if data_path.is_dir() else train_file
@@ -291,100 +260,108 @@ def train(options: TrainOptions, console=None) -> dict:
     val_set = read_jsonl(val_file)
     rng = random.Random(options.seed)
     val_subset = rng.sample(val_set, min(options.eval_samples, len(val_set)))
+    return _Data(data_path, train_file, val_file, train_set, val_set, val_subset)
 
+
+def _claim_out_dir(options: TrainOptions) -> Path:
+    """The output directory, refusing to overwrite a run unless it is resumed."""
+    out_dir = Path(options.out)
     if options.resume:
         if not (out_dir / STATE_DIR / "state.json").is_file():
             raise TrainError(f"--resume: {out_dir / STATE_DIR} holds no saved training state")
     elif (out_dir / STATE_DIR).exists() or (out_dir / "model.safetensors").exists():
         raise TrainError(f"--out {out_dir} already holds a training run (use --resume, or another directory)")
     out_dir.mkdir(parents=True, exist_ok=True)
+    return out_dir
 
-    # On a machine without CUDA, `cpu=True` lets accelerate see a `torchrun`/`accelerate launch`
-    # world as MULTI_CPU (gloo): two 1-thread processes train ~1.8x faster than one 2-thread one.
-    accelerator = Accelerator(cpu=not torch.cuda.is_available())
-    main = accelerator.is_main_process
-    spiece = out_dir / "spiece.model"
 
-    # Sources and targets as the model sees them.
-    def target_text(sample):
-        return output_to_model_text(sample.meaning if options.target_field == "meaning" else sample.target)
+def _model_texts(options: TrainOptions, data: _Data) -> tuple[list[str], list[str]]:
+    """Training sources and targets as the model sees them."""
+    from dialog_agent.nlu.encoding import normalize_source, output_to_model_text
 
     try:
-        train_sources = [normalize_source(s.source, options.model_input) for s in train_set]
+        sources = [normalize_source(s.source, options.model_input) for s in data.train_set]
     except ValueError as error:
-        raise DataError(f"{train_file}: bad source ({error})") from None
-    train_targets = [target_text(s) for s in train_set]
+        raise DataError(f"{data.train_file}: bad source ({error})") from None
+    targets = [output_to_model_text(s.meaning if options.target_field == "meaning" else s.target)
+               for s in data.train_set]
+    return sources, targets
+
+
+def _model_and_tokenizer(options: TrainOptions, texts: list[str], spiece: Path, accelerator):
+    """A scratch model with a vocabulary trained on `texts`, or a pretrained T5 and its own.
+
+    Only the main process writes `spiece`; the others wait for it."""
+    from dialog_agent.nlu.encoding import Tokenizer
+    from training.tokenizer import train_tokenizer
 
     if options.init == "scratch":
         if not spiece.is_file():
-            if main:
-                train_tokenizer(train_sources + train_targets, spiece, options.vocab_size, options.seed)
+            if accelerator.is_main_process:
+                train_tokenizer(texts, spiece, options.vocab_size, options.seed)
             accelerator.wait_for_everyone()
         tokenizer = Tokenizer(spiece)
-        model = _scratch_model(options, tokenizer.vocab_size)
-    else:
-        model, pretrained_spiece = _pretrained(options.init, out_dir)
-        if not spiece.is_file() and main:
-            spiece.write_bytes(Path(pretrained_spiece).read_bytes())
-        accelerator.wait_for_everyone()
-        tokenizer = Tokenizer(spiece)
-        model.config.dropout_rate = options.dropout
+        return _scratch_model(options, tokenizer.vocab_size), tokenizer
+    model, pretrained_spiece = _pretrained(options.init)
+    if not spiece.is_file() and accelerator.is_main_process:
+        spiece.write_bytes(Path(pretrained_spiece).read_bytes())
+    accelerator.wait_for_everyone()
+    model.config.dropout_rate = options.dropout
+    return model, Tokenizer(spiece)
 
+
+def _freeze(options: TrainOptions, model) -> None:
     if options.freeze_embeddings:
         model.shared.weight.requires_grad_(False)
     for block in model.encoder.block[: options.freeze_encoder_blocks]:
         for parameter in block.parameters():
             parameter.requires_grad_(False)
 
-    src_ids = tokenizer.encode(train_sources, max_length=options.max_source_tokens)
-    tgt_ids = tokenizer.encode(train_targets, max_length=options.max_target_tokens)
-    trainable = [p for p in model.parameters() if p.requires_grad]
+
+def _optimizer(options: TrainOptions, trainable: list):
+    import torch
+
     lr = options.resolved_lr()
     if options.optimizer == "adam":
-        optimizer = torch.optim.Adam(trainable, lr=lr)
-    elif options.optimizer == "adamw":
-        optimizer = torch.optim.AdamW(trainable, lr=lr, weight_decay=options.weight_decay)
+        return torch.optim.Adam(trainable, lr=lr)
+    return torch.optim.AdamW(trainable, lr=lr, weight_decay=options.weight_decay)
+
+
+def lr_factor(options: TrainOptions, total_steps: int, step: int, elapsed: float) -> float:
+    """The learning rate at `step` as a share of --lr: warm-up, then decay to min_lr_ratio by
+    max(step / total_steps, elapsed / max_minutes)."""
+    if step < options.warmup_steps:
+        return (step + 1) / options.warmup_steps
+    progress = (step - options.warmup_steps) / max(1, total_steps - options.warmup_steps)
+    if options.max_minutes:
+        progress = max(progress, elapsed / (options.max_minutes * 60))
+    progress = min(progress, 1.0)
+    if options.schedule == "constant":
+        return 1.0
+    if options.schedule == "linear":
+        decay = 1.0 - progress
     else:
-        raise TrainError(f"--optimizer must be adam or adamw, got {options.optimizer!r}")
+        decay = 0.5 * (1.0 + math.cos(math.pi * progress))
+    return options.min_lr_ratio + (1.0 - options.min_lr_ratio) * decay
 
-    counters = {"step": 0, "epoch": 0, "batch_in_epoch": 0, "elapsed_s": 0.0, "best": None, "best_step": None}
-    if options.resume:
-        counters = _load_state(out_dir, model, optimizer)
 
-    steps_per_epoch = math.ceil(len(src_ids) / (options.batch_size * accelerator.num_processes))
-    total_steps = options.max_steps or max(1, int(options.epochs * steps_per_epoch))
-
-    def lr_factor(step: int, elapsed: float) -> float:
-        if step < options.warmup_steps:
-            return (step + 1) / options.warmup_steps
-        progress = (step - options.warmup_steps) / max(1, total_steps - options.warmup_steps)
-        if options.max_minutes:
-            progress = max(progress, elapsed / (options.max_minutes * 60))
-        progress = min(progress, 1.0)
-        if options.schedule == "constant":
-            return 1.0
-        if options.schedule == "linear":
-            decay = 1.0 - progress
-        else:
-            decay = 0.5 * (1.0 + math.cos(math.pi * progress))
-        return options.min_lr_ratio + (1.0 - options.min_lr_ratio) * decay
-
-    model, optimizer = accelerator.prepare(model, optimizer)
-    data_meta = dataset_metadata(data_path) if data_path.is_dir() else {}
-    card_base = {
+def _card_base(options: TrainOptions, data: _Data, accelerator) -> dict:
+    """What the model card says about every checkpoint of this run."""
+    data_meta = dataset_metadata(data.path) if data.path.is_dir() else {}
+    return {
         "target_field": options.target_field,
         "model_input": options.model_input,
         "decoding": "span-constrained" if options.target_field == "meaning" else "free",
         "length_penalty": 1.0,
         "init": options.init,
-        "options": {k: v for k, v in asdict(options).items() if k not in ("extra", "progress")},
+        "options": {k: v for k, v in asdict(options).items() if k != "progress"},
         "data": {
-            "path": str(data_path),
-            "train_file": train_file.name,
-            "train_sha256": file_sha256(train_file),
-            "validation_sha256": file_sha256(val_file),
-            "train_samples": len(train_set),
-            "validation_samples": len(val_set),
+            "path": str(data.path),
+            "train_file": data.train_file.name,
+            "train_sha256": file_sha256(data.train_file),
+            "validation_sha256": file_sha256(data.val_file),
+            "train_samples": len(data.train_set),
+            "validation_samples": len(data.val_set),
             "seed": data_meta.get("seed"),
             "generator": data_meta,
         },
@@ -395,46 +372,84 @@ def train(options: TrainOptions, console=None) -> dict:
         "batch_per_step": options.batch_size * accelerator.num_processes,
     }
 
-    def validate() -> float:
-        unwrapped = accelerator.unwrap_model(model)
-        unwrapped.eval()
-        nlu = T5NLU(unwrapped, tokenizer, {"target_field": options.target_field, "model_input": options.model_input})
-        predictions = nlu.predict([s.source for s in val_subset], num_beams=options.eval_beams)
-        unwrapped.train()
-        return complete_match([s.target for s in val_subset], predictions)
 
-    def save_best(score: float | None) -> None:
-        card = dict(card_base)
+@dataclass
+class _Run:
+    """What the loop and its validation share: the prepared model, the counters, the log."""
+
+    options: TrainOptions
+    accelerator: object
+    model: object
+    optimizer: object
+    trainable: list
+    tokenizer: object
+    spiece: Path
+    out_dir: Path
+    data: _Data
+    counters: dict
+    total_steps: int
+    card_base: dict
+    log: object = None  # the open train_log.jsonl (main process only)
+
+    def record(self, **entry) -> None:
+        if self.log:
+            self.log.write(json.dumps(entry) + "\n")
+            self.log.flush()
+
+    def validate(self) -> float:
+        """Complete match of the final target on the fixed validation subset."""
+        from dialog_agent.nlu.t5 import T5NLU
+        from training.metrics import complete_match
+
+        options, subset = self.options, self.data.val_subset
+        unwrapped = self.accelerator.unwrap_model(self.model)
+        unwrapped.eval()
+        nlu = T5NLU(unwrapped, self.tokenizer, {"target_field": options.target_field,
+                                                "model_input": options.model_input})
+        predictions = nlu.predict([s.source for s in subset], num_beams=options.eval_beams)
+        unwrapped.train()
+        return complete_match([s.target for s in subset], predictions)
+
+    def save_best(self, score: float | None) -> None:
+        from dialog_agent.nlu.checkpoint import save_checkpoint
+
+        card = dict(self.card_base)
         card["metrics"] = {
             "validation_subset_complete": score,
-            "validation_subset_size": len(val_subset),
-            "validation_beams": options.eval_beams,
+            "validation_subset_size": len(self.data.val_subset),
+            "validation_beams": self.options.eval_beams,
         }
-        card["step"] = counters["step"]
-        card["train_seconds"] = round(counters["elapsed_s"], 1)
-        card["parameters"] = sum(p.numel() for p in accelerator.unwrap_model(model).parameters())
-        save_checkpoint(accelerator.unwrap_model(model), spiece, card, out_dir)
+        card["step"] = self.counters["step"]
+        card["train_seconds"] = round(self.counters["elapsed_s"], 1)
+        unwrapped = self.accelerator.unwrap_model(self.model)
+        card["parameters"] = sum(p.numel() for p in unwrapped.parameters())
+        save_checkpoint(unwrapped, self.spiece, card, self.out_dir)
 
-    log_path = out_dir / LOG_FILE
-    log = log_path.open("a", encoding="utf-8") if main else None
+    def save_state(self) -> None:
+        _save_state(self.out_dir, self.accelerator.unwrap_model(self.model), self.optimizer, self.counters)
 
-    def record(**entry) -> None:
-        if log:
-            log.write(json.dumps(entry) + "\n")
-            log.flush()
 
+def _loop(run: _Run, src_ids: list, tgt_ids: list, console) -> tuple[str, bool]:
+    """Optimizer steps over length-bucketed batches until the steps or the time run out (or
+    Ctrl-C); validates every --eval-every steps. Returns (stop reason, interrupted)."""
+    import torch
+
+    options, accelerator, counters = run.options, run.accelerator, run.counters
+    main = accelerator.is_main_process
+    lr = options.resolved_lr()
+    run.log = (run.out_dir / LOG_FILE).open("a", encoding="utf-8") if main else None
     progress = _progress(console) if (main and options.progress) else None
-    task = progress.add_task("train", total=total_steps, completed=counters["step"], loss=float("nan"),
+    task = progress.add_task("train", total=run.total_steps, completed=counters["step"], loss=float("nan"),
                              rate=0.0, best="-") if progress else None
     started = time.monotonic() - counters["elapsed_s"]
     window_loss, window_steps, window_start = 0.0, 0, time.monotonic()
     stop_reason = "steps"
-    model.train()
+    run.model.train()
     interrupted = False
     try:
         if progress:
             progress.start()
-        while counters["step"] < total_steps:
+        while counters["step"] < run.total_steps:
             batches = _batches([len(s) for s in src_ids], options.batch_size * accelerator.num_processes,
                                options.seed * 1000 + counters["epoch"])
             for batch_no in range(counters["batch_in_epoch"], len(batches)):
@@ -442,15 +457,15 @@ def train(options: TrainOptions, console=None) -> dict:
                 indices = indices[accelerator.process_index :: accelerator.num_processes] or indices[:1]
                 batch = {k: v.to(accelerator.device) for k, v in _collate(indices, src_ids, tgt_ids).items()}
                 elapsed = time.monotonic() - started
-                factor = lr_factor(counters["step"], elapsed)
-                for group in optimizer.param_groups:
+                factor = lr_factor(options, run.total_steps, counters["step"], elapsed)
+                for group in run.optimizer.param_groups:
                     group["lr"] = lr * factor
-                loss = model(**batch).loss
+                loss = run.model(**batch).loss
                 accelerator.backward(loss)
                 if options.grad_clip:
-                    accelerator.clip_grad_norm_(trainable, options.grad_clip)
-                optimizer.step()
-                optimizer.zero_grad(set_to_none=True)
+                    accelerator.clip_grad_norm_(run.trainable, options.grad_clip)
+                run.optimizer.step()
+                run.optimizer.zero_grad(set_to_none=True)
                 counters["step"] += 1
                 counters["batch_in_epoch"] = batch_no + 1
                 counters["elapsed_s"] = time.monotonic() - started
@@ -460,18 +475,18 @@ def train(options: TrainOptions, console=None) -> dict:
                     rate = window_steps / max(time.monotonic() - window_start, 1e-9)
                     if progress:
                         progress.update(task, completed=counters["step"], loss=window_loss / window_steps, rate=rate)
-                    record(step=counters["step"], loss=window_loss / window_steps, lr=lr * factor,
-                           steps_per_s=rate, elapsed_s=round(counters["elapsed_s"], 1))
+                    run.record(step=counters["step"], loss=window_loss / window_steps, lr=lr * factor,
+                               steps_per_s=rate, elapsed_s=round(counters["elapsed_s"], 1))
                     window_loss, window_steps, window_start = 0.0, 0, time.monotonic()
-                done = counters["step"] >= total_steps
+                done = counters["step"] >= run.total_steps
                 out_of_time = bool(options.max_minutes and counters["elapsed_s"] >= options.max_minutes * 60)
                 if accelerator.num_processes > 1:  # all processes must stop at the same step
                     flag = torch.tensor([float(out_of_time)], device=accelerator.device)
                     out_of_time = bool(accelerator.reduce(flag, reduction="max").item())
                 if counters["step"] % options.eval_every == 0 or done or out_of_time:
-                    _evaluate_and_keep(accelerator, validate, save_best, counters, record, progress, task)
+                    _evaluate_and_keep(run, progress, task)
                     if main:
-                        _save_state(out_dir, accelerator.unwrap_model(model), optimizer, counters)
+                        run.save_state()
                 if done or out_of_time:
                     stop_reason = "time budget" if out_of_time and not done else "steps"
                     break
@@ -486,35 +501,43 @@ def train(options: TrainOptions, console=None) -> dict:
     finally:
         if progress:
             progress.stop()
-    if main:
-        _save_state(out_dir, accelerator.unwrap_model(model), optimizer, counters)
-        try:
-            read_card(out_dir)
-        except ValueError:
-            save_best(None)  # interrupted before the first validation: keep what we have
-        record(event="end", reason=stop_reason, step=counters["step"], best=counters["best"])
-    if log:
-        log.close()
-    accelerator.wait_for_everyone()  # the other processes read the card the main one wrote
-    card = json.loads((out_dir / "model_card.json").read_text())
-    card["stop_reason"] = stop_reason
-    card["main_process"] = main  # under torchrun / accelerate launch only the main one reports
-    if interrupted:
-        raise KeyboardInterrupt
-    return card
+    return stop_reason, interrupted
 
 
-def _evaluate_and_keep(accelerator, validate, save_best, counters, record, progress, task) -> None:
-    if accelerator.is_main_process:
-        score = validate()
-        record(step=counters["step"], validation_complete=score)
+def _evaluate_and_keep(run: _Run, progress, task) -> None:
+    """Validate (main process), keep the checkpoint when it is the best so far."""
+    counters = run.counters
+    if run.accelerator.is_main_process:
+        score = run.validate()
+        run.record(step=counters["step"], validation_complete=score)
         if counters["best"] is None or score > counters["best"]:
             counters["best"] = score
             counters["best_step"] = counters["step"]
-            save_best(score)
+            run.save_best(score)
         if progress:
             progress.update(task, best=f"{counters['best']:.2f}% @{counters['best_step']}")
-    accelerator.wait_for_everyone()
+    run.accelerator.wait_for_everyone()
+
+
+def _finish(run: _Run, stop_reason: str) -> dict:
+    """Save the final state (and a checkpoint if none was validated yet); return the card."""
+    from dialog_agent.nlu.checkpoint import read_card
+
+    main = run.accelerator.is_main_process
+    if main:
+        run.save_state()
+        try:
+            read_card(run.out_dir)
+        except ValueError:
+            run.save_best(None)  # interrupted before the first validation: keep what we have
+        run.record(event="end", reason=stop_reason, step=run.counters["step"], best=run.counters["best"])
+    if run.log:
+        run.log.close()
+    run.accelerator.wait_for_everyone()  # the other processes read the card the main one wrote
+    card = json.loads((run.out_dir / "model_card.json").read_text())
+    card["stop_reason"] = stop_reason
+    card["main_process"] = main  # under torchrun / accelerate launch only the main one reports
+    return card
 
 
 def _progress(console):
