@@ -75,17 +75,23 @@ def is_plural_only(phrase: str) -> bool:
     return phrase.strip().split(" ")[-1].lower() in PLURAL_ONLY
 
 
+def indefinite_article(phrase: str) -> str:
+    """"a" or "an" before a singular noun phrase, by its first sound: "an apple", "a cup",
+    "a utensil", "an hour"."""
+    lower = phrase.strip().lower()
+    if lower.startswith(AN_EXCEPTIONS):
+        return "an"
+    if lower.startswith(A_EXCEPTIONS):
+        return "a"
+    return "an" if lower[:1] in "aeiou" else "a"
+
+
 def with_article(phrase: str) -> str:
     """"apple" -> "an apple", "cup" -> "a cup", "scissors" -> "scissors"."""
     phrase = phrase.strip()
     if is_plural_only(phrase):
         return phrase
-    lower = phrase.lower()
-    if lower.startswith(AN_EXCEPTIONS):
-        return f"an {phrase}"
-    if lower.startswith(A_EXCEPTIONS):
-        return f"a {phrase}"
-    return f"{'an' if lower[:1] in 'aeiou' else 'a'} {phrase}"
+    return f"{indefinite_article(phrase)} {phrase}"
 
 
 def join_words(items: list[str]) -> str:
