@@ -18,6 +18,7 @@ from dialog_agent.labels import COCO_LABELS, pluralize
 SYNONYMS_FILE = Path(__file__).resolve().parent / "data" / "coco_synonyms.yaml"
 GENERIC_FILE = Path(__file__).resolve().parent / "data" / "generic_references.yaml"
 ROOMS_FILE = Path(__file__).resolve().parent / "data" / "rooms.yaml"
+CATEGORIES_FILE = Path(__file__).resolve().parent / "data" / "category_words.yaml"
 
 
 @lru_cache(maxsize=1)
@@ -61,6 +62,15 @@ def resolve_hint(noun: str) -> str | None:
         if tail in table:
             return table[tail]
     return None
+
+
+@lru_cache(maxsize=1)
+def category_words() -> dict[str, frozenset[str]]:
+    """Clarification noun -> the COCO labels it covers ("fruit" -> apple, banana, orange), from
+    `data/category_words.yaml`."""
+    data = yaml.safe_load(CATEGORIES_FILE.read_text(encoding="utf-8")) or {}
+    return {str(word): frozenset(str(label) for label in labels)
+            for word, labels in data.get("categories", {}).items()}
 
 
 @lru_cache(maxsize=1)

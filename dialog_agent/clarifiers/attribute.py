@@ -21,7 +21,7 @@ from dialog_agent.cache import CacheEntry
 from dialog_agent.clarifiers.colours import COLOUR_WORDS, ImageCache, colour_profile
 from dialog_agent.clarifiers.result import ExplainedResult
 from dialog_agent.labels import COCO_LABELS, with_article
-from dialog_agent.lexicon import resolve_hint
+from dialog_agent.lexicon import category_words, resolve_hint
 
 log = logging.getLogger(__name__)
 
@@ -41,20 +41,9 @@ SIZE_TOLERANCE = 0.15  # relative area difference that still counts as "the same
 
 NEGATIONS = frozenset({"not", "no", "isn't", "isnt", "aren't", "arent", "without", "except",
                        "don't", "dont", "never", "nor"})
-# Nouns that name a group of COCO labels or a label the lexicon does not know (yet).
-CATEGORY_WORDS: dict[str, frozenset[str]] = {
-    "fruit": frozenset({"apple", "banana", "orange"}),
-    "fruits": frozenset({"apple", "banana", "orange"}),
-    "cutlery": frozenset({"fork", "knife", "spoon"}),
-    "utensil": frozenset({"fork", "knife", "spoon"}),
-    "utensils": frozenset({"fork", "knife", "spoon"}),
-    "mug": frozenset({"cup"}), "mugs": frozenset({"cup"}),
-    "phone": frozenset({"cell phone"}), "phones": frozenset({"cell phone"}),
-    "mobile": frozenset({"cell phone"}), "smartphone": frozenset({"cell phone"}),
-    "glass": frozenset({"wine glass", "cup"}), "glasses": frozenset({"wine glass", "cup"}),
-    "computer": frozenset({"laptop"}), "notebook": frozenset({"laptop", "book"}),
-    "plate": frozenset({"bowl"}), "dish": frozenset({"bowl"}),
-}
+# Nouns that name a group of COCO labels or a label the lexicon does not know (yet):
+# dialog_agent/data/category_words.yaml.
+CATEGORY_WORDS: dict[str, frozenset[str]] = category_words()
 # word -> (axis, direction): axis 'x'/'y' centre or 'area'/'height'; direction +1 = largest.
 RELATION_WORDS: dict[str, tuple[str, int]] = {
     **{w: ("x", -1) for w in ("left", "leftmost", "left-hand", "lefthand")},
