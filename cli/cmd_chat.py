@@ -51,15 +51,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def resolve_scene(value: str) -> Path:
     """A scene file path, or the name of a demo scene."""
-    from dialog_agent.scenes import demo_scene_path, list_demo_scenes
+    from dialog_agent.scenes import resolve_scene as resolve
 
-    path = Path(value).expanduser()
-    if path.is_file():
-        return path
-    if value in list_demo_scenes():
-        return demo_scene_path(value)
-    raise CliError(f"--scene {value}: no such file or demo scene "
-                   f"(demo scenes: {', '.join(list_demo_scenes())})")
+    try:
+        return resolve(value)
+    except ValueError as error:
+        raise CliError(f"--scene {error}") from None
 
 
 def check_model_dir(model_dir: str | None) -> str:

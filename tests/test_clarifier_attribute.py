@@ -135,7 +135,7 @@ def test_the_clarifier_bench_reports_latencies(tmp_path):
     numbers = json.loads(out.read_text())
     assert numbers["candidates"] == 2
     assert numbers["attribute"]["warm"]["n"] == 5 and numbers["attribute"]["warm"]["p95_ms"] > 0
-    with pytest.raises(bench.BenchError, match="unknown demo scene"):
+    with pytest.raises(bench.BenchError, match="no_such_scene: no such file or demo scene"):
         bench.run(parser.parse_args(["--scene", "no_such_scene", "--no-clip"]))
 
 

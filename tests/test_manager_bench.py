@@ -34,4 +34,4 @@ def test_missing_model_is_a_one_line_error(tmp_path):
 
 def test_bad_scene_option_is_named(capsys):
     assert cli_main(["bench", "dialog", "--nlu", "keyword", "--scene", "nowhere.json"]) == 2
-    assert "--scene/--point: nowhere.json: no such scene file" in capsys.readouterr().err
+    assert "--scene/--point: nowhere.json: no such file or demo scene" in capsys.readouterr().err

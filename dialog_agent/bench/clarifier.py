@@ -47,14 +47,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def _load_scene(name: str) -> tuple[list, str | None]:
     from dialog_agent.cache import CacheEntry
-    from dialog_agent.scenes import demo_scene_path
+    from dialog_agent.scenes import resolve_scene
 
-    path = Path(name)
-    if not path.is_file():
-        try:
-            path = demo_scene_path(name)
-        except ValueError as error:
-            raise BenchError(f"--scene: {error}") from None
+    try:
+        path = resolve_scene(name)
+    except ValueError as error:
+        raise BenchError(f"--scene: {error}") from None
     try:
         data = json.loads(path.read_text())
         entries = [CacheEntry.from_dict(obj) for obj in data["objects"]]

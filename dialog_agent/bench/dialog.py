@@ -127,15 +127,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", dest="json_out", default=None, help="write the numbers here")
 
 
-def _scene_path(name: str) -> Path:
-    path = Path(name)
-    if path.suffix == ".json" or path.exists():
-        return path
-    from dialog_agent.scenes import demo_scene_path
-
-    return demo_scene_path(name)
-
-
 def _load_nlu(args: argparse.Namespace) -> tuple[Any, str]:
     if args.nlu == "keyword":
         return KeywordNLU(), "keyword stand-in (no model)"
@@ -160,13 +151,14 @@ def run(args: argparse.Namespace) -> int:
     from dialog_agent.clarifiers import make_clarifier
     from dialog_agent.manager import DialogManager, DialogState
     from dialog_agent.perception.scene_file import SceneFileError, SceneFileProvider, load_scene
+    from dialog_agent.scenes import resolve_scene
 
     if args.turns < 2:
         raise BenchError("--turns must be at least 2")
     if args.beams < 1:
         raise BenchError("--beams must be at least 1")
     try:
-        scene = load_scene(_scene_path(args.scene))
+        scene = load_scene(resolve_scene(args.scene))
         pointed = [int(v) for v in args.point.split(",") if v.strip()]
         provider = SceneFileProvider(scene)
         provider.point(pointed, at=0.0)

@@ -183,15 +183,12 @@ class ChatSession:
 
     def _cmd_scene(self, command: Command) -> bool:
         from dialog_agent.perception.scene_file import SceneFileError
-        from dialog_agent.scenes import demo_scene_path, list_demo_scenes
+        from dialog_agent.scenes import resolve_scene
 
-        target = Path(command.argument).expanduser()
-        if not target.is_file() and command.argument in list_demo_scenes():
-            target = demo_scene_path(command.argument)
-        elif not target.is_file():
-            self.console.print(say("scene_error", reason=f"{command.argument}: no such file or "
-                                   f"demo scene (demo scenes: {', '.join(list_demo_scenes())})"),
-                               style="bold red")
+        try:
+            target = resolve_scene(command.argument)
+        except ValueError as error:
+            self.console.print(say("scene_error", reason=str(error)), style="bold red")
             return True
         try:
             self.load_scene(target)
