@@ -50,11 +50,6 @@ def carry_np_frames() -> tuple[Frame, ...]:
     return _frames("carry_np_frames", "np:")
 
 
-def frame_registry() -> dict[str, Frame]:
-    """Every frame id the generator may record in a sample's `frame` field."""
-    return {frame.id: frame for frame in clause_frames() + carry_np_frames()}
-
-
 @lru_cache(maxsize=1)
 def category_words_for() -> dict[str, tuple[str, ...]]:
     """COCO label -> the category words that cover it ("apple" -> fruit, food, snack)."""

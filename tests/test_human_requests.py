@@ -3,8 +3,8 @@
 Each reference target is recomputed from the meaning with `decide` (the runtime's renderer),
 so a change of wording or of the decision table that is not rebuilt into the file fails here.
 """
+import importlib.util
 import json
-import sys
 from collections import Counter
 from pathlib import Path
 
@@ -60,11 +60,11 @@ def test_every_response_appears_at_least_ten_times_and_the_mix_is_like_the_paper
 
 
 def test_the_file_is_what_the_builder_writes_and_the_eval_reader_accepts_it():
-    sys.path.insert(0, str(ROOT / "benchmarks"))
-    try:
-        from build_human_requests import build
-    finally:
-        sys.path.pop(0)
+    spec = importlib.util.spec_from_file_location("build_human_requests",
+                                                  ROOT / "benchmarks" / "build_human_requests.py")
+    builder = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(builder)
+    build = builder.build
     assert build() == _records(), "human_requests.jsonl is stale: run benchmarks/build_human_requests.py"
     from training.data import read_jsonl
 

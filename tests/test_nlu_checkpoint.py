@@ -1,16 +1,13 @@
 """Model directories and text encoding: one-line errors for bad checkpoints, robust inputs."""
 import json
-import sys
-from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).parent))
-from nlu_tiny_data import write_tiny_dataset  # noqa: E402
+from nlu_tiny_data import write_tiny_dataset
 
-from cli.main import main  # noqa: E402
-from dialog_agent.nlu.checkpoint import CheckpointError, read_card  # noqa: E402
-from dialog_agent.nlu.encoding import (  # noqa: E402
+from cli.main import main
+from dialog_agent.nlu.checkpoint import CheckpointError, read_card
+from dialog_agent.nlu.encoding import (
     Tokenizer,
     model_text_to_output,
     normalize_source,

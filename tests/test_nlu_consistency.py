@@ -1,14 +1,10 @@
 """Picking among beam hypotheses by how they fit the words (order, deixis, reference, content,
 whole phrase), and mending a hypothesis that copied only part of a noun phrase."""
-import sys
-from pathlib import Path
 
 import pytest
 
 from dialog_agent.nlu.consistency import misfit, whole_phrases
 from dialog_agent.nlu_io import parse_meaning
-
-sys.path.insert(0, str(Path(__file__).parent))
 
 
 @pytest.mark.parametrize("meaning, utterance, rule", [

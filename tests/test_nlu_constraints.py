@@ -1,16 +1,13 @@
 """Span-constrained decoding: every valid meaning stays reachable, copying slips do not."""
-import sys
-from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).parent))
-from nlu_tiny_data import tiny_samples  # noqa: E402
+from nlu_tiny_data import tiny_samples
 
-from dialog_agent.nlu.constraints import SpanConstraint, SpanVocabulary  # noqa: E402
-from dialog_agent.nlu.encoding import EOS_ID, Tokenizer, normalize_source, output_to_model_text  # noqa: E402
-from dialog_agent.nlu_io import parse_source  # noqa: E402
-from training.tokenizer import train_tokenizer  # noqa: E402
+from dialog_agent.nlu.constraints import SpanConstraint, SpanVocabulary
+from dialog_agent.nlu.encoding import EOS_ID, Tokenizer, normalize_source, output_to_model_text
+from dialog_agent.nlu_io import parse_source
+from training.tokenizer import train_tokenizer
 
 
 @pytest.fixture(scope="module")

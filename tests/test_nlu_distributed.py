@@ -12,9 +12,8 @@ import subprocess
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).parent))
-from nlu_tiny_data import write_tiny_dataset  # noqa: E402
-from test_nlu_end_to_end import TINY  # noqa: E402
+from nlu_tiny_data import write_tiny_dataset
+from test_nlu_end_to_end import TINY
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -3,15 +3,13 @@ from __future__ import annotations
 
 import io
 import json
-import sys
 from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).parent))
-from nlu_tiny_data import write_tiny_dataset  # noqa: E402
+from nlu_tiny_data import write_tiny_dataset
 
-from cli.main import main  # noqa: E402
+from cli.main import main
 
 TINY = ["--d-model", "64", "--d-ff", "128", "--heads", "2", "--encoder-layers", "2", "--decoder-layers", "2",
         "--vocab-size", "450", "--batch-size", "16", "--lr", "3e-3", "--dropout", "0", "--warmup-steps", "30",
