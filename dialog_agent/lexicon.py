@@ -14,6 +14,7 @@ from pathlib import Path
 import yaml
 
 from dialog_agent.labels import COCO_LABELS, pluralize
+from dialog_agent.words import DETERMINERS
 
 SYNONYMS_FILE = Path(__file__).resolve().parent / "data" / "coco_synonyms.yaml"
 GENERIC_FILE = Path(__file__).resolve().parent / "data" / "generic_references.yaml"
@@ -101,9 +102,7 @@ def is_generic_reference(noun: str) -> bool:
 def _without_determiners(noun: str) -> str:
     """"that fruit" -> "fruit", "the kids room" -> "kids room" (normalised; a lone "that" stays)."""
     words = _normalise(noun).split(" ")
-    while len(words) > 1 and words[0] in _DETERMINERS:
+    while len(words) > 1 and words[0] in DETERMINERS:
         words = words[1:]
     return " ".join(words)
 
-
-_DETERMINERS = frozenset({"this", "that", "these", "those", "the", "a", "an", "my", "your"})

@@ -13,7 +13,6 @@ asks again instead of silently keeping every candidate.
 from __future__ import annotations
 
 import logging
-import re
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
@@ -22,6 +21,7 @@ from dialog_agent.clarifiers.colours import COLOUR_WORDS, ImageCache, colour_pro
 from dialog_agent.clarifiers.result import ExplainedResult
 from dialog_agent.labels import COCO_LABELS, with_article
 from dialog_agent.lexicon import category_words, resolve_hint
+from dialog_agent.words import words as split_words
 
 log = logging.getLogger(__name__)
 
@@ -94,9 +94,8 @@ CLAUSE_BREAK = "|"  # a token that ends the scope of a negation
 def _tokens(text: str) -> list[str]:
     """Lower-case words; punctuation and "but" become CLAUSE_BREAK ("not this one, the
     green one": the "not" stays in its clause)."""
-    words = re.findall(r"[a-z0-9]+(?:['-][a-z0-9]+)*|[,;.!?:]", text.lower().replace("’", "'"))
     return [CLAUSE_BREAK if w in ",;.!?:" or w in ("but", "rather", "instead") else w
-            for w in words]
+            for w in split_words(text, breaks=True, compounds=True)]
 
 
 def _centre(entry: CacheEntry, axis: str) -> float:

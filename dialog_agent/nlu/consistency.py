@@ -37,16 +37,10 @@ phrase that was said; the runtime uses it only when it then fits.
 """
 from __future__ import annotations
 
-import re
-
 from dialog_agent.lexicon import is_generic_reference, is_room
 from dialog_agent.nlu_io import ApiCall
+from dialog_agent.words import ARTICLES, DEICTIC_DETERMINERS, DETERMINERS, words
 
-_WORD = re.compile(r"[a-z0-9]+(?:'[a-z]+)?")
-_TOKEN = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|[,.!?;:]")  # words and the breaks between phrases
-DETERMINERS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "some",
-                         "this", "that", "these", "those"})
-DEICTIC_DETERMINERS = frozenset({"this", "that", "these", "those"})
 # Words that can stand for the pointed object on their own.
 REFERRING_WORDS = frozenset({"this", "that", "these", "those", "it", "them", "one", "thing", "things",
                              "object", "objects", "item", "items", "pointing", "here", "there", "something"})
@@ -73,19 +67,12 @@ PHRASE_OPENERS = DETERMINERS | {"up", "down", "out", "off", "on", "in", "into", 
 DIRECTIONS = frozenset({"left", "right", "side", "top", "bottom", "middle", "edge", "corner", "end", "way"})
 # "to the left", "in half": never a thing on their own ("the side" of a pan may be).
 NOT_THINGS = frozenset({"left", "right", "half", "halves"})
-# Determiners that only ever open a noun phrase ("that" also opens a clause: "... the book
-# that would be great").
-ARTICLES = frozenset({"the", "a", "an", "my", "your", "our", "their", "his", "some"})
 # "it's dirty": what follows says what something is, it names no thing.
 COPULAS = frozenset({"is", "are", "was", "were", "it's", "that's", "they're", "looks", "seems"})
 
 
 # The rules `whole_phrases` can mend: a short-copied argument.
 MENDABLE = frozenset({"partial", "content"})
-
-
-def words(text: str) -> list[str]:
-    return _WORD.findall(text.lower())
 
 
 def _starts(span: list[str], utterance: list[str]) -> list[int]:
@@ -139,7 +126,7 @@ def whole_phrases(call: ApiCall, utterance: str) -> ApiCall | None:
     hallway"), and every argument that is only the article moved to the noun phrase it opens
     ("put the" for "put the muffin now" -> "put muffin": a word the model has rarely seen
     is hard to copy); None when nothing needs mending (or a cut-short one is said twice)."""
-    said = _TOKEN.findall(utterance.lower())
+    said = words(utterance, breaks=True)
     args = list(call.args)
     changed = False
     for k, arg in enumerate(call.args):
@@ -206,7 +193,7 @@ def _deictic_before(start: int, utterance: list[str]) -> bool:
 def misfit(call: ApiCall, utterance: str) -> str | None:
     """The first rule `call` breaks for `utterance` ("content", "partial", "not a thing",
     "overlap", "room", "dropped", "order", "deixis", "reference"), or None."""
-    said = _TOKEN.findall(utterance.lower())
+    said = words(utterance, breaks=True)
     spans = [words(arg.lstrip("#")) for arg in call.args]
     for span in spans:
         if span and (all(w in NON_CONTENT for w in span) or " ".join(span) == call.verb):
