@@ -1,0 +1,50 @@
+"""The training options are declared once: the CLI's flags, defaults and checks are the
+`TrainOptions` fields', so a run from the command line is the run the dataclass describes."""
+import argparse
+from dataclasses import fields
+
+import pytest
+
+from cli.main import main
+from training.options import TrainOptions, add_option_arguments, flag_of, options_from_args
+
+
+def _parse(argv: list[str]) -> TrainOptions:
+    parser = argparse.ArgumentParser()
+    add_option_arguments(parser)
+    return options_from_args(parser.parse_args(argv))
+
+
+def test_the_command_line_defaults_are_the_dataclass_defaults():
+    assert _parse(["--data", "d", "--out", "o"]) == TrainOptions(data="d", out="o")
+
+
+def test_every_option_has_a_flag_in_the_help(capsys):
+    with pytest.raises(SystemExit):
+        main(["train", "--help"])
+    text = capsys.readouterr().out
+    for item in fields(TrainOptions):
+        assert flag_of(item) in text, item.name
+
+
+def test_renamed_and_inverted_flags_reach_their_fields():
+    options = _parse(["--data", "d", "--out", "o", "--heads", "2", "--ff-proj", "gated-gelu",
+                      "--no-progress", "--resume", "--target-field", "target"])
+    assert options.num_heads == 2 and options.feed_forward_proj == "gated-gelu"
+    assert options.progress is False and options.resume is True
+    assert options.model_input == "full"  # what the full targets need, unless said otherwise
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--vocab-size", "100"], "--vocab-size must be at least 300 (byte fallback needs 256 pieces)"),
+    (["--heads", "0"], "--heads must be at least 1"),
+    (["--lr", "0"], "--lr must be positive"),
+    (["--ff-proj", "swish"], "--ff-proj must be relu, gelu, gated-gelu or gated-silu, got 'swish'"),
+    (["--target-field", "target", "--model-input", "no-labels"], "--target-field target needs --model-input full"),
+])
+def test_an_option_out_of_range_is_one_line_naming_the_flag(tmp_path, capsys, argv, message):
+    out = tmp_path / "model"
+    assert main(["train", "--data", str(tmp_path), "--out", str(out), *argv]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1
+    assert not out.exists()  # nothing was started
