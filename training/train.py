@@ -10,6 +10,8 @@ The schedule's progress is max(step / total_steps, elapsed / max_minutes): with 
 budget the learning rate reaches its floor when the budget ends, not at a step count the
 run would never reach on a slow machine.
 
+The options, their defaults and checks are declared once, in `training/options.py`.
+
 Resume state lives in OUT/train_state/ (weights, optimizer moments as safetensors, a JSON
 of counters): nothing is pickled.
 """
@@ -432,8 +434,6 @@ class _Run:
 def _loop(run: _Run, src_ids: list, tgt_ids: list, console) -> tuple[str, bool]:
     """Optimizer steps over length-bucketed batches until the steps or the time run out (or
     Ctrl-C); validates every --eval-every steps. Returns (stop reason, interrupted)."""
-    import torch
-
     options, accelerator, counters = run.options, run.accelerator, run.counters
     main = accelerator.is_main_process
     lr = options.resolved_lr()
@@ -453,36 +453,22 @@ def _loop(run: _Run, src_ids: list, tgt_ids: list, console) -> tuple[str, bool]:
             batches = _batches([len(s) for s in src_ids], options.batch_size * accelerator.num_processes,
                                options.seed * 1000 + counters["epoch"])
             for batch_no in range(counters["batch_in_epoch"], len(batches)):
-                indices = batches[batch_no]
-                indices = indices[accelerator.process_index :: accelerator.num_processes] or indices[:1]
-                batch = {k: v.to(accelerator.device) for k, v in _collate(indices, src_ids, tgt_ids).items()}
-                elapsed = time.monotonic() - started
-                factor = lr_factor(options, run.total_steps, counters["step"], elapsed)
-                for group in run.optimizer.param_groups:
-                    group["lr"] = lr * factor
-                loss = run.model(**batch).loss
-                accelerator.backward(loss)
-                if options.grad_clip:
-                    accelerator.clip_grad_norm_(run.trainable, options.grad_clip)
-                run.optimizer.step()
-                run.optimizer.zero_grad(set_to_none=True)
+                lr_now = lr * lr_factor(options, run.total_steps, counters["step"], time.monotonic() - started)
+                loss = _optimizer_step(run, batches[batch_no], src_ids, tgt_ids, lr_now)
                 counters["step"] += 1
                 counters["batch_in_epoch"] = batch_no + 1
                 counters["elapsed_s"] = time.monotonic() - started
-                window_loss += float(loss.detach())
+                window_loss += loss
                 window_steps += 1
                 if window_steps >= 10 or counters["step"] == 1:
                     rate = window_steps / max(time.monotonic() - window_start, 1e-9)
                     if progress:
                         progress.update(task, completed=counters["step"], loss=window_loss / window_steps, rate=rate)
-                    run.record(step=counters["step"], loss=window_loss / window_steps, lr=lr * factor,
+                    run.record(step=counters["step"], loss=window_loss / window_steps, lr=lr_now,
                                steps_per_s=rate, elapsed_s=round(counters["elapsed_s"], 1))
                     window_loss, window_steps, window_start = 0.0, 0, time.monotonic()
                 done = counters["step"] >= run.total_steps
-                out_of_time = bool(options.max_minutes and counters["elapsed_s"] >= options.max_minutes * 60)
-                if accelerator.num_processes > 1:  # all processes must stop at the same step
-                    flag = torch.tensor([float(out_of_time)], device=accelerator.device)
-                    out_of_time = bool(accelerator.reduce(flag, reduction="max").item())
+                out_of_time = _out_of_time(run)
                 if counters["step"] % options.eval_every == 0 or done or out_of_time:
                     _evaluate_and_keep(run, progress, task)
                     if main:
@@ -502,6 +488,34 @@ def _loop(run: _Run, src_ids: list, tgt_ids: list, console) -> tuple[str, bool]:
         if progress:
             progress.stop()
     return stop_reason, interrupted
+
+
+def _optimizer_step(run: _Run, indices: list[int], src_ids: list, tgt_ids: list, lr: float) -> float:
+    """One step on this process's share of a batch at learning rate `lr`; returns its loss."""
+    accelerator = run.accelerator
+    indices = indices[accelerator.process_index :: accelerator.num_processes] or indices[:1]
+    batch = {k: v.to(accelerator.device) for k, v in _collate(indices, src_ids, tgt_ids).items()}
+    for group in run.optimizer.param_groups:
+        group["lr"] = lr
+    loss = run.model(**batch).loss
+    accelerator.backward(loss)
+    if run.options.grad_clip:
+        accelerator.clip_grad_norm_(run.trainable, run.options.grad_clip)
+    run.optimizer.step()
+    run.optimizer.zero_grad(set_to_none=True)
+    return float(loss.detach())
+
+
+def _out_of_time(run: _Run) -> bool:
+    """Has the --max-minutes budget run out? All processes agree, so they stop at one step."""
+    import torch
+
+    options, accelerator = run.options, run.accelerator
+    out_of_time = bool(options.max_minutes and run.counters["elapsed_s"] >= options.max_minutes * 60)
+    if accelerator.num_processes > 1:
+        flag = torch.tensor([float(out_of_time)], device=accelerator.device)
+        out_of_time = bool(accelerator.reduce(flag, reduction="max").item())
+    return out_of_time
 
 
 def _evaluate_and_keep(run: _Run, progress, task) -> None:
