@@ -2,6 +2,7 @@
 
     nice -n 10 python scripts/bench_data.py [--size 65716] [--seed 0] [--hf]
     dialog-agent bench data [--size 65716] [--seed 0] [--hf]
+    python -m nlu_data.bench [same options]
 
 Times the whole `data generate` path: reading the narrations, building samples (each
 target through `decide`), and writing JSONL (+ the `datasets` copy with --hf). Generation
@@ -15,9 +16,9 @@ import tempfile
 import time
 from pathlib import Path
 
+from dialog_agent.bench.support import BenchError, script_main
 from dialog_agent.paths import epic_dir
 from nlu_data.generate import DEFAULT_TRAIN_SIZE, generate_split, write_dataset
-from dialog_agent.bench.support import BenchError, script_main
 
 
 def measure(size: int = DEFAULT_TRAIN_SIZE, seed: int = 0, with_hf: bool = False) -> dict:
