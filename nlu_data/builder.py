@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 from dialog_agent.decision import decide, hint_matches
+from dialog_agent.labels import indefinite_article
 from dialog_agent.lexicon import resolve_hint, synonyms
 from dialog_agent.nlu_io import parse_meaning, verb_classes
 from nlu_data.language import Frame, carry_np_frames, category_words_for, clause_frames, language
@@ -235,8 +236,8 @@ class Builder:
             det = rng.choice(["this", "that"])
         else:
             det = rng.choice(self.lang["determiners"])
-            if det == "a" and phrase[:1] in "aeiou":
-                det = "an"
+            if det == "a":
+                det = indefinite_article(phrase)
         return f"{det} {phrase}".strip()
 
     def distractor(self, label: str, rng: random.Random, avoid_hint: str | None) -> str:
@@ -500,8 +501,8 @@ class Builder:
                     args.append(pointed_arg)
                 else:
                     det = rng.choice(["the", "the", "the", "", "my", "a"])
-                    if det == "a" and t.phrase[:1] in "aeiou":
-                        det = "an"
+                    if det == "a":
+                        det = indefinite_article(t.phrase)
                     nps.append(f"{det} {t.phrase}".strip())
                     args.append(t.phrase)
         else:
