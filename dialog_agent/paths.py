@@ -1,21 +1,13 @@
-"""Where the project finds files that do not live inside the package."""
+"""Where the project finds the data files it ships inside the package."""
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-
-
-def shared_dir() -> Path:
-    """`../shared` beside the checkout (DIALOG_AGENT_SHARED overrides it)."""
-    override = os.environ.get("DIALOG_AGENT_SHARED")
-    return Path(override) if override else REPO_ROOT.parent / "shared"
+PACKAGE_DIR = Path(__file__).resolve().parent
+EMBEDDED_NLU_DIR = PACKAGE_DIR / "embedded" / "nlu"
 
 
 def epic_dir() -> Path:
-    """The EPIC-KITCHENS-100 narrations and class tables."""
-    return shared_dir() / "data" / "epic-kitchens-100"
-
-
-EMBEDDED_NLU_DIR = Path(__file__).resolve().parent / "embedded" / "nlu"
+    """The EPIC-KITCHENS-100 narrations and class tables shipped as package data
+    (CC BY-NC 4.0, see its LICENSE.txt); `data generate --epic-dir` reads another copy."""
+    return PACKAGE_DIR / "data" / "epic"
