@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 from pathlib import Path
 
@@ -43,9 +44,11 @@ def register(subparsers) -> None:
     gen.add_argument("--size", type=_positive("--size"), default=None,
                      help="training samples (default 65,716 as the published set)")
     gen.add_argument("--val-size", type=_positive("--val-size", allow_zero=True), default=None,
-                     help="validation samples (default 3,000)")
+                     help="validation samples (default 3,000; for --size below 65,716 the same "
+                     "share of it, e.g. 91 for 2,000)")
     gen.add_argument("--epic-dir", type=Path, default=None,
-                     help="directory of the EPIC-KITCHENS-100 CSV files (default: shared data)")
+                     help="directory of the EPIC-KITCHENS-100 CSV files (default: the copy shipped "
+                     "in dialog_agent/data/epic/)")
     gen.add_argument("--verb-balance", type=_fraction("--verb-balance"), default=1.0,
                      help="a verb class's share goes with (its narrations)**B: 1 = EPIC frequency "
                      "(default), 0 = every verb class alike; lower gives rare requests more samples")
@@ -66,19 +69,22 @@ def generate_command(args) -> int:
     from rich.console import Console
 
     from dialog_agent.paths import epic_dir
-    from nlu_data.generate import DEFAULT_TRAIN_SIZE, DEFAULT_VAL_SIZE, generate_split, holds_dataset, write_dataset
+    from nlu_data.generate import DEFAULT_TRAIN_SIZE, check_out, default_val_size, generate_split, write_dataset
     from nlu_data.narrations import NarrationFileError
     from nlu_data.stats import dataset_stats, render_tables
 
     out: Path = args.out
-    if out.exists() and not out.is_dir():
-        raise CliError(f"--out {out}: exists and is not a directory")
-    if holds_dataset(out) and not args.overwrite:
-        raise CliError(f"--out {out}: already holds a dataset (use --overwrite to replace it)")
+    try:
+        check_out(out, args.overwrite)  # before the generation, not after it
+    except FileExistsError as error:
+        raise CliError(f"--out {error}") from None
     epic = args.epic_dir or epic_dir()
     size = args.size or DEFAULT_TRAIN_SIZE
-    val_size = DEFAULT_VAL_SIZE if args.val_size is None else args.val_size
+    val_size = default_val_size(size) if args.val_size is None else args.val_size
     console = Console()
+    if val_size > size:
+        print(f"warning: --val-size {val_size:,} is larger than the {size:,} training samples",
+              file=sys.stderr)
     start = time.perf_counter()
     try:
         splits = {"train": generate_split(epic, "train", size, args.seed, args.verb_balance)}

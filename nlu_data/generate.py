@@ -24,10 +24,17 @@ PUBLISHED_TRAIN = {
     "api_two_point": 1313, "clarification": 22633,
 }
 DEFAULT_TRAIN_SIZE = sum(PUBLISHED_TRAIN.values())  # 65,716
-DEFAULT_VAL_SIZE = 3000
+DEFAULT_VAL_SIZE = 3000  # for DEFAULT_TRAIN_SIZE and larger training sets
 TWO_ENTITY_CLARIFICATION_SHARE = 0.15
 SPLIT_FILES = {"train": "train_narrations.csv", "validation": "validation_narrations.csv"}
 DATASET_FILES = ("train.jsonl", "validation.jsonl", "meta.json")
+
+
+def default_val_size(size: int) -> int:
+    """Validation samples for `size` training samples when none are asked for: 3,000 from
+    the published size up, proportionally fewer below it, so a small set is never mostly
+    validation (2,000 train -> 91 validation)."""
+    return min(DEFAULT_VAL_SIZE, max(1, round(size * DEFAULT_VAL_SIZE / DEFAULT_TRAIN_SIZE)))
 
 
 def category_quotas(size: int) -> dict[str, int]:
@@ -124,18 +131,24 @@ def holds_dataset(out: Path) -> bool:
     return out.exists() and any((out / name).exists() for name in DATASET_FILES + ("hf",))
 
 
-def write_dataset(out: Path, splits: dict[str, list[Sample]], seed: int, *, overwrite: bool,
-                  with_hf: bool = True, verb_balance: float = 1.0) -> dict:
-    """Write JSONL, meta.json and the `datasets` copy into a temp dir beside `out`, then
-    move it in: an interrupted run leaves no half dataset behind."""
+def check_out(out: Path, overwrite: bool) -> None:
+    """Refuse an `out` that would lose files, before any work is done: a file, a dataset
+    (unless `overwrite`), or a non-empty folder that holds no dataset (never replaced)."""
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise FileExistsError(f"{out} exists and is not a directory")
     if holds_dataset(out) and not overwrite:
         raise FileExistsError(f"{out} already holds a dataset (use --overwrite to replace it)")
     if out.is_dir() and not holds_dataset(out) and any(out.iterdir()):
-        # --overwrite replaces a dataset, never a folder of other files
         raise FileExistsError(f"{out} is not empty and holds no dataset: refusing to replace it")
+
+
+def write_dataset(out: Path, splits: dict[str, list[Sample]], seed: int, *, overwrite: bool,
+                  with_hf: bool = True, verb_balance: float = 1.0) -> dict:
+    """Write JSONL, meta.json and the `datasets` copy into a temp dir beside `out`, then
+    move it in: an interrupted run leaves no half dataset behind."""
+    out = Path(out)
+    check_out(out, overwrite)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
     try:

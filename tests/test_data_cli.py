@@ -1,4 +1,5 @@
 """`dialog-agent data generate|stats`: one-line errors on bad input, tables on good input."""
+import json
 import shutil
 from pathlib import Path
 
@@ -7,6 +8,7 @@ import pytest
 from cli.main import main
 from dialog_agent.lexicon import resolve_hint
 from dialog_agent.paths import epic_dir
+from nlu_data.generate import DEFAULT_TRAIN_SIZE, default_val_size
 
 SMALL = ["--size", "140", "--val-size", "14", "--no-hf"]
 
@@ -74,6 +76,39 @@ def test_overwrite_never_replaces_a_folder_of_other_files(tmp_path, capsys):
     assert main(["data", "generate", "--out", str(folder), "--overwrite", *SMALL]) == 2
     assert "holds no dataset" in one_line_error(capsys)
     assert (folder / "notes.txt").read_text() == "keep me"
+
+
+def test_out_is_refused_before_anything_is_generated(tmp_path, capsys, monkeypatch):
+    import nlu_data.generate
+
+    def must_not_run(*args, **kwargs):
+        raise AssertionError("generated before --out was checked")
+
+    monkeypatch.setattr(nlu_data.generate, "generate_split", must_not_run)
+    folder = tmp_path / "mine"
+    folder.mkdir()
+    (folder / "notes.txt").write_text("keep me")
+    assert main(["data", "generate", "--out", str(folder), *SMALL]) == 2
+    assert "holds no dataset" in one_line_error(capsys)
+    (tmp_path / "a-file").write_text("x")
+    assert main(["data", "generate", "--out", str(tmp_path / "a-file"), *SMALL]) == 2
+    assert "not a directory" in one_line_error(capsys)
+
+
+def test_validation_size_follows_a_small_training_size(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main(["data", "generate", "--out", str(out), "--size", "700", "--no-hf"]) == 0
+    meta = json.loads((out / "meta.json").read_text())
+    assert meta["sizes"] == {"train": 700, "validation": 32}  # 3,000 * 700 / 65,716
+    assert len((out / "validation.jsonl").read_text().splitlines()) == 32
+    assert [default_val_size(n) for n in (1, 2000, DEFAULT_TRAIN_SIZE, 200_000)] == [1, 91, 3000, 3000]
+
+
+def test_a_validation_set_larger_than_train_is_warned_about(tmp_path, capsys):
+    args = ["data", "generate", "--out", str(tmp_path / "out"), "--size", "20", "--val-size", "30", "--no-hf"]
+    assert main(args) == 0
+    err = capsys.readouterr().err
+    assert "warning: --val-size 30 is larger than the 20 training samples" in err
 
 
 @pytest.mark.parametrize("option, value", [("--size", "many"), ("--size", "0"), ("--seed", "-1"),
