@@ -13,6 +13,7 @@ import sys
 from typing import Sequence
 
 from cli.errors import CliError
+from dialog_agent import __version__
 
 # Order here is the order in `dialog-agent --help`.
 COMMAND_MODULES = (
@@ -33,6 +34,7 @@ def build_parser() -> argparse.ArgumentParser:
         prog="dialog-agent",
         description="Task-oriented multimodal robot dialog with pointing gestures.",
     )
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMAND_MODULES:
         try:

@@ -125,7 +125,7 @@ def test_a_pickled_object_is_refused_and_the_attribute_clarifier_takes_over(tiny
     bad = tiny["folder"] / "bad.pt"
     with open(bad, "wb") as handle:
         pickle.dump({"state_dict": _NotWeights()}, handle, protocol=2)
-    with caplog.at_level(logging.WARNING):
+    with caplog.at_level(logging.INFO):
         clarifier = make_clarifier("clip", clip_model=tiny["config"], clip_checkpoint=str(bad))
     assert isinstance(clarifier, AttributeClarifier)
     assert "CLIP unavailable" in clarifier.fallback_reason
@@ -140,7 +140,7 @@ def test_a_pickled_object_is_refused_and_the_attribute_clarifier_takes_over(tiny
     {"clip_model": "no-such-model", "clip_pretrained": "openai"},
 ])
 def test_missing_weights_fall_back_with_a_warning(tmp_path, caplog, options):
-    with caplog.at_level(logging.WARNING):
+    with caplog.at_level(logging.INFO):
         clarifier = make_clarifier("clip", cache_dir=str(tmp_path), **options)
     assert isinstance(clarifier, AttributeClarifier)
     assert clarifier.fallback_reason and clarifier.warnings == [clarifier.fallback_reason]

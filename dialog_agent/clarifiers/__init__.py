@@ -42,7 +42,7 @@ def make_clarifier(kind: str = "attribute", clip_model: str | None = None,
         )
     except ClipWeightsMissing as error:
         reason = f"CLIP unavailable ({error}); using the attribute clarifier"
-        log.warning(reason)
+        log.info(reason)  # the caller shows fallback_reason; a warning here printed it twice
         return AttributeClarifier(fallback_reason=reason)
 
 

@@ -128,7 +128,7 @@ def resolve_clip_source(model_name: str = DEFAULT_MODEL, pretrained: str | None 
                                  f"known open_clip tag")
     if path is None:
         raise ClipWeightsMissing(f"CLIP weights {name}/{tag} are not in the local cache "
-                                 f"(they are never downloaded); give --clip-checkpoint FILE")
+                                 f"(they are never downloaded); give --clip-pretrained FILE")
     preprocess = {k: cfg[k] for k in ("mean", "std", "interpolation", "resize_mode") if k in cfg}
     return ClipSource(name, path, bool(cfg.get("quick_gelu", False)), preprocess)
 
