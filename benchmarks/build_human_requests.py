@@ -21,7 +21,7 @@ OUTPUT = Path(__file__).resolve().parent / "human_requests.jsonl"
 
 
 def category_of(pointing: bool, n_args: int, response_key: str | None) -> str:
-    """The five Table 2 groups of the paper."""
+    """The five Table 2 groups of Constantin et al. (2022)."""
     if response_key is not None:
         return "clarification"
     count = "one" if n_args == 1 else "two"

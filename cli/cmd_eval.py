@@ -1,4 +1,4 @@
-"""`dialog-agent eval --model DIR --data DIR|FILE`: the paper's Table 4 metrics."""
+"""`dialog-agent eval --model DIR --data DIR|FILE`: Table 4 metrics of Constantin et al. (2022)."""
 from __future__ import annotations
 
 import json

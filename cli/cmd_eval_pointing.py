@@ -1,4 +1,4 @@
-"""`dialog-agent eval-pointing`: the paper's Table 3 on the procedural pointing benchmark."""
+"""`dialog-agent eval-pointing`: Table 3 of Constantin et al. on the procedural pointing benchmark."""
 from __future__ import annotations
 
 import json

@@ -18,7 +18,7 @@ def register(subparsers) -> None:
     parser.add_argument("video", help="video file, or a camera index such as 0")
     parser.add_argument("--out", default=None, help="write the annotated video here (.mp4)")
     parser.add_argument("--method", default="forefinger", help="pointing line: forefinger, forearm, eye, nose, shoulder")
-    parser.add_argument("--margin", type=float, default=0.0, help="margin around the line in pixels (the paper's '+')")
+    parser.add_argument("--margin", type=float, default=0.0, help="margin around the line in pixels (the '+' of Constantin et al.)")
     parser.add_argument("--detections", default=None, help="per-frame detections JSON (see perception/video/detectors.py)")
     parser.add_argument("--weights", default=None, help="YOLO weights (.onnx) for ultralytics; needs the yolo extra")
     parser.add_argument("--hand-model", type=int, choices=(0, 1), default=1,

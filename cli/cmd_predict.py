@@ -1,4 +1,4 @@
-"""`dialog-agent predict [--model DIR]`: source lines on stdin -> target lines on stdout (§6).
+"""`dialog-agent predict [--model DIR]`: source lines on stdin -> target lines on stdout (DESIGN §6).
 
 Exactly one output line per input line, in order. A bad input line or a malformed model
 output prints an empty line (keeping the alignment) and a message on stderr naming the line

@@ -1,6 +1,6 @@
 """Generate the NLU dataset: category quotas, sampling, duplicate control, atomic writing.
 
-Shares follow the published training set (Table 2 of the paper) so every category and
+Shares follow the published training set (Table 2 of Constantin et al. 2022) so every category and
 every one of the seven responses is well represented; each split draws only from its own
 narration file. The same seed gives byte-identical JSONL.
 """

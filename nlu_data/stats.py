@@ -1,4 +1,4 @@
-"""Statistics of a generated dataset, as in Table 2 of the paper plus what diversity needs:
+"""Statistics of a generated dataset, as in Table 2 of Constantin et al. plus what diversity needs:
 categories x splits, responses, and the numbers of distinct verbs, nouns and frames."""
 from __future__ import annotations
 
@@ -107,7 +107,7 @@ def render_tables(stats: dict[str, SplitStats], console) -> None:
     from rich.table import Table
 
     splits = list(stats)
-    table = Table(title="NLU dataset (cf. paper Table 2)")
+    table = Table(title="NLU dataset (cf. Constantin et al. 2022, Table 2)")
     table.add_column("Response")
     for split in splits:
         table.add_column(split.capitalize(), justify="right")

@@ -69,7 +69,7 @@ def bench_embedded(nlu, sources: list[str], repeats: int) -> tuple[dict, list[in
         batch_time = min(_time(lambda: nlu.predict_detailed(sources * 4, num_beams=beams)) for _ in range(2))
         result[beams]["throughput"] = len(sources) * 4 / batch_time
     input_lengths = [len(row) for row in nlu.tokenizer.encode([normalize_source(s, nlu.model_input) for s in sources])]
-    # What a model trained on full targets (the paper's) must write: the final target text.
+    # What a model trained on full targets (Constantin et al.'s) must write: the final target text.
     targets = [p.text for p in nlu.predict_detailed(sources, num_beams=4)]
     target_lengths = [len(row) for row in nlu.tokenizer.encode([t.lower() for t in targets])]  # no byte pieces for capitals
     output_lengths = []
@@ -179,7 +179,7 @@ def run(args) -> int:
     console.print("ours: T5NLU.predict_detailed (fast decoder, full pipeline); t5-small / t5-large: "
                   "random-weight architectures, HF generate, same input lengths and as many output tokens as "
                   "ours wrote; 't5-large full': as many output tokens as the final target text has (what the "
-                  "paper's model, trained on full targets, writes); ratio = model / ours")
+                  "model of Constantin et al., trained on full targets, writes); ratio = model / ours")
     target_ok = ours[4]["p95"] <= 0.030
     verdict = f"beam-4 p95 {ours[4]['p95'] * 1e3:.1f} ms ({'meets' if target_ok else 'misses'} <= 30 ms)"
     if not args.no_large:

@@ -14,7 +14,7 @@ from dialog_agent.scenes.draw import render_scene
 
 
 def scene_json(scene: DemoScene) -> dict:
-    """The scene file contents of DIALOG_API.md: image, objects, pointing, pointed."""
+    """The scene file contents (docs/scenes.md): image, objects, pointing, pointed."""
     return {
         "image": f"{scene.name}.png",
         "objects": [

@@ -1,6 +1,6 @@
 name: two cups and "that", answered with a colour
 description: >
-  The classic example of the paper: two cups, "bring me that", the robot asks "Which cup do
+  The classic example of Constantin et al.: two cups, "bring me that", the robot asks "Which cup do
   you mean?", the user answers "the green one".
 scene: kitchen_table
 turns:

@@ -1,4 +1,4 @@
-"""The paper's NLU metrics (Table 4): complete match, action, first and second object.
+"""The NLU metrics of Constantin et al. (2022, Table 4): complete match, action, first and second object.
 
 - action: the verb of an API call, or which of the seven responses it is;
 - objects: the arguments of the call, or the response's placeholder groups in template order

@@ -1,7 +1,7 @@
 """Training the T5 NLU: scratch (compact config + own vocabulary) or from a pretrained T5.
 
 The loop is deliberately plain: pre-tokenized samples, length-bucketed batches with dynamic
-padding, AdamW (or the paper's Adam recipe), warm-up then cosine/linear decay, periodic
+padding, AdamW (or the Adam recipe of Constantin et al.), warm-up then cosine/linear decay, periodic
 validation by complete match of the *final rendered target* on a fixed subset, best
 checkpoint kept. `accelerate.Accelerator` wraps model/optimizer/batches, so the same code
 runs on one CPU, or on several GPUs under `accelerate launch` / `torchrun`.
@@ -78,7 +78,7 @@ class TrainOptions:
 
 
 def paper_recipe(options: TrainOptions) -> TrainOptions:
-    """Sect. 3.2 of the paper: Adam, lr 2.5e-4, batch 32, embeddings + 2 encoder blocks frozen."""
+    """Constantin et al., Sect. 3.2: Adam, lr 2.5e-4, batch 32, embeddings + 2 encoder blocks frozen."""
     options.optimizer = "adam"
     options.lr = 2.5e-4
     options.batch_size = 32

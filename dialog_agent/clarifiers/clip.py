@@ -1,4 +1,4 @@
-"""The CLIP clarifier of the paper (Sect. 3.3): zero-shot text-to-crop similarity.
+"""The CLIP clarifier of Constantin et al. (2022, Sect. 3.3): zero-shot text-to-crop similarity.
 
 The candidates' boxes are cut out of the scene image, CLIP embeds the crops and the
 clarification text, and the candidates whose score clears a threshold stay in the cache.

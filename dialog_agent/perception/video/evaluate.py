@@ -1,10 +1,10 @@
-"""The paper's Table 3 metrics for a pointing method on the synthetic benchmark.
+"""The Table 3 metrics of Constantin et al. (2022) for a pointing method on the synthetic benchmark.
 
 For each pointing sample, O is the multiset of labels the method returns and g the true
-target's label (paper Sect. 5.1):
+target's label (Constantin et al., Sect. 5.1):
   exact   O = {g}          include  g in O and |O| > 1
   others  g not in O, |O| >= 1      none     O empty (also: no gesture recognised)
-F1: the supplement that defines it is not in our copy of the paper; the Table 3 numbers
+F1: the supplement that defines it is not in our copy of Constantin et al.; the Table 3 numbers
 are reproduced (within rounding, to 0.5 points) by precision = (exact + include) /
 (exact + include + others) -- of the answers given, how many contain the target -- and
 recall = exact + include -- of all samples, how many found it. That is what we compute.

@@ -1,6 +1,6 @@
 """2-D geometry of a pointing line in image pixels: rays, the image border, boxes.
 
-The paper (Sect. 3.1) draws a line through two body/hand points, extends it "till the end
+Constantin et al. (2022, Sect. 3.1) draw a line through two body/hand points, extends it "till the end
 of the image" and takes the object boxes it overlaps; "+" methods add a margin around the
 line. Everything here is plain floats on purpose: a frame has a handful of boxes, and
 per-call numpy overhead would cost more than the arithmetic (the timing target is
@@ -126,7 +126,7 @@ def segment_box_distance(start: Point, end: Point, box: Box) -> float:
 
 
 def segment_near_box(start: Point, end: Point, box: Box, margin: float = 0.0) -> bool:
-    """The paper's overlap test: the segment crosses the box, or (margin > 0) passes
+    """The overlap test of Constantin et al.: the segment crosses the box, or (margin > 0) passes
     within `margin` pixels of it -- a line drawn `2 * margin` pixels thick, round caps."""
     return segment_box_distance(start, end, box) <= max(margin, 0.0)
 

@@ -113,7 +113,7 @@ def _stderr_silenced() -> Iterator[None]:
 class MediapipeKeypoints:
     """mediapipe 0.10.14 `solutions` Pose + Hands (the models ship inside the wheel).
 
-    Hands are given a side by the nearest pose wrist when a body is seen -- the paper found
+    Hands are given a side by the nearest pose wrist when a body is seen -- Constantin et al. found
     handedness classifiers unreliable -- and by mediapipe's handedness otherwise. mediapipe
     labels handedness as if the image were mirrored (a selfie camera); set `mirrored=False`
     (the default) for an ordinary camera or video and the labels are swapped back.
@@ -205,7 +205,7 @@ class MediapipeKeypoints:
         return Keypoints(points)
 
     def _hands_needed(self, body: Mapping[str, tuple[float, float, float]]) -> bool:
-        """Hands cost as much as Pose; like the paper's detector they need to run only when
+        """Hands cost as much as Pose; like the detector of Constantin et al. they need to run only when
         a gesture is possible: no body seen (a close-up of a hand), or a wrist lifted away
         from hanging down (the gesture segmenter's own precondition)."""
         if not self.hands_only_when_raised or "left_shoulder" not in body:

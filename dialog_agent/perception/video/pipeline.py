@@ -2,7 +2,7 @@
 
 This is the whole pointing logic without any I/O, so the video provider, `dialog-agent
 point` and the synthetic benchmark run exactly the same code. The object detector is a
-callback that is only called during the hold phase (the paper runs detection only once
+callback that is only called during the hold phase (Constantin et al. run detection only once
 pointing is decided), and at most every `detect_every` frames (boxes are reused between).
 """
 from __future__ import annotations

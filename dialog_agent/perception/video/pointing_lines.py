@@ -1,7 +1,7 @@
 """Which two keypoints define the pointing line: each method is selectable by name.
 
-forefinger (paper Sect. 3.1): two adjacent points on the index finger (knuckle -> middle
-joint, the longest phalanx, so pixel noise tilts it least). forearm (paper): elbow -> wrist.
+forefinger (Constantin et al., Sect. 3.1): two adjacent points on the index finger (knuckle -> middle
+joint, the longest phalanx, so pixel noise tilts it least). forearm (Constantin et al.): elbow -> wrist.
 eye / nose / shoulder -> wrist: the head-hand and arm vectors of "Find it like a dog" (the
 eye and shoulder on the pointing arm's side). The ray starts at the second point (the hand)
 and runs away from the first.

@@ -4,7 +4,7 @@ Each scene is a 640x480 image with 3-7 tabletop objects (COCO labels) and a pers
 faces the camera. A pointing sequence is rest -> begin -> hold -> end -> rest at 30 fps. The
 person aims the way people do (the pointing-vector study: the eye-fingertip line goes
 through the target, up to a small aiming error); the finger may deviate a little from that
-line and the forearm more (the paper's reason to prefer the finger: the arm often points
+line and the forearm more (Constantin et al.'s reason to prefer the finger: the arm often points
 elsewhere than the index). The arm is solved as a two-link chain from the shoulder, so
 forearm and shoulder->wrist lines come out of the same pose.
 
