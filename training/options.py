@@ -103,7 +103,7 @@ class TrainOptions:
 
 
 def paper_recipe(options: TrainOptions) -> TrainOptions:
-    """Sect. 3.2 of the paper: Adam, lr 2.5e-4, batch 32, embeddings + 2 encoder blocks frozen."""
+    """Constantin et al., Sect. 3.2: Adam, lr 2.5e-4, batch 32, embeddings + 2 encoder blocks frozen."""
     options.optimizer = "adam"
     options.lr = 2.5e-4
     options.batch_size = 32

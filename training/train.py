@@ -1,7 +1,7 @@
 """Training the T5 NLU: scratch (compact config + own vocabulary) or from a pretrained T5.
 
 The loop is deliberately plain: pre-tokenized samples, length-bucketed batches with dynamic
-padding, AdamW (or the paper's Adam recipe), warm-up then cosine/linear decay, periodic
+padding, AdamW (or the Adam recipe of Constantin et al.), warm-up then cosine/linear decay, periodic
 validation by complete match of the *final rendered target* on a fixed subset, best
 checkpoint kept. `accelerate.Accelerator` wraps model/optimizer/batches, so the same code
 runs on one CPU, or on several GPUs under `accelerate launch` / `torchrun`.

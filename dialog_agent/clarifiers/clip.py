@@ -1,4 +1,4 @@
-"""The CLIP clarifier of the paper (Sect. 3.3): zero-shot text-to-crop similarity.
+"""The CLIP clarifier of Constantin et al. (2022, Sect. 3.3): zero-shot text-to-crop similarity.
 
 The candidates' boxes are cut out of the scene image, CLIP embeds the crops and the
 clarification text, and the candidates whose score clears a threshold stay in the cache.
@@ -128,7 +128,7 @@ def resolve_clip_source(model_name: str = DEFAULT_MODEL, pretrained: str | None 
                                  f"known open_clip tag")
     if path is None:
         raise ClipWeightsMissing(f"CLIP weights {name}/{tag} are not in the local cache "
-                                 f"(they are never downloaded); give --clip-checkpoint FILE")
+                                 f"(they are never downloaded); give --clip-pretrained FILE")
     preprocess = {k: cfg[k] for k in ("mean", "std", "interpolation", "resize_mode") if k in cfg}
     return ClipSource(name, path, bool(cfg.get("quick_gelu", False)), preprocess)
 
