@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from cli.errors import CliError
+from cli.progress import Progress, add_progress_option, status, wanted
 
 DEFAULT_STORIES = Path(__file__).resolve().parents[1] / "stories"
 
@@ -34,6 +35,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         "decodes fastest on one thread)")
     parser.add_argument("-q", "--quiet", action="store_true",
                         help="print only failures and the summary line")
+    add_progress_option(parser)
     parser.set_defaults(func=run)
 
 
@@ -56,7 +58,7 @@ def run(args: argparse.Namespace) -> int:
 
     from dialog_agent.stories.junit import write_junit
     from dialog_agent.stories.loader import StoryError, find_story_files, load_story
-    from dialog_agent.stories.report import print_report, summary_line
+    from dialog_agent.stories.report import print_quiet, print_report
     from dialog_agent.stories.runner import default_clarifier_factory, load_error_result
 
     paths = args.paths or [DEFAULT_STORIES]
@@ -73,22 +75,22 @@ def run(args: argparse.Namespace) -> int:
             stories.append(load_story(path))
         except StoryError as error:
             results.append(load_error_result(path, str(error)))
-    nlu = load_nlu_for(args.model, args.threads) if stories else None
+    show_progress = wanted(args.progress)
+    nlu = None
+    if stories:
+        with status(f"loading the NLU model ({args.model or 'embedded'})...", show_progress):
+            nlu = load_nlu_for(args.model, args.threads)
     factory = default_clarifier_factory()
     if args.clarifier:
         forced = args.clarifier
         base = factory
         factory = lambda _kind: base(forced)  # noqa: E731 - one-line override
     console = Console()
-    results.extend(_run_all(stories, nlu, factory, console))
+    results.extend(_run_all(stories, nlu, factory, show_progress))
     results.sort(key=lambda r: str(r.path))
 
     if args.quiet:
-        for result in results:
-            if not result.passed:
-                console.print(f"[bold red]{result.status.upper()}[/] {result.path}: {result.message()}",
-                              highlight=False)
-        console.print(summary_line(results), highlight=False)
+        print_quiet(results, console)
     else:
         print_report(results, console)
     if args.junit:
@@ -100,20 +102,15 @@ def run(args: argparse.Namespace) -> int:
     return 0 if all(result.passed for result in results) else 1
 
 
-def _run_all(stories: list, nlu: Any, factory: Any, console: Any) -> list:
-    """Run the stories; on a terminal a transient progress bar shows how far it got (a real
-    model on a busy CPU takes a while)."""
-    from rich.progress import Progress
-
+def _run_all(stories: list, nlu: Any, factory: Any, show_progress: bool) -> list:
+    """Run the stories, with a progress bar on stderr when wanted (a real model on a busy
+    CPU takes a while; stdout keeps only the report)."""
     from dialog_agent.stories.runner import run_story
 
-    if not console.is_terminal:
-        return [run_story(story, nlu, factory) for story in stories]
     results = []
-    with Progress(console=console, transient=True) as progress:
-        task = progress.add_task("stories", total=len(stories))
+    with Progress("stories", len(stories), show_progress) as progress:
         for story in stories:
-            progress.update(task, description=story.test_id)
+            progress.advance(0, note=story.test_id)
             results.append(run_story(story, nlu, factory))
-            progress.advance(task)
+            progress.advance()
     return results
