@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 
 from cli.errors import CliError
+from cli.progress import Progress, add_progress_option, status, wanted
 
 
 def register(subparsers) -> None:
@@ -24,6 +25,7 @@ def register(subparsers) -> None:
     parser.add_argument("--no-fit-checks", action="store_true",
                         help="take the best hypothesis that parses, without the fit re-ranking and "
                         "whole-phrase mending (dialog_agent/nlu/consistency.py): to measure what they add")
+    add_progress_option(parser)
     parser.set_defaults(func=run)
 
 
@@ -42,11 +44,26 @@ def run(args) -> int:
     from training.evaluate import evaluate, report_table
 
     torch.set_num_threads(args.threads)
+    show = wanted(args.progress)
+    bar: Progress | None = None
+
+    def progress(done: int, total: int) -> None:
+        nonlocal bar
+        if bar is None:
+            bar = Progress("eval", total, show, unit="samples")
+        bar.advance(done - bar.done)
+
     try:
-        nlu = load_nlu(args.model)
+        with status(f"loading the NLU model ({args.model or 'embedded'})...", show):
+            nlu = load_nlu(args.model)
         if args.no_fit_checks:
             nlu.fit_checks = False
-        report, info = evaluate(nlu, args.data, num_beams=args.beams, limit=args.limit, split=args.split)
+        try:
+            report, info = evaluate(nlu, args.data, num_beams=args.beams, limit=args.limit,
+                                    split=args.split, progress=progress if show else None)
+        finally:
+            if bar is not None:
+                bar.close()
     except (CheckpointError, DataError) as error:
         raise CliError(str(error)) from None
     except TargetGrammarError as error:

@@ -2,19 +2,65 @@
 from __future__ import annotations
 
 import time
+from contextlib import contextmanager
 from pathlib import Path
+from typing import Any, Callable, Iterator
 
 from training.data import read_jsonl, split_file
 from training.metrics import METRICS, SUBSETS, NluReport, score
 
 
+Progress = Callable[[int, int], None]  # (samples decoded so far, samples in all)
+
+
+class _CountingDecoder:
+    """The NLU's decoder, reporting how many rows each beam call decoded. Why a wrapper:
+    the predictions must come from one `predict_detailed` call (its length-sorted batches
+    decide the exact outputs), so progress is read where the batches are decoded."""
+
+    def __init__(self, decoder: Any, on_rows: Callable[[int], None]) -> None:
+        self._decoder, self._on_rows = decoder, on_rows
+
+    def beam(self, input_ids, *args, **kwargs):
+        out = self._decoder.beam(input_ids, *args, **kwargs)
+        self._on_rows(len(input_ids))
+        return out
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._decoder, name)
+
+
+@contextmanager
+def _reporting(nlu: Any, total: int, progress: Progress | None) -> Iterator[None]:
+    decoder = getattr(nlu, "decoder", None)
+    if progress is None or decoder is None:
+        yield
+        return
+    done = 0
+
+    def on_rows(rows: int) -> None:
+        nonlocal done
+        done += rows
+        progress(done, total)
+
+    progress(0, total)
+    nlu.decoder = _CountingDecoder(decoder, on_rows)
+    try:
+        yield
+    finally:
+        nlu.decoder = decoder
+
+
 def evaluate(nlu, data: Path, *, num_beams: int = 4, limit: int | None = None, split: str = "validation",
-             batch_size: int = 32) -> tuple[NluReport, dict]:
-    """Run `nlu` over the split; returns the report and run info (file, seconds, beams)."""
+             batch_size: int = 32, progress: Progress | None = None) -> tuple[NluReport, dict]:
+    """Run `nlu` over the split; returns the report and run info (file, seconds, beams).
+    `progress(done, total)` is called as batches are decoded (for a progress bar)."""
     path = split_file(Path(data), split)
     samples = read_jsonl(path, limit=limit)
     started = time.perf_counter()
-    predictions = nlu.predict_detailed([s.source for s in samples], num_beams=num_beams, batch_size=batch_size)
+    with _reporting(nlu, len(samples), progress):
+        predictions = nlu.predict_detailed([s.source for s in samples], num_beams=num_beams,
+                                           batch_size=batch_size)
     seconds = time.perf_counter() - started
     report = score([s.source for s in samples], [s.target for s in samples], [p.text for p in predictions])
     info = {"file": str(path), "samples": len(samples), "beams": num_beams, "seconds": round(seconds, 2),

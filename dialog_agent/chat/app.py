@@ -10,6 +10,8 @@ from typing import Callable
 from rich.console import Console
 
 from cli.errors import CliError
+from dialog_agent.chat.commands import is_command
+from dialog_agent.chat.loading import LoadingView
 from dialog_agent.chat.session import ChatSession, LazyNLU, say
 
 
@@ -82,15 +84,20 @@ def chat_loop(session: ChatSession, read: Callable[[str], str] | None = None) ->
             pass
     read = read or input
     prompt = say("prompt")
+    loading = LoadingView(session.console, session.nlu)
+    loading.announce()
     while True:
         try:
-            line = read(prompt if interactive else "")
+            line = read(loading.prompt(prompt) if interactive else "")
         except (EOFError, KeyboardInterrupt):
             session.console.print()
             break
         if not interactive:
             session.console.print(f"{prompt}{line}", highlight=False, markup=False)
         try:
+            loading.note_if_ready()
+            if line.strip() and not is_command(line):
+                loading.wait()  # a request needs the model: show the wait
             if not session.handle(line):
                 break
         except KeyboardInterrupt:

@@ -65,6 +65,11 @@ class LazyNLU:
     def seconds(self) -> float:
         return self._seconds
 
+    @property
+    def error(self) -> BaseException | None:
+        """Why loading failed (None while loading or when it worked)."""
+        return self._error
+
     def wait(self) -> Any:
         """The loaded NLU; raises RuntimeError (one line) when loading failed."""
         self.start()
