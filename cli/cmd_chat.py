@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from cli.chat_options import add_picture_and_video_options, open_live, picture_view
 from cli.errors import CliError
 
 DEFAULT_SCENE = "kitchen_table"
@@ -46,6 +47,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--threads", type=int, default=1, metavar="N",
                         help="torch CPU threads for the NLU (default 1: fastest for one "
                         "sentence at a time)")
+    add_picture_and_video_options(parser)
     parser.set_defaults(func=run)
 
 
@@ -96,10 +98,12 @@ def run(args: argparse.Namespace) -> int:
     where = check_model_dir(args.model)
 
     console = Console()
-    # First the scene: the user reads it while the model loads.
-    console.print(render.scene_table(scene.name, scene.objects, scene.pointing, scene.pointed,
-                                     scene.image.name if scene.image else None))
+    provider = open_live(console, args)  # --video / --camera: one-line errors before loading
+    if provider is None:  # first the scene: the user reads it while the model loads
+        console.print(render.scene_table(scene.name, scene.objects, scene.pointing,
+                                         scene.pointed, scene.image.name if scene.image else None))
     from dialog_agent.chat.app import build_session, chat_loop
 
     session = build_session(console, args, scene_path, where)
+    picture_view(console, args, session, provider)
     return chat_loop(session)

@@ -17,6 +17,7 @@ chat:
       /point nothing       a pointing gesture that hits no object
       /scene FILE|NAME     load another scene: a scene JSON file or a demo scene name
                            ({demo_scenes})
+      /show                show the scene picture with the ids and the pointing
       /state               show the conversation state (state, original query, cache, rounds)
       /reset               forget the conversation and start a new one
       /help                show this help

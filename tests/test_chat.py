@@ -77,8 +77,8 @@ def test_point_commands(line, ids, pointing):
     ("/point 9", "No object with id 9 in this scene. Valid ids: 1, 2, 3, 4, 5, 6, 7, 8."),
     ("/point", "Usage: /point ID [ID ...] | /point none | /point nothing. Valid ids: 1, 2, 3, 4, 5, 6, 7, 8."),
     ("/point two", "Usage: /point ID [ID ...] | /point none | /point nothing. Valid ids: 1, 2, 3, 4, 5, 6, 7, 8."),
-    ("/dance", "Unknown command /dance. Valid commands: /point, /scene, /state, /reset, /help, /quit."),
-    ("/", "Unknown command /. Valid commands: /point, /scene, /state, /reset, /help, /quit."),
+    ("/dance", "Unknown command /dance. Valid commands: /point, /scene, /show, /state, /reset, /help, /quit."),
+    ("/", "Unknown command /. Valid commands: /point, /scene, /show, /state, /reset, /help, /quit."),
     ("/state now", "/state takes no arguments."),
     ("/scene", "Usage: /scene FILE|NAME. Demo scenes: two_cups."),
 ])

@@ -86,6 +86,13 @@ def chat_loop(session: ChatSession, read: Callable[[str], str] | None = None) ->
     prompt = say("prompt")
     loading = LoadingView(session.console, session.nlu)
     loading.announce()
+    picture = getattr(session, "scene_view", None)  # set by `dialog-agent chat`
+    if picture is not None:
+        picture.refresh()
+    live = getattr(session, "live", None)  # chat --video / --camera
+    if live is not None:
+        live.prompt, live.interactive = (lambda: loading.prompt(prompt)), interactive
+        live.start()
     while True:
         try:
             line = read(loading.prompt(prompt) if interactive else "")
@@ -94,17 +101,23 @@ def chat_loop(session: ChatSession, read: Callable[[str], str] | None = None) ->
             break
         if not interactive:
             session.console.print(f"{prompt}{line}", highlight=False, markup=False)
+        if live is not None and live.intercepts(line):
+            continue
         try:
             loading.note_if_ready()
             if line.strip() and not is_command(line):
                 loading.wait()  # a request needs the model: show the wait
             if not session.handle(line):
                 break
+            if picture is not None:
+                picture.refresh()  # the PNG follows /point, /scene and the video
         except KeyboardInterrupt:
             session.console.print()
             break
         except Exception as error:  # a bug must not end the user's conversation
             session.console.print(say("internal_error", error=f"{type(error).__name__}: {error}"),
                                   style="bold red", markup=False)
+    if live is not None:
+        live.stop()
     session.console.print(say("bye"), style="dim")
     return 0

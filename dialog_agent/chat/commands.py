@@ -11,7 +11,7 @@ from typing import Iterable
 
 import prompts
 
-COMMANDS = ("/point", "/scene", "/state", "/reset", "/help", "/quit")
+COMMANDS = ("/point", "/scene", "/show", "/state", "/reset", "/help", "/quit")
 ALIASES = {"/exit": "/quit", "/q": "/quit", "/?": "/help", "/h": "/help"}
 NO_GESTURE_WORDS = ("none", "off", "no")
 EMPTY_GESTURE_WORDS = ("nothing", "empty")

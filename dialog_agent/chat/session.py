@@ -177,6 +177,12 @@ class ChatSession:
         self.console.print(say("help", demo_scenes=", ".join(list_demo_scenes())), highlight=False)
         return True
 
+    def _cmd_show(self, command: Command) -> bool:
+        from dialog_agent.chat.scene_view import view_of
+
+        view_of(self).show()
+        return True
+
     def _cmd_state(self, command: Command) -> bool:
         self.console.print(render.state_view(self.cid, self.manager.state(self.cid)))
         return True

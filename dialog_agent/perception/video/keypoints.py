@@ -144,6 +144,18 @@ class MediapipeKeypoints:
         self._quiet_frames = 1  # mediapipe logs its graph set-up on stderr at the first frame
         with _stderr_silenced():
             self._build(solutions, use_pose, use_hands, video, hand_model_complexity, min_detection_confidence)
+            self._warm_up()
+
+    def _warm_up(self) -> None:
+        """Run both graphs once on a black frame: their threads start and log now (into the
+        silenced stderr) instead of a moment later, over whatever the program prints next
+        (the chat's prompt)."""
+        import numpy as np
+
+        black = np.zeros((256, 256, 3), np.uint8)
+        for graph in (self._pose, self._hands):
+            if graph is not None:
+                graph.process(black)
 
     def _build(self, solutions: Any, use_pose: bool, use_hands: bool, video: bool,
                hand_model_complexity: int, min_detection_confidence: float) -> None:

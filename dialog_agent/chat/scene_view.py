@@ -1,0 +1,145 @@
+"""The chat's scene picture: drawn on start, kept up to date, shown inline or as a PNG path.
+
+The picture (dialog_agent/chat/picture.py) is rewritten to one PNG file whenever what it
+shows changes (a /point, a /scene, a new video frame), so an image viewer left open on it
+follows the conversation. On a terminal that shows images (terminal_image.py) the picture
+is drawn inline at the start, after /scene and on /show; otherwise the chat prints the
+PNG's path, and /show opens it in the desktop's viewer when there is a desktop.
+"""
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+from typing import Any, Callable
+
+from rich.console import Console
+
+import prompts
+from dialog_agent.chat import terminal_image
+from dialog_agent.chat.picture import Snapshot, scene_picture, snapshot_of
+
+INLINE_COLUMNS = 64  # how wide an inline picture is drawn, in terminal cells
+
+
+def _say(key: str, **fields: Any) -> str:
+    return prompts.sentence("chat_ui", key, **{k: str(v) for k, v in fields.items()})
+
+
+def file_scene_snapshot(session: Any) -> Snapshot:
+    """What a chat on a scene file shows: the scene and the simulated gesture."""
+    scene = session.scene
+    return snapshot_of(scene.name, scene.image, scene.objects, session.pointing, session.pointed)
+
+
+def viewer_command(env: dict[str, str] | None = None, platform: str = sys.platform) -> list[str] | None:
+    """How to open a file in the desktop's image viewer, or None without a desktop."""
+    env = dict(os.environ) if env is None else env
+    if platform == "darwin":
+        return ["open"]
+    if platform.startswith("win"):
+        return None  # os.startfile, not a command
+    if (env.get("DISPLAY") or env.get("WAYLAND_DISPLAY")) and shutil.which("xdg-open"):
+        return ["xdg-open"]
+    return None
+
+
+class SceneView:
+    """Keeps the PNG in step with a session and shows it the way the terminal can."""
+
+    def __init__(self, console: Console, snapshot: Callable[[], Snapshot], protocol: str,
+                 directory: str | Path | None = None, opener: Callable[[Path], bool] | None = None,
+                 write: Callable[[str], None] | None = None) -> None:
+        self.console = console
+        self.snapshot = snapshot
+        self.protocol = protocol
+        self.directory = Path(directory) if directory else Path(
+            tempfile.mkdtemp(prefix="dialog-agent-chat-"))
+        self.directory.mkdir(parents=True, exist_ok=True)  # OSError: the caller says where
+        self.opener = opener or _open_in_viewer
+        self._write = write or _raw_writer(console)
+        self._last: Snapshot | None = None
+        self.path: Path | None = None
+
+    def refresh(self) -> bool:
+        """Redraw the PNG if what it shows changed; True when it did. A new scene (another
+        name) is also shown again, inline or as its path."""
+        snapshot = self.snapshot()
+        if snapshot == self._last:
+            return False
+        new_scene = self._last is None or snapshot.name != self._last.name
+        self._draw(snapshot)
+        if new_scene:
+            self._present(snapshot, explicit=False)
+        return True
+
+    def show(self) -> None:
+        """/show: draw the current picture and show it (inline, or open it / print its path)."""
+        snapshot = self.snapshot()
+        self._draw(snapshot)
+        self._present(snapshot, explicit=True)
+
+    def _draw(self, snapshot: Snapshot) -> None:
+        self._last = snapshot
+        self.path = self.directory / f"{_safe(snapshot.name)}.png"
+        self.directory.mkdir(parents=True, exist_ok=True)
+        self._image = scene_picture(snapshot)
+        self._image.save(self.path, format="PNG")
+
+    def _present(self, snapshot: Snapshot, explicit: bool) -> None:
+        if self.protocol != "none":
+            self._write(terminal_image.inline(self._image, self.protocol, INLINE_COLUMNS))
+            self.console.print(_say("picture_inline", path=self.path), style="dim",
+                               highlight=False, markup=False, soft_wrap=True)
+            return
+        if explicit and self.opener(self.path):
+            self.console.print(_say("picture_opened", path=self.path), style="dim",
+                               highlight=False, markup=False, soft_wrap=True)
+            return
+        self.console.print(_say("picture_path", path=self.path), style="dim",
+                           highlight=False, markup=False, soft_wrap=True)
+
+
+def _safe(name: str) -> str:
+    return "".join(c if c.isalnum() or c in "-_" else "_" for c in name) or "scene"
+
+
+def _raw_writer(console: Console) -> Callable[[str], None]:
+    """Escape codes go straight to the console's file (rich would count them as text)."""
+    def write(codes: str) -> None:
+        console.file.write(codes)
+        console.file.flush()
+    return write
+
+
+def _open_in_viewer(path: Path) -> bool:
+    command = viewer_command()
+    try:
+        if command is None and sys.platform.startswith("win"):
+            os.startfile(str(path))  # type: ignore[attr-defined]
+            return True
+        if command is None:
+            return False
+        subprocess.Popen([*command, str(path)], stdout=subprocess.DEVNULL,
+                         stderr=subprocess.DEVNULL, start_new_session=True)
+        return True
+    except OSError:
+        return False
+
+
+def attach(session: Any, view: SceneView) -> SceneView:
+    """Give the session its view (what /show uses)."""
+    session.scene_view = view
+    return view
+
+
+def view_of(session: Any) -> SceneView:
+    """The session's view; a session built without one (tests, scripts) gets a PNG-only view."""
+    view = getattr(session, "scene_view", None)
+    if view is None:
+        view = attach(session, SceneView(session.console, lambda: file_scene_snapshot(session),
+                                         "none"))
+    return view

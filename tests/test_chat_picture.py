@@ -1,0 +1,230 @@
+"""The scene picture (issue 13 item 7): ids and pointing drawn on the PNG, the terminal image
+protocols (detection and escape codes), and /show in the chat."""
+from __future__ import annotations
+
+import base64
+import io
+import re
+
+import pytest
+from PIL import Image
+
+from test_chat import make_session
+
+from dialog_agent.chat import terminal_image
+from dialog_agent.chat.picture import (BOX, NO_POINTING, POINTED, TAG_BACKGROUND, hand_position,
+                                       snapshot_of, write_picture)
+from dialog_agent.chat.scene_view import SceneView, attach, file_scene_snapshot
+from dialog_agent.perception.scene_file import load_scene
+from dialog_agent.scenes import demo_scene_path
+
+KITCHEN = load_scene(demo_scene_path("kitchen_table"))
+
+
+def picture(tmp_path, pointing=True, pointed=(3,), image=KITCHEN.image):
+    path = write_picture(snapshot_of("kitchen_table", image, KITCHEN.objects, pointing, pointed),
+                         tmp_path / "scene.png")
+    with Image.open(path) as png:
+        assert png.format == "PNG"
+        return png.convert("RGB")
+
+
+def count(image: Image.Image, colour) -> int:
+    return sum(1 for pixel in image.getdata() if pixel == colour)
+
+
+def test_the_picture_has_the_photo_size_and_every_box_and_tag_drawn(tmp_path):
+    image = picture(tmp_path)
+    with Image.open(KITCHEN.image) as photo:
+        original = photo.convert("RGB")
+    assert image.size == original.size == (640, 480)
+    for entry in KITCHEN.objects:
+        x1, y1, x2, y2 = (int(v) for v in entry.bbox)
+        edge = image.getpixel((x1, (y1 + y2) // 2))
+        assert edge == (POINTED if entry.id == 3 else BOX), entry
+        tag = image.crop((x1, max(0, y1 - 24), x1 + 40, y1))  # "#id label" above the box
+        assert count(tag, TAG_BACKGROUND) > 50, entry
+    centre = (int((KITCHEN.object(1).bbox[0] + KITCHEN.object(1).bbox[2]) / 2),
+              int((KITCHEN.object(1).bbox[1] + KITCHEN.object(1).bbox[3]) / 2))
+    assert image.getpixel(centre) == original.getpixel(centre)  # the object itself stays visible
+
+
+def test_the_pointing_line_runs_from_the_hand_to_each_pointed_object(tmp_path):
+    image = picture(tmp_path, pointed=(3, 4))
+    hand = hand_position(image.size)
+    for object_id in (3, 4):
+        x1, y1, x2, y2 = KITCHEN.object(object_id).bbox
+        target = ((x1 + x2) / 2, (y1 + y2) / 2)
+        for t in (0.3, 0.6):
+            x = round(hand[0] + t * (target[0] - hand[0]))
+            y = round(hand[1] + t * (target[1] - hand[1]))
+            assert image.getpixel((x, y)) == POINTED, (object_id, t)
+    assert image.getpixel((int(hand[0]), int(hand[1]))) == POINTED  # the hand
+
+
+def test_no_gesture_draws_no_pointing_colour_at_all(tmp_path):
+    image = picture(tmp_path, pointing=False, pointed=())
+    assert count(image, POINTED) == 0
+    assert count(image.crop((0, 0, 200, 24)), NO_POINTING) > 0  # the caption says so
+    assert count(picture(tmp_path, pointing=True, pointed=()), POINTED) > 0  # at nothing
+
+
+def test_a_scene_without_a_photo_gets_a_drawn_table_big_enough_for_its_boxes(tmp_path):
+    image = picture(tmp_path, image=None)
+    assert image.size == (640, 480)
+    assert image.getpixel((5, 200)) == (176, 132, 88)  # the table colour of scenes/draw.py
+
+
+# ----------------------------------------------------------------- terminal protocols
+
+@pytest.mark.parametrize("env, tty, expected", [
+    ({"TERM": "xterm-kitty"}, True, "kitty"),
+    ({"TERM": "xterm-256color", "KITTY_WINDOW_ID": "1"}, True, "kitty"),
+    ({"TERM_PROGRAM": "ghostty"}, True, "kitty"),
+    ({"TERM_PROGRAM": "iTerm.app"}, True, "iterm"),
+    ({"TERM_PROGRAM": "WezTerm"}, True, "iterm"),
+    ({"LC_TERMINAL": "iTerm2"}, True, "iterm"),
+    ({"TERM": "foot"}, True, "sixel"),
+    ({"TERM": "mlterm"}, True, "sixel"),
+    ({"TERM": "xterm-256color"}, True, "none"),
+    ({"TERM": "xterm-kitty"}, False, "none"),  # piped: never escape codes
+    ({"TERM": "tmux-256color", "TMUX": "/tmp/tmux-0/default,1,0"}, True, "none"),
+    ({"TERM": "xterm-kitty", "TMUX": "/tmp/tmux-0/default,1,0"}, True, "none"),
+])
+def test_protocol_detection_from_the_environment(env, tty, expected):
+    assert terminal_image.detect(env, tty) == expected
+    assert terminal_image.choose("auto", env, tty) == expected
+
+
+def test_an_explicit_protocol_wins_and_a_bad_one_is_one_line():
+    assert terminal_image.choose("sixel", {"TERM": "xterm-kitty"}, False) == "sixel"
+    with pytest.raises(ValueError, match="expected one of auto, kitty, iterm, sixel, none"):
+        terminal_image.choose("png", {}, True)
+
+
+def _png() -> bytes:
+    image = Image.effect_noise((200, 150), 80).convert("RGB")  # noise: a PNG over 4096 bytes
+    return terminal_image.png_bytes(image)
+
+
+def test_kitty_escape_codes_carry_the_png_in_chunks():
+    png = _png()
+    codes = terminal_image.kitty(png, columns=64)
+    parts = re.findall(r"\x1b_G([^;]*);([^\x1b]*)\x1b\\", codes)
+    assert len(parts) > 1 and codes.endswith("\x1b\\\n")
+    assert parts[0][0] == "f=100,a=T,q=2,c=64,m=1"
+    assert [keys for keys, _ in parts[1:]] == ["m=1"] * (len(parts) - 2) + ["m=0"]
+    assert all(len(chunk) <= 4096 for _, chunk in parts)
+    assert base64.b64decode("".join(chunk for _, chunk in parts)) == png
+
+
+def test_iterm_escape_code_is_one_osc_1337_with_the_png():
+    png = _png()
+    codes = terminal_image.iterm(png, name="two_cups.png", columns=64)
+    match = re.fullmatch(r"\x1b\]1337;File=([^:]*):([A-Za-z0-9+/=]+)\x07\n", codes)
+    assert match
+    fields = dict(item.split("=", 1) for item in match.group(1).split(";"))
+    assert fields["inline"] == "1" and fields["size"] == str(len(png)) and fields["width"] == "64"
+    assert base64.b64decode(fields["name"]) == b"two_cups.png"
+    assert base64.b64decode(match.group(2)) == png
+
+
+def _decode_sixel(codes: str) -> tuple[list[list[int]], dict[int, tuple[int, int, int]]]:
+    """A small sixel reader: colour index per pixel, and the palette (percent RGB)."""
+    body = codes[codes.index("\x1bPq") + 3: codes.rindex("\x1b\\")]
+    header = re.match(r'"1;1;(\d+);(\d+)', body)
+    width, height = int(header.group(1)), int(header.group(2))
+    body = body[header.end():]
+    grid = [[-1] * width for _ in range(height)]
+    palette, colour, x, top, i = {}, 0, 0, 0, 0
+    while i < len(body):
+        c = body[i]
+        if c == "#":
+            m = re.match(r"#(\d+)(;2;(\d+);(\d+);(\d+))?", body[i:])
+            colour = int(m.group(1))
+            if m.group(2):
+                palette[colour] = (int(m.group(3)), int(m.group(4)), int(m.group(5)))
+            i += m.end()
+            continue
+        repeat = 1
+        if c == "!":
+            m = re.match(r"!(\d+)", body[i:])
+            repeat, i = int(m.group(1)), i + m.end()
+            c = body[i]
+        if c == "$":
+            x = 0
+        elif c == "-":
+            x, top = 0, top + 6
+        else:
+            bits = ord(c) - 63
+            for _ in range(repeat):
+                for bit in range(6):
+                    if bits >> bit & 1 and top + bit < height:
+                        grid[top + bit][x] = colour
+                x += 1
+        i += 1
+    return grid, palette
+
+
+def test_sixel_encodes_every_pixel_in_its_quantised_colour():
+    image = Image.open(KITCHEN.image).convert("RGB").resize((120, 90))
+    grid, palette = _decode_sixel(terminal_image.sixel(image))
+    expected = image.quantize(colors=terminal_image.SIXEL_COLOURS, dither=Image.Dither.NONE)
+    assert len(grid) == 90 and len(grid[0]) == 120
+    assert [index for row in grid for index in row] == list(expected.getdata())
+    r, g, b = palette[grid[45][60]]
+    original = image.getpixel((60, 45))
+    assert all(abs(p * 255 / 100 - o) < 40 for p, o in zip((r, g, b), original))
+
+
+def test_no_protocol_gives_no_escape_codes():
+    assert terminal_image.inline(Image.new("RGB", (4, 4)), "none") == ""
+
+
+# ----------------------------------------------------------------- the chat's /show
+
+def session_with_view(tmp_path, protocol, opened=False):
+    session, console, clock = make_session("two_cups")
+    written = io.StringIO()
+    view = attach(session, SceneView(console, lambda: file_scene_snapshot(session), protocol,
+                                     tmp_path / "pictures", opener=lambda path: opened,
+                                     write=written.write))
+    return session, console, view, written
+
+
+def test_show_without_image_support_prints_the_png_path(tmp_path):
+    session, console, view, written = session_with_view(tmp_path, "none")
+    session.handle("/show")
+    text = console.export_text()
+    assert f"Scene picture with the ids and the pointing: {view.path}" in text
+    assert view.path == tmp_path / "pictures" / "two_cups.png" and view.path.is_file()
+    assert written.getvalue() == ""
+
+
+def test_show_opens_the_viewer_when_there_is_a_desktop(tmp_path):
+    session, console, view, _ = session_with_view(tmp_path, "none", opened=True)
+    session.handle("/show")
+    assert f"Opened the scene picture in the image viewer: {view.path}" in console.export_text()
+
+
+@pytest.mark.parametrize("protocol, start", [("kitty", "\x1b_G"), ("iterm", "\x1b]1337;File="),
+                                             ("sixel", "\x1bPq")])
+def test_show_draws_inline_on_a_terminal_that_can(tmp_path, protocol, start):
+    session, console, view, written = session_with_view(tmp_path, protocol)
+    session.handle("/show")
+    assert written.getvalue().startswith(start)
+    assert f"(scene picture: {view.path})" in console.export_text()
+
+
+def test_the_png_follows_the_pointing(tmp_path):
+    session, console, view, _ = session_with_view(tmp_path, "none")
+    assert view.refresh() is True  # first picture: drawn and its path printed
+    assert view.refresh() is False  # nothing changed
+    x1, y1, x2, y2 = (int(v) for v in session.scene.object(2).bbox)
+    with Image.open(view.path) as png:
+        assert png.convert("RGB").getpixel((x1, (y1 + y2) // 2)) == POINTED  # scene: 1 and 2
+    session.handle("/point 1")
+    assert view.refresh() is True
+    with Image.open(view.path) as png:
+        assert png.convert("RGB").getpixel((x1, (y1 + y2) // 2)) == BOX
+    assert console.export_text().count("Scene picture with the ids") == 1  # no path spam
