@@ -55,7 +55,7 @@ def open_live(console: Any, args: argparse.Namespace) -> Any:
 
     what = f"camera {args.camera}" if args.camera is not None else f"video {args.video}"
     console.print(prompts.sentence("chat_ui", "live_source", source=what), style="dim",
-                  highlight=False, markup=False)
+                  highlight=False, markup=False, soft_wrap=True)
     return provider
 
 
