@@ -69,7 +69,7 @@ def picture_view(console: Any, args: argparse.Namespace, session: Any, provider:
     if provider is None:
         snapshot = lambda: file_scene_snapshot(session)  # noqa: E731
     else:
-        use_provider(session, provider, args.conversation)
+        use_provider(session, provider)
         live = attach_live(session, LivePerception(session, provider,
                                                    camera_or_file(args.camera, args.video)[1]))
         snapshot = live.snapshot

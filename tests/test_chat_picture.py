@@ -6,6 +6,7 @@ import base64
 import io
 import re
 
+import numpy as np
 import pytest
 from PIL import Image
 
@@ -30,7 +31,7 @@ def picture(tmp_path, pointing=True, pointed=(3,), image=KITCHEN.image):
 
 
 def count(image: Image.Image, colour) -> int:
-    return sum(1 for pixel in image.getdata() if pixel == colour)
+    return int(np.all(np.asarray(image) == colour, axis=-1).sum())
 
 
 def test_the_picture_has_the_photo_size_and_every_box_and_tag_drawn(tmp_path):
@@ -171,7 +172,7 @@ def test_sixel_encodes_every_pixel_in_its_quantised_colour():
     grid, palette = _decode_sixel(terminal_image.sixel(image))
     expected = image.quantize(colors=terminal_image.SIXEL_COLOURS, dither=Image.Dither.NONE)
     assert len(grid) == 90 and len(grid[0]) == 120
-    assert [index for row in grid for index in row] == list(expected.getdata())
+    assert [index for row in grid for index in row] == list(expected.tobytes())
     r, g, b = palette[grid[45][60]]
     original = image.getpixel((60, 45))
     assert all(abs(p * 255 / 100 - o) < 40 for p, o in zip((r, g, b), original))
@@ -228,3 +229,17 @@ def test_the_png_follows_the_pointing(tmp_path):
     with Image.open(view.path) as png:
         assert png.convert("RGB").getpixel((x1, (y1 + y2) // 2)) == BOX
     assert console.export_text().count("Scene picture with the ids") == 1  # no path spam
+
+
+def test_a_new_scene_gets_its_own_picture_shown_again(tmp_path):
+    session, console, view, written = session_with_view(tmp_path, "kitty")
+    view.refresh()
+    first = written.getvalue()
+    assert first.startswith("\x1b_G")
+    session.handle("/point 2")
+    view.refresh()
+    assert written.getvalue() == first  # a new gesture redraws the PNG, no new inline image
+    session.handle("/scene three_bowls")
+    assert view.refresh() is True
+    assert written.getvalue().count("\x1b_Gf=100") == 2
+    assert (tmp_path / "pictures" / "three_bowls.png").is_file()

@@ -92,6 +92,7 @@ def chat_loop(session: ChatSession, read: Callable[[str], str] | None = None) ->
     live = getattr(session, "live", None)  # chat --video / --camera
     if live is not None:
         live.prompt, live.interactive = (lambda: loading.prompt(prompt)), interactive
+        read = live.wrap_read(read)
         live.start()
     while True:
         try:

@@ -87,16 +87,17 @@ def video_snapshot(provider: Any, name: str, update: PointingUpdate | None) -> S
                        update is not None and update.pointing, pointed)
 
 
-def use_provider(session: Any, provider: Any, conversation_id: str | None = None) -> None:
+def use_provider(session: Any, provider: Any) -> None:
     """Make `provider` the session's perception: a new dialog manager over it, with the
-    session's NLU, clarifier, clock and options."""
+    session's NLU, clarifier, clock and options, continuing the session's conversation id
+    (so a stored conversation keeps the id the chat printed)."""
     from dialog_agent.manager import DialogManager
 
     manager = DialogManager(session.nlu, session.clarifier, provider, clock=session.clock,
                             **session.options)
     session.provider, session.manager = provider, manager
     session.pointing, session.pointed = False, ()
-    session.cid = manager.start(conversation_id)
+    session.cid = manager.start(session.cid)
 
 
 class LivePerception:
@@ -114,6 +115,17 @@ class LivePerception:
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
         self._print_lock = threading.Lock()
+        self._at_prompt = False  # the main thread is in input(): redraw the prompt after a line
+
+    def wrap_read(self, read: Callable[[str], str]) -> Callable[[str], str]:
+        """`read` (input), noting while it runs that the prompt is on the screen."""
+        def reading(prompt: str) -> str:
+            self._at_prompt = True
+            try:
+                return read(prompt)
+            finally:
+                self._at_prompt = False
+        return reading
 
     # -- what the chat loop calls ------------------------------------------------------
     def intercepts(self, line: str) -> bool:
@@ -177,7 +189,7 @@ class LivePerception:
         """Print while the user may be typing: clear the input line, print, and draw the
         prompt and the typed text again (readline keeps the text)."""
         with self._print_lock:
-            if not (self.interactive and self.console.is_terminal):
+            if not (self.interactive and self._at_prompt and self.console.is_terminal):
                 show()
                 return
             self.console.file.write("\r\x1b[2K")
