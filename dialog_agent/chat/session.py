@@ -65,6 +65,11 @@ class LazyNLU:
     def seconds(self) -> float:
         return self._seconds
 
+    @property
+    def error(self) -> BaseException | None:
+        """Why loading failed (None while loading or when it worked)."""
+        return self._error
+
     def wait(self) -> Any:
         """The loaded NLU; raises RuntimeError (one line) when loading failed."""
         self.start()
@@ -170,6 +175,12 @@ class ChatSession:
         from dialog_agent.scenes import list_demo_scenes
 
         self.console.print(say("help", demo_scenes=", ".join(list_demo_scenes())), highlight=False)
+        return True
+
+    def _cmd_show(self, command: Command) -> bool:
+        from dialog_agent.chat.scene_view import view_of
+
+        view_of(self).show()
         return True
 
     def _cmd_state(self, command: Command) -> bool:
