@@ -7,11 +7,11 @@ user reads the scene and types the first request.
 from __future__ import annotations
 
 import argparse
+from dataclasses import fields
 from pathlib import Path
 
 from cli.errors import CliError
-
-DEFAULT_SCENE = "kitchen_table"
+from dialog_agent.chat.options import DEFAULT_SCENE, ChatOptions
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -38,9 +38,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="conversation id to start or resume (with --store)")
     parser.add_argument("--confirm", action="store_true",
                         help='ask "Do you mean the red cup?" before a grounded call')
-    parser.add_argument("--max-rounds", type=int, default=3, metavar="N",
+    parser.add_argument("--max-rounds", type=int, default=ChatOptions.max_rounds, metavar="N",
                         help="clarification rounds before the robot gives up (default: 3)")
-    parser.add_argument("--pointing-window", type=float, default=3.0, metavar="S",
+    parser.add_argument("--pointing-window", type=float,
+                        default=ChatOptions.pointing_window, metavar="S",
                         help="seconds after a question in which a new gesture answers it "
                         "(default: 3.0)")
     parser.add_argument("--threads", type=int, default=1, metavar="N",
@@ -77,29 +78,33 @@ def check_model_dir(model_dir: str | None) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from rich.console import Console
-
     from dialog_agent.chat import render
+    from dialog_agent.chat.safe_text import ChatConsole, clean
     from dialog_agent.perception.scene_file import SceneFileError, load_scene
 
     if args.max_rounds < 1:
         raise CliError(f"--max-rounds {args.max_rounds}: expected a whole number >= 1")
-    if args.pointing_window <= 0:
+    if not 0 < args.pointing_window < float("inf"):
         raise CliError(f"--pointing-window {args.pointing_window}: expected seconds > 0")
     if args.conversation and not args.store:
         raise CliError("--conversation needs --store FILE (where the conversation is kept)")
     scene_path = resolve_scene(args.scene)
     try:
         scene = load_scene(scene_path)
-    except SceneFileError as error:
-        raise CliError(str(error)) from None
+    except (SceneFileError, OSError, ValueError, RecursionError) as error:
+        raise CliError(clean(error, limit=300)) from None
     where = check_model_dir(args.model)
 
-    console = Console()
+    console = ChatConsole()
     # First the scene: the user reads it while the model loads.
     console.print(render.scene_table(scene.name, scene.objects, scene.pointing, scene.pointed,
                                      scene.image.name if scene.image else None))
     from dialog_agent.chat.app import build_session, chat_loop
+    from dialog_agent.chat.errors import ChatError
 
-    session = build_session(console, args, scene_path, where)
+    options = ChatOptions(**{f.name: getattr(args, f.name) for f in fields(ChatOptions)})
+    try:
+        session = build_session(console, options, scene_path, where)
+    except ChatError as error:
+        raise CliError(str(error), error.exit_code) from None
     return chat_loop(session)

@@ -17,6 +17,7 @@ from cli.errors import CliError
 # Order here is the order in `dialog-agent --help`.
 COMMAND_MODULES = (
     "cli.cmd_chat",
+    "cli.cmd_conversations",
     "cli.cmd_data",
     "cli.cmd_train",
     "cli.cmd_eval",

@@ -1,40 +1,63 @@
 """Conversations on disk: one SQLite file (`--store FILE`), one row per conversation.
 
-    python -m dialog_agent.store FILE                    # list the stored conversations
-    python -m dialog_agent.store FILE --export ID|all [--out conversation.json]
-
 Why SQLite and a JSON column: it is in the standard library, safe for a chat and a test
 runner to share one file, and the JSON is exactly `ConversationState.to_dict()`, so an
-export is the same data a reload continues from.
+export is the same data a reload continues from. `dialog-agent conversations` lists, shows
+and exports what is stored.
+
+What the store promises:
+- every `save` is one transaction (WAL journal, a busy timeout), so a killed process loses
+  at most the save in flight;
+- a locked, broken or foreign file is a `StoreError` with a one-line message (its `kind`
+  says which), raised on the call where it happens;
+- two writers to one conversation are refused: each row has a version, and a save only
+  replaces the version this store last read or wrote (an optimistic check).
 """
 from __future__ import annotations
 
-import argparse
 import json
+import os
 import sqlite3
-import sys
+import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 from dialog_agent.state import ConversationState
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2  # 1: no version column (still read, and upgraded on open)
+DEFAULT_BUSY_TIMEOUT_S = 2.0
+TABLE = "conversations"
+COLUMNS = ("id", "state", "original_query", "updated_at", "data", "version")
 
-_SCHEMA = """
-CREATE TABLE IF NOT EXISTS conversations (
+_CREATE = f"""
+CREATE TABLE {TABLE} (
     id TEXT PRIMARY KEY,
     state TEXT NOT NULL,
     original_query TEXT,
     updated_at REAL NOT NULL,
-    data TEXT NOT NULL
+    data TEXT NOT NULL,
+    version INTEGER NOT NULL DEFAULT 0
 )
 """
 
+# StoreError.kind values
+LOCKED = "locked"
+BROKEN = "broken"
+FOREIGN = "foreign"
+CONFLICT = "conflict"
+MISSING = "missing"
+UNREADABLE = "unreadable"
+
 
 class StoreError(ValueError):
-    """A store file that is not a conversation database, or a row that cannot be read."""
+    """A store that cannot be used for this call; one line, `kind` says why (LOCKED,
+    BROKEN, FOREIGN, CONFLICT, MISSING, UNREADABLE)."""
+
+    def __init__(self, message: str, kind: str = BROKEN) -> None:
+        super().__init__(message)
+        self.kind = kind
 
 
 @dataclass(frozen=True)
@@ -45,67 +68,208 @@ class StoredConversation:
     state: str
     original_query: str | None
     updated_at: float  # wall-clock seconds since the epoch
+    version: int = 0
+    turns: int = 0
+
+
+def _is_locked(error: sqlite3.Error) -> bool:
+    code = getattr(error, "sqlite_errorcode", None)
+    if code is not None:
+        return code & 0xFF in (sqlite3.SQLITE_BUSY, sqlite3.SQLITE_LOCKED)
+    return "locked" in str(error) or "busy" in str(error)
 
 
 class ConversationStore:
-    """Save, load, list and export conversations in one SQLite file."""
+    """Save, load, list and export conversations in one SQLite file.
 
-    def __init__(self, path: str | Path) -> None:
+    `create=False` opens an existing store only (for reading tools). `busy_timeout_s` is how
+    long a call waits for another process's lock before it is reported as LOCKED."""
+
+    def __init__(self, path: str | Path, *, create: bool = True,
+                 busy_timeout_s: float = DEFAULT_BUSY_TIMEOUT_S) -> None:
         self.path = Path(path)
+        self.busy_timeout_s = busy_timeout_s
+        self._versions: dict[str, int] = {}  # the version of each row this store last saw
+        self._lock = threading.RLock()
+        if not create and not self.path.is_file():
+            raise StoreError(f"{self.path}: no such store file", MISSING)
         if self.path.parent and not self.path.parent.exists():
-            raise StoreError(f"{self.path}: the folder {self.path.parent} does not exist")
+            raise StoreError(f"{self.path}: the folder {self.path.parent} does not exist",
+                             MISSING)
+        if self.path.exists() and not self.path.is_file():
+            raise StoreError(f"{self.path}: not a file", FOREIGN)
         try:
-            self._db = sqlite3.connect(str(self.path), check_same_thread=False)
-            self._db.execute(_SCHEMA)
-            self._db.execute("PRAGMA user_version = %d" % SCHEMA_VERSION)
-            self._db.commit()
-        except sqlite3.DatabaseError as error:
-            raise StoreError(f"{self.path}: not a conversation store ({error})") from None
+            self._db = sqlite3.connect(str(self.path), timeout=busy_timeout_s,
+                                       isolation_level=None, check_same_thread=False)
+        except sqlite3.Error as error:
+            raise StoreError(f"{self.path}: cannot open the store ({error})", BROKEN) from None
+        try:
+            self._open()
+        except StoreError:
+            self._db.close()
+            raise
+        self._inode = os.stat(self.path).st_ino
+
+    def _check_file(self) -> None:
+        """SQLite would go on writing to a deleted or replaced file: refuse instead."""
+        try:
+            same = os.stat(self.path).st_ino == self._inode
+        except OSError:
+            same = False
+        if not same:
+            raise StoreError(f"{self.path}: the store file was removed or replaced since it "
+                             "was opened", BROKEN)
+
+    # ----------------------------------------------------------------- opening
+
+    def _fail(self, error: sqlite3.Error, doing: str) -> StoreError:
+        """The one-line StoreError for an sqlite error met while `doing` something."""
+        if _is_locked(error):
+            return StoreError(
+                f"{self.path}: the store is locked by another program (waited "
+                f"{self.busy_timeout_s:g} s while {doing})", LOCKED)
+        if isinstance(error, sqlite3.DatabaseError) and (
+                "not a database" in str(error) or "malformed" in str(error)):
+            return StoreError(f"{self.path}: not a conversation store, or a damaged one "
+                              f"({error})", BROKEN)
+        return StoreError(f"{self.path}: store error while {doing} ({error})", BROKEN)
+
+    def _open(self) -> None:
+        """Check the schema (create it in an empty file, upgrade version 1), turn on WAL."""
+        try:
+            tables = [row[0] for row in self._db.execute(
+                "SELECT name FROM sqlite_master WHERE type = 'table'")]
+            user_version = self._db.execute("PRAGMA user_version").fetchone()[0]
+        except sqlite3.Error as error:
+            raise self._fail(error, "opening it") from None
+        if user_version > SCHEMA_VERSION:
+            raise StoreError(f"{self.path}: written by a newer dialog-agent (store schema "
+                             f"{user_version}, this one reads up to {SCHEMA_VERSION})", FOREIGN)
+        if TABLE not in tables and tables:
+            names = ", ".join(sorted(tables)[:5])
+            raise StoreError(f"{self.path}: a SQLite database of another program (tables: "
+                             f"{names}), not a conversation store", FOREIGN)
+        try:
+            if self._db.execute("PRAGMA journal_mode").fetchone()[0].lower() != "wal":
+                self._db.execute("PRAGMA journal_mode = WAL")
+            if TABLE not in tables:
+                self._write(_CREATE, f"PRAGMA user_version = {SCHEMA_VERSION}")
+                return
+            columns = {row[1] for row in self._db.execute(f"PRAGMA table_info({TABLE})")}
+            missing = [c for c in COLUMNS if c not in columns and c != "version"]
+            if missing:
+                raise StoreError(f"{self.path}: its {TABLE} table has another layout (no "
+                                 f"column {', '.join(missing)}), not a conversation store",
+                                 FOREIGN)
+            if "version" not in columns:  # a schema-1 store: add the row versions
+                self._write(f"ALTER TABLE {TABLE} ADD COLUMN version INTEGER NOT NULL "
+                            "DEFAULT 0", f"PRAGMA user_version = {SCHEMA_VERSION}")
+        except sqlite3.Error as error:
+            raise self._fail(error, "opening it") from None
+
+    def _write(self, *statements: str) -> None:
+        self._db.execute("BEGIN IMMEDIATE")
+        try:
+            for statement in statements:
+                self._db.execute(statement)
+            self._db.execute("COMMIT")
+        except BaseException:
+            self._db.execute("ROLLBACK")
+            raise
+
+    # ----------------------------------------------------------------- writing
 
     def save(self, conversation: ConversationState) -> None:
+        """Write the conversation in one transaction. Raises StoreError: LOCKED or BROKEN
+        when the file cannot be written (nothing was saved), CONFLICT when another writer
+        changed this conversation since this store last read or wrote it."""
         data = json.dumps(conversation.to_dict(), ensure_ascii=False)
-        with self._db:
-            self._db.execute(
-                "INSERT INTO conversations (id, state, original_query, updated_at, data) "
-                "VALUES (?, ?, ?, ?, ?) ON CONFLICT(id) DO UPDATE SET state = excluded.state, "
-                "original_query = excluded.original_query, updated_at = excluded.updated_at, "
-                "data = excluded.data",
-                (conversation.id, conversation.state.value, conversation.original_query,
-                 time.time(), data),
-            )
+        if not data.isascii():
+            try:
+                data.encode("utf-8")
+            except UnicodeEncodeError:  # a lone surrogate: keep it as a JSON escape
+                data = json.dumps(conversation.to_dict())
+        cid = conversation.id
+        row = (conversation.state.value, conversation.original_query, time.time(), data)
+        with self._lock:
+            self._check_file()
+            try:
+                self._db.execute("BEGIN IMMEDIATE")
+            except sqlite3.Error as error:
+                raise self._fail(error, "saving") from None
+            try:
+                found = self._db.execute(f"SELECT version FROM {TABLE} WHERE id = ?",
+                                         (cid,)).fetchone()
+                expected = self._versions.get(cid)
+                if found is not None and found[0] != expected:
+                    raise StoreError(_conflict(self.path, cid, expected, found[0]), CONFLICT)
+                version = (expected or 0) + 1
+                if found is None:
+                    self._db.execute(
+                        f"INSERT INTO {TABLE} (state, original_query, updated_at, data, "
+                        "version, id) VALUES (?, ?, ?, ?, ?, ?)", (*row, version, cid))
+                else:
+                    self._db.execute(
+                        f"UPDATE {TABLE} SET state = ?, original_query = ?, updated_at = ?, "
+                        "data = ?, version = ? WHERE id = ?", (*row, version, cid))
+                self._db.execute("COMMIT")
+            except BaseException as error:
+                self._rollback()
+                if isinstance(error, sqlite3.Error):
+                    raise self._fail(error, "saving") from None
+                raise
+            self._versions[cid] = version
+
+    def _rollback(self) -> None:
+        try:
+            self._db.execute("ROLLBACK")
+        except sqlite3.Error:
+            pass  # no transaction left (sqlite rolled it back itself)
+
+    def delete(self, conversation_id: str) -> bool:
+        with self._lock:
+            try:
+                cursor = self._db.execute(f"DELETE FROM {TABLE} WHERE id = ?",
+                                          (conversation_id,))
+            except sqlite3.Error as error:
+                raise self._fail(error, "deleting") from None
+            self._versions.pop(conversation_id, None)
+            return cursor.rowcount > 0
+
+    # ----------------------------------------------------------------- reading
+
+    def _query(self, sql: str, args: tuple = (), doing: str = "reading") -> list[tuple]:
+        with self._lock:
+            try:
+                return self._db.execute(sql, args).fetchall()
+            except sqlite3.Error as error:
+                raise self._fail(error, doing) from None
 
     def load(self, conversation_id: str) -> ConversationState | None:
-        """The stored conversation, or None when the id is not in the store."""
-        row = self._db.execute(
-            "SELECT data FROM conversations WHERE id = ?", (conversation_id,)
-        ).fetchone()
-        if row is None:
+        """The stored conversation, or None when the id is not in the store. Raises
+        StoreError (UNREADABLE) for a row whose JSON is broken."""
+        rows = self._query(f"SELECT data, version FROM {TABLE} WHERE id = ?",
+                           (conversation_id,), f"loading conversation {conversation_id!r}")
+        if not rows:
             return None
-        try:
-            return ConversationState.from_dict(json.loads(row[0]))
-        except (ValueError, KeyError, TypeError) as error:
-            raise StoreError(
-                f"{self.path}: conversation {conversation_id!r} cannot be read ({error})"
-            ) from None
+        data, version = rows[0]
+        conversation = _decode(self.path, conversation_id, data)
+        self._versions[conversation_id] = version
+        return conversation
 
     def __contains__(self, conversation_id: object) -> bool:
-        row = self._db.execute(
-            "SELECT 1 FROM conversations WHERE id = ?", (conversation_id,)
-        ).fetchone()
-        return row is not None
+        return bool(self._query(f"SELECT 1 FROM {TABLE} WHERE id = ?", (conversation_id,)))
 
     def list(self) -> list[StoredConversation]:
         """All stored conversations, the most recently changed first."""
-        rows = self._db.execute(
-            "SELECT id, state, original_query, updated_at FROM conversations "
-            "ORDER BY updated_at DESC, id"
-        ).fetchall()
-        return [StoredConversation(*row) for row in rows]
-
-    def delete(self, conversation_id: str) -> bool:
-        with self._db:
-            cursor = self._db.execute("DELETE FROM conversations WHERE id = ?", (conversation_id,))
-        return cursor.rowcount > 0
+        rows = self._query(
+            f"SELECT id, state, original_query, updated_at, version, "
+            f"CASE WHEN json_valid(data) THEN json_array_length(data, '$.turns') END "
+            f"FROM {TABLE} "
+            "ORDER BY updated_at DESC, id", doing="listing")
+        return [StoredConversation(str(cid), str(state), query, float(updated or 0),
+                                   int(version or 0), int(turns or 0))
+                for cid, state, query, updated, version, turns in rows]
 
     def export_json(self, conversation_id: str | None = None) -> dict[str, Any]:
         """One conversation as `ConversationState.to_dict()`, or all of them under
@@ -113,7 +277,7 @@ class ConversationStore:
         if conversation_id is not None:
             conversation = self.load(conversation_id)
             if conversation is None:
-                raise StoreError(f"{self.path}: no conversation {conversation_id!r}")
+                raise StoreError(f"{self.path}: no conversation {conversation_id!r}", MISSING)
             return conversation.to_dict()
         conversations = [self.load(item.id) for item in self.list()]
         return {"conversations": [c.to_dict() for c in conversations if c is not None]}
@@ -137,34 +301,18 @@ class ConversationStore:
         self.close()
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """List or export the conversations of a store file (one-line errors, exit 2)."""
-    parser = argparse.ArgumentParser(prog="python -m dialog_agent.store",
-                                     description="List or export stored conversations.")
-    parser.add_argument("file", help="the SQLite store (as given to chat --store)")
-    parser.add_argument("--export", metavar="ID|all", help="print or write one conversation "
-                        "(or all) as JSON")
-    parser.add_argument("--out", metavar="FILE", help="write the export here instead of stdout")
-    args = parser.parse_args(argv)
+def _conflict(path: Path, cid: str, expected: int | None, found: int) -> str:
+    if expected is None:
+        return (f"{path}: conversation {cid!r} was created by another chat meanwhile; "
+                "not overwritten")
+    return (f"{path}: conversation {cid!r} was changed by another chat (stored version "
+            f"{found}, this chat has {expected}); not overwritten")
+
+
+def _decode(path: Path, cid: str, data: Any) -> ConversationState:
     try:
-        if not Path(args.file).is_file():
-            raise StoreError(f"{args.file}: no such store file")
-        with ConversationStore(args.file) as store:
-            if args.export is None:
-                for item in store.list():
-                    stamp = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(item.updated_at))
-                    print(f"{item.id}\t{item.state}\t{stamp}\t{item.original_query or ''}")
-                return 0
-            which = None if args.export == "all" else args.export
-            if args.out:
-                store.write_json(args.out, which)
-            else:
-                print(json.dumps(store.export_json(which), indent=2, ensure_ascii=False))
-            return 0
-    except (StoreError, OSError) as error:
-        print(f"dialog_agent.store: error: {error}", file=sys.stderr)
-        return 2
-
-
-if __name__ == "__main__":
-    sys.exit(main())
+        return ConversationState.from_dict(json.loads(data))
+    except (ValueError, KeyError, TypeError, AttributeError, RecursionError) as error:
+        reason = str(error).splitlines()[0][:80] if str(error) else type(error).__name__
+        raise StoreError(f"{path}: conversation {cid!r} cannot be read ({reason})",
+                         UNREADABLE) from None

@@ -107,19 +107,121 @@ def test_a_narrowed_cache_survives_the_reload(tmp_path):
     assert (turn.kind, turn.grounded.id) == ("api_call", 1)
 
 
-def test_command_line_lists_and_exports(tmp_path, capsys):
-    from dialog_agent.store import main
+def test_conversations_command_lists_shows_and_exports(tmp_path, capsys):
+    from cli.main import main
 
     path = tmp_path / "c.db"
     manager = manager_with(ConversationStore(path))
     manager.start("k1")
     manager.say("k1", "wash that cup")
-    assert main([str(path)]) == 0
+    assert main(["conversations", "list", "--store", str(path)]) == 0
     listed = capsys.readouterr().out
-    assert listed.startswith("k1\tawaiting_clarification\t") and "wash that cup" in listed
-    assert main([str(path), "--export", "k1", "--out", str(tmp_path / "k1.json")]) == 0
-    assert json.loads((tmp_path / "k1.json").read_text())["original_query"] == "wash that cup"
-    assert main([str(path), "--export", "zz"]) == 2
+    assert listed.startswith("k1\tawaiting_clarification\t1 turns\t") and "wash that cup" in listed
+    assert main(["conversations", "show", "--store", str(path), "k1"]) == 0
+    shown = capsys.readouterr().out
+    assert "you> wash that cup" in shown and "robot> I see multiple cups." in shown
+    out = tmp_path / "k1.json"
+    assert main(["conversations", "export", "--store", str(path), "k1", "--out", str(out)]) == 0
+    assert json.loads(out.read_text())["original_query"] == "wash that cup"
+    assert capsys.readouterr().out.strip() == f"wrote {out}"
+    assert main(["conversations", "export", "--store", str(path)]) == 0
+    assert [c["id"] for c in json.loads(capsys.readouterr().out)["conversations"]] == ["k1"]
+    assert main(["conversations", "show", "--store", str(path), "zz"]) == 2
     assert "no conversation 'zz'" in capsys.readouterr().err
-    assert main([str(tmp_path / "none.db")]) == 2
+    assert main(["conversations", "list", "--store", str(tmp_path / "none.db")]) == 2
     assert "no such store file" in capsys.readouterr().err
+    assert not (tmp_path / "none.db").exists()  # reading never creates a store
+
+
+def test_the_store_uses_wal_and_a_busy_timeout(tmp_path):
+    store = ConversationStore(tmp_path / "c.db", busy_timeout_s=0.5)
+    assert store._db.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
+    assert store._db.execute("PRAGMA busy_timeout").fetchone()[0] == 500
+
+
+def test_two_writers_to_one_conversation_are_refused_not_overwritten(tmp_path):
+    path = tmp_path / "c.db"
+    first, second = manager_with(ConversationStore(path)), manager_with(ConversationStore(path))
+    first.start("k")
+    first.say("k", "open the fridge")
+    second.start("k")  # a second chat resumes the conversation (and saves it)
+    second.say("k", "open the door")
+    with pytest.raises(StoreError, match="changed by another chat") as caught:
+        first.say("k", "wash that cup")
+    assert caught.value.kind == "conflict"
+    stored = ConversationStore(path).load("k")
+    assert [t.text for t in stored.turns] == ["open fridge", "open door"]  # nothing lost
+    second.say("k", "open the window")  # the newest writer goes on
+    assert len(ConversationStore(path).load("k").turns) == 3
+
+
+def test_a_new_conversation_created_twice_is_a_conflict(tmp_path):
+    path = tmp_path / "c.db"
+    a, b = ConversationStore(path), ConversationStore(path)
+    a.save(ConversationState(id="same"))
+    with pytest.raises(StoreError, match="created by another chat") as caught:
+        b.save(ConversationState(id="same"))
+    assert caught.value.kind == "conflict"
+
+
+def test_a_lock_held_by_another_connection_is_named_on_open_and_on_save(tmp_path):
+    import sqlite3
+
+    path = tmp_path / "c.db"
+    store = ConversationStore(path, busy_timeout_s=0.05)
+    store.save(ConversationState(id="x"))
+    other = sqlite3.connect(str(path), isolation_level=None)
+    other.execute("BEGIN EXCLUSIVE")
+    with pytest.raises(StoreError, match="locked by another program") as caught:
+        store.save(ConversationState(id="y"))
+    assert caught.value.kind == "locked"
+    other.execute("COMMIT")
+    store.save(ConversationState(id="y"))  # the lock is gone: saving works again
+    assert "y" in store
+
+
+@pytest.mark.parametrize("setup, message", [
+    ("CREATE TABLE recipes (name TEXT)", "a SQLite database of another program (tables: recipes)"),
+    ("CREATE TABLE conversations (id TEXT, body TEXT)", "another layout (no column state"),
+    ("PRAGMA user_version = 99", "written by a newer dialog-agent (store schema 99"),
+])
+def test_a_database_with_another_schema_is_one_line(tmp_path, setup, message):
+    import sqlite3
+
+    path = tmp_path / "other.db"
+    with sqlite3.connect(str(path)) as db:
+        db.execute(setup)
+    with pytest.raises(StoreError, match="^" + str(path).replace(".", "[.]")) as caught:
+        ConversationStore(path)
+    assert message in str(caught.value) and "\n" not in str(caught.value)
+
+
+def test_a_schema_1_store_is_upgraded_and_keeps_its_conversations(tmp_path):
+    import sqlite3
+
+    path = tmp_path / "old.db"
+    data = json.dumps(ConversationState(id="old").to_dict())
+    with sqlite3.connect(str(path)) as db:
+        db.execute("CREATE TABLE conversations (id TEXT PRIMARY KEY, state TEXT NOT NULL, "
+                   "original_query TEXT, updated_at REAL NOT NULL, data TEXT NOT NULL)")
+        db.execute("INSERT INTO conversations VALUES ('old', 'idle', NULL, 1.0, ?)", (data,))
+    store = ConversationStore(path)
+    conversation = store.load("old")
+    conversation.original_query = "again"
+    store.save(conversation)
+    assert ConversationStore(path).load("old").original_query == "again"
+
+
+@pytest.mark.parametrize("data", ["{broken", "[]", '{"id": "b", "turns": [{"kind": 1}]}', "7"])
+def test_a_stored_conversation_with_broken_json_is_one_line(tmp_path, data):
+    import sqlite3
+
+    path = tmp_path / "c.db"
+    ConversationStore(path).save(ConversationState(id="b"))
+    with sqlite3.connect(str(path)) as db:
+        db.execute("UPDATE conversations SET data = ?", (data,))
+    store = ConversationStore(path)
+    with pytest.raises(StoreError, match="conversation 'b' cannot be read") as caught:
+        store.load("b")
+    assert caught.value.kind == "unreadable"
+    assert [item.id for item in store.list()] == ["b"]  # listing still works

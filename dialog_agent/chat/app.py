@@ -1,16 +1,24 @@
-"""The chat's outer loop: build the session from command-line options, read lines, stop
-cleanly on /quit, end of input (Ctrl-D) or Ctrl-C."""
+"""The chat's outer loop: build the session from `ChatOptions`, read lines, stop cleanly on
+/quit, end of input (Ctrl-D) or Ctrl-C.
+
+A user error that stops the chat before it starts is a `ChatError` (one line). Once the
+chat runs, no input ends it: a bug in a turn is told in one line, with the traceback
+written to `errors.error_log_path()`.
+"""
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 from typing import Callable
 
 from rich.console import Console
 
-from cli.errors import CliError
+from dialog_agent.chat.errors import ChatError, log_internal_error
+from dialog_agent.chat.options import ChatOptions
+from dialog_agent.chat.safe_text import clean, plain
 from dialog_agent.chat.session import ChatSession, LazyNLU, say
+
+INTERRUPTED = 130  # the exit code of a chat stopped by Ctrl-C during a turn
 
 
 def _load_nlu(model_dir: str | None, threads: int = 1):
@@ -24,57 +32,90 @@ def _load_nlu(model_dir: str | None, threads: int = 1):
     return load_nlu(model_dir) if model_dir else load_nlu()
 
 
-def build_clarifier(console: Console, args: argparse.Namespace):
+def build_clarifier(console: Console, options: ChatOptions):
     """The clarifier the options ask for; a CLIP fallback is shown as a warning."""
     from dialog_agent.clarifiers import make_clarifier
 
-    if args.clarifier != "clip":
+    if options.clarifier != "clip":
         return make_clarifier("attribute")
-    console.print(say("loading_clip"), style="dim")
-    pretrained = args.clip_pretrained
+    console.print(plain(say("loading_clip"), "dim"))
+    pretrained = options.clip_pretrained
     checkpoint = None
     if pretrained and Path(pretrained).expanduser().is_file():
         pretrained, checkpoint = None, str(Path(pretrained).expanduser())
     try:
-        clarifier = make_clarifier("clip", clip_model=args.clip_model,
+        clarifier = make_clarifier("clip", clip_model=options.clip_model,
                                    clip_pretrained=pretrained, clip_checkpoint=checkpoint)
     except (OSError, ValueError) as error:
-        raise CliError(f"--clarifier clip: {error}") from None
+        raise ChatError(f"--clarifier clip: {error}") from None
     reason = getattr(clarifier, "fallback_reason", None)
     if reason:
-        console.print(say("warning", message=reason), style="yellow")
+        console.print(plain(say("warning", message=reason), "yellow"))
     return clarifier
 
 
-def build_session(console: Console, args: argparse.Namespace, scene_path: Path,
-                  model_description: str) -> ChatSession:
-    nlu = LazyNLU(lambda: _load_nlu(args.model, args.threads), model_description).start()
-    clarifier = build_clarifier(console, args)
-    store = None
-    if args.store:
-        from dialog_agent.store import ConversationStore, StoreError
+def open_store(options: ChatOptions):
+    """The conversation store the options name (None without one); ChatError when it
+    cannot be used."""
+    if not options.store:
+        return None
+    from dialog_agent.store import ConversationStore, StoreError
 
-        try:
-            store = ConversationStore(args.store)
-        except StoreError as error:
-            raise CliError(str(error)) from None
-    session = ChatSession(
-        console, scene_path, nlu, clarifier, max_rounds=args.max_rounds,
-        pointing_window_s=args.pointing_window, confirm=args.confirm, store=store,
-        conversation_id=args.conversation,
-    )
-    console.print(say("welcome"), style="bold", highlight=False)
+    try:
+        return ConversationStore(options.store)
+    except StoreError as error:
+        raise ChatError(f"--store: {error}") from None
+
+
+def build_session(console: Console, options: ChatOptions, scene_path: Path,
+                  model_description: str) -> ChatSession:
+    """The session, with the model loading in the background. ChatError when the store
+    cannot be used (locked, broken, another schema, an unreadable stored conversation)."""
+    from dialog_agent.store import StoreError
+
+    nlu = LazyNLU(lambda: _load_nlu(options.model, options.threads), model_description).start()
+    clarifier = build_clarifier(console, options)
+    store = open_store(options)
+    try:
+        session = ChatSession(
+            console, scene_path, nlu, clarifier, max_rounds=options.max_rounds,
+            pointing_window_s=options.pointing_window, confirm=options.confirm, store=store,
+            conversation_id=options.conversation,
+        )
+    except StoreError as error:
+        raise ChatError(f"--store: {error}") from None
+    if session.saver is not None:
+        failure = session.saver.take_news().failure
+        if failure is not None:  # the very first save failed: nothing could be kept
+            raise ChatError(f"--store: {failure}")
+    console.print(plain(say("welcome"), "bold"))
     state = session.manager.state(session.cid)
     if state.turns:  # a conversation resumed from the store
-        console.print(say("resumed", cid=session.cid, state=state.state.value,
-                          last=state.last_response or "-"), style="dim", highlight=False)
+        session.tell("resumed", "dim", cid=session.cid, state=state.state.value,
+                     last=state.last_response or "-")
+    else:
+        session.show_conversation()
     return session
+
+
+def _accept_undecodable_input() -> None:
+    """Read bytes that are not UTF-8 as escapes, so the session can refuse the line
+    instead of the read raising."""
+    reconfigure = getattr(sys.stdin, "reconfigure", None)
+    if reconfigure is not None:
+        try:
+            reconfigure(errors="surrogateescape")
+        except (ValueError, OSError):
+            pass
 
 
 def chat_loop(session: ChatSession, read: Callable[[str], str] | None = None) -> int:
     """Read and handle lines until /quit or end of input. When input is not a terminal
-    (a script pipes lines in), each line is echoed so the transcript reads like a chat."""
+    (a script pipes lines in), each line is echoed so the transcript reads like a chat.
+    Returns the exit code: 0, 1 when turns could not be saved, 130 after Ctrl-C in a turn."""
     interactive = sys.stdin.isatty() and read is None
+    if read is None:
+        _accept_undecodable_input()
     if interactive:
         try:
             import readline  # noqa: F401 - line editing and history for input()
@@ -82,22 +123,38 @@ def chat_loop(session: ChatSession, read: Callable[[str], str] | None = None) ->
             pass
     read = read or input
     prompt = say("prompt")
+    code = 0
+    undecodable = 0
     while True:
         try:
             line = read(prompt if interactive else "")
+            undecodable = 0
         except (EOFError, KeyboardInterrupt):
             session.console.print()
             break
+        except UnicodeDecodeError:  # only when stdin could not take surrogateescape
+            session.tell("invalid_utf8", "bold red")
+            undecodable += 1
+            if undecodable >= 100:  # the input is not text at all
+                break
+            continue
         if not interactive:
-            session.console.print(f"{prompt}{line}", highlight=False, markup=False)
+            session.console.print(plain(f"{prompt}{clean(line)}"))
         try:
             if not session.handle(line):
                 break
         except KeyboardInterrupt:
             session.console.print()
+            session.tell("interrupted", "bold red")
+            code = INTERRUPTED
             break
         except Exception as error:  # a bug must not end the user's conversation
-            session.console.print(say("internal_error", error=f"{type(error).__name__}: {error}"),
-                                  style="bold red", markup=False)
-    session.console.print(say("bye"), style="dim")
-    return 0
+            where = log_internal_error(error, context=line)
+            described = f"{type(error).__name__}: {clean(error, limit=80)}"
+            if where is not None:
+                session.tell("internal_error", "bold red", error=described, log=where)
+            else:
+                session.tell("internal_error_no_log", "bold red", error=described)
+    code = max(code, session.finish())
+    session.console.print(plain(say("bye"), "dim"))
+    return code

@@ -10,9 +10,11 @@ from dataclasses import dataclass
 from typing import Iterable
 
 import prompts
+from dialog_agent.chat.safe_text import quote
 
 COMMANDS = ("/point", "/scene", "/state", "/reset", "/help", "/quit")
 ALIASES = {"/exit": "/quit", "/q": "/quit", "/?": "/help", "/h": "/help"}
+MAX_ID_DIGITS = 9  # an object id is a plain decimal number of at most this many digits
 NO_GESTURE_WORDS = ("none", "off", "no")
 EMPTY_GESTURE_WORDS = ("nothing", "empty")
 
@@ -40,25 +42,30 @@ def _say(key: str, **fields: str) -> str:
     return prompts.sentence("chat", key, **fields)
 
 
-def _id_list(ids: Iterable[int]) -> str:
-    return ", ".join(str(i) for i in sorted(ids)) or "none (the scene is empty)"
+def _id_list(ids: Iterable[int], shown: int = 20) -> str:
+    ordered = sorted(ids)
+    if len(ordered) > shown:  # a big scene: a message stays one readable line
+        return ", ".join(map(str, ordered[:shown])) + f", ... ({len(ordered)} ids)"
+    return ", ".join(map(str, ordered)) or "none (the scene is empty)"
 
 
 def parse_command(line: str, valid_ids: Iterable[int], demo_scenes: Iterable[str] = ()) -> Command:
-    """Parse one slash-command line. Raises CommandError with a one-line message."""
+    """Parse one slash-command line. Raises CommandError with a one-line message, which
+    quotes at most about 80 characters of the line."""
     words = line.strip().split()
     name = ALIASES.get(words[0].lower(), words[0].lower()) if words else "/"
     args = words[1:]
     valid_ids = set(valid_ids)
     if name not in COMMANDS:
-        raise CommandError(_say("unknown_command", command=words[0] if words else "/",
+        raise CommandError(_say("unknown_command", command=quote(words[0]) if words else "/",
                                 valid=", ".join(COMMANDS)))
     if name == "/point":
         return _parse_point(args, valid_ids)
     if name == "/scene":
-        if len(args) != 1:
+        if not args:
             raise CommandError(_say("scene_usage", demo_scenes=", ".join(demo_scenes) or "none"))
-        return Command(name=name, argument=args[0])
+        # The rest of the line, so a file name may hold spaces.
+        return Command(name=name, argument=line.strip().split(None, 1)[1])
     if args:
         raise CommandError(_say("no_arguments", command=name))
     return Command(name=name)
@@ -76,12 +83,15 @@ def _parse_point(args: list[str], valid_ids: set[int]) -> Command:
         return Command(name="/point", pointing=True)
     ids: list[int] = []
     for token in tokens:
-        if not token.isdigit():
+        # Only ASCII digits: "²".isdigit() is True, but int("²") fails.
+        if not (token.isascii() and token.isdigit()):
             raise CommandError(usage)
+        if len(token.lstrip("0")) > MAX_ID_DIGITS:
+            raise CommandError(_say("bad_ids", bad=quote(token, 20), valid_ids=_id_list(valid_ids)))
         ids.append(int(token))
     unknown = [i for i in ids if i not in valid_ids]
     if unknown:
-        raise CommandError(_say("bad_ids", bad=", ".join(map(str, unknown)),
+        raise CommandError(_say("bad_ids", bad=quote(", ".join(map(str, unknown))),
                                 valid_ids=_id_list(valid_ids)))
     # Pointing at the same object twice means nothing more; keep the first position.
     return Command(name="/point", ids=tuple(dict.fromkeys(ids)), pointing=True)

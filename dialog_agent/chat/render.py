@@ -13,6 +13,7 @@ from rich.text import Text
 
 import prompts
 from dialog_agent.cache import CacheEntry
+from dialog_agent.chat.safe_text import clean, plain
 
 POINTED_STYLE = "bold yellow"
 
@@ -30,9 +31,9 @@ def colour_of(entry: CacheEntry) -> str:
 
 
 def describe_entry(entry: CacheEntry) -> str:
-    """`#4 cup (green)`: how the chat names an object in one line."""
+    """`#4 cup (green)`: how the chat names an object in one line (printable as is)."""
     colour = colour_of(entry)
-    return f"#{entry.id} {entry.label}" + (f" ({colour})" if colour != "-" else "")
+    return clean(f"#{entry.id} {entry.label}" + (f" ({colour})" if colour != "-" else ""))
 
 
 def pointing_text(objects: Sequence[CacheEntry], pointing: bool, ids: Sequence[int]) -> Text:
@@ -43,13 +44,13 @@ def pointing_text(objects: Sequence[CacheEntry], pointing: bool, ids: Sequence[i
         return Text(_say("pointing_nothing"), style=POINTED_STYLE)
     by_id = {entry.id: entry for entry in objects}
     named = ", ".join(describe_entry(by_id[i]) if i in by_id else f"#{i}" for i in ids)
-    return Text(_say("pointing_now", objects=named), style=POINTED_STYLE)
+    return plain(_say("pointing_now", objects=named), POINTED_STYLE)
 
 
 def scene_table(name: str, objects: Sequence[CacheEntry], pointing: bool,
                 pointed_ids: Sequence[int], image: str | None = None) -> Table:
     """The scene: every object with id, label, box and colour; pointed ones highlighted."""
-    title = f"Scene {name}" + (f"  ({image})" if image else "")
+    title = plain(f"Scene {name}" + (f"  ({image})" if image else ""))
     table = Table(title=title, title_justify="left", caption_justify="left")
     table.add_column("id", justify="right")
     table.add_column("label")
@@ -60,17 +61,17 @@ def scene_table(name: str, objects: Sequence[CacheEntry], pointing: bool,
     for entry in objects:
         pointed = pointing and entry.id in order
         table.add_row(
-            str(entry.id), entry.label, format_bbox(entry.bbox), colour_of(entry),
-            f"<- {order[entry.id]}" if pointed else "",
+            plain(entry.id), plain(entry.label), plain(format_bbox(entry.bbox)),
+            plain(colour_of(entry)), plain(f"<- {order[entry.id]}" if pointed else ""),
             style=POINTED_STYLE if pointed else None,
         )
-    table.caption = pointing_text(objects, pointing, pointed_ids).plain
+    table.caption = Text(pointing_text(objects, pointing, pointed_ids).plain)
     return table
 
 
 def robot_says(text: str, style: str = "bold cyan") -> Text:
     line = Text(f"{_say('robot')}> ", style=style)
-    line.append(text, style=style.replace("bold ", ""))
+    line.append(clean(text), style=style.replace("bold ", ""))
     return line
 
 
@@ -81,7 +82,7 @@ def turn_view(turn: Any) -> Panel | Text:
         style = {"gave_up": "bold red", "info": "bold white"}.get(turn.kind, "bold cyan")
         return robot_says(turn.text, style)
     call = turn.api_call.format() if turn.api_call is not None else turn.text
-    body = Text(call, style="bold green")
+    body = Text(clean(call), style="bold green")
     grounded = turn.grounded
     if grounded is not None:
         body.append(f"\n{_say('grounded')}: ", style="white")
@@ -89,23 +90,23 @@ def turn_view(turn: Any) -> Panel | Text:
                     style=POINTED_STYLE)
     else:
         body.append(f"\n{_say('no_grounded')}", style="dim")
-    return Panel(body, title=_say("api_call"), title_align="left", expand=False,
+    return Panel(body, title=Text(_say("api_call")), title_align="left", expand=False,
                  border_style="green")
 
 
 def state_view(cid: str, state: Any) -> Table:
     """The conversation state as DESIGN §5 lists it."""
-    table = Table(title=_say("state_title", cid=cid), title_justify="left", show_header=False)
+    table = Table(title=plain(_say("state_title", cid=cid)), title_justify="left",
+                  show_header=False)
     table.add_column("field", style="bold")
     table.add_column("value", overflow="fold")
     value = getattr(state.state, "value", state.state)
     cache = state.cache
     entries = ", ".join(describe_entry(e) for e in cache.entries) or "(empty)"
-    table.add_row("state", str(value))
-    table.add_row("original query", str(state.original_query or "-"))
-    table.add_row("last response", str(state.last_response or "-"))
-    table.add_row("pointing (p)", "yes" if cache.pointing else "no")
-    table.add_row("cache", entries)
-    table.add_row("rounds", str(state.rounds))
-    table.add_row("events", str(len(state.events)))
+    rows = (("state", value), ("original query", state.original_query or "-"),
+            ("last response", state.last_response or "-"),
+            ("pointing (p)", "yes" if cache.pointing else "no"), ("cache", entries),
+            ("rounds", state.rounds), ("events", len(state.events)))
+    for field, shown in rows:
+        table.add_row(Text(field), plain(shown))
     return table

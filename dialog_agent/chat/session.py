@@ -21,6 +21,8 @@ from rich.console import Console
 import prompts
 from dialog_agent.chat import render
 from dialog_agent.chat.commands import Command, CommandError, is_command, parse_command
+from dialog_agent.chat.safe_text import clean, has_undecodable, plain, quote
+from dialog_agent.chat.saving import SaveGuard
 
 
 def say(key: str, **fields: Any) -> str:
@@ -103,8 +105,10 @@ class ChatSession:
         self.nlu = nlu
         self.clarifier = clarifier
         self.clock = clock
+        # The manager saves through the guard: a failed save is reported, not raised.
+        self.saver = SaveGuard(store) if store is not None else None
         self.options = dict(max_rounds=max_rounds, pointing_window_s=pointing_window_s,
-                            confirm=confirm, store=store)
+                            confirm=confirm, store=self.saver)
         self.conversation_id = conversation_id
         self.load_scene(scene_path)
 
@@ -125,6 +129,18 @@ class ChatSession:
         self.cid = manager.start(self.conversation_id)
         self.conversation_id = None  # only the first scene resumes a stored conversation
 
+    def tell(self, key: str, style: str | None = None, **fields: Any) -> None:
+        """Print a chat sentence; the fields (user, scene or file text) shown literally."""
+        text = say(key, **{name: clean(value) for name, value in fields.items()})
+        self.console.print(plain_lines(text, style))
+
+    def show_conversation(self) -> None:
+        """Which conversation this is (and where it is saved)."""
+        if self.saver is not None:
+            self.tell("conversation_stored", "dim", cid=self.cid, store=self.saver.path)
+        else:
+            self.tell("conversation", "dim", cid=self.cid)
+
     def show_scene(self) -> None:
         self.console.print(render.scene_table(
             self.scene.name, self.scene.objects, self.pointing, self.pointed,
@@ -134,20 +150,28 @@ class ChatSession:
 
     def handle(self, line: str) -> bool:
         """Act on one line the user typed; False when the chat should end."""
+        if has_undecodable(line):
+            self.tell("invalid_utf8", "bold red")
+            return True
+        try:
+            return self._act(line)
+        finally:
+            self.report_saving()
+
+    def _act(self, line: str) -> bool:
         if is_command(line):
             return self._command(line)
         if not line.strip():
-            self.console.print(say("empty_utterance"), style="dim")
+            self.tell("empty_utterance", "dim")
             return True
         try:
             if not getattr(self.nlu, "ready", True):  # the first request waits for the model
-                self.console.print(say("loading_model", where=self.nlu.description), style="dim")
+                self.tell("loading_model", "dim", where=self.nlu.description)
                 self.nlu.wait()
-                self.console.print(say("model_ready", seconds=f"{self.nlu.seconds:.1f}"),
-                                   style="dim")
+                self.tell("model_ready", "dim", seconds=f"{self.nlu.seconds:.1f}")
             turn = self.manager.say(self.cid, line)
         except RuntimeError as error:  # the NLU could not be loaded
-            self.console.print(str(error), style="bold red")
+            self.console.print(plain(error, "bold red"))
             return True
         self._show_turn(turn)
         return True
@@ -158,7 +182,7 @@ class ChatSession:
         try:
             command = parse_command(line, self.scene.ids, list_demo_scenes())
         except CommandError as error:
-            self.console.print(str(error), style="bold red")
+            self.console.print(plain(error, "bold red"))
             return True
         handler = getattr(self, "_cmd_" + command.name.lstrip("/"))
         return handler(command)
@@ -169,7 +193,7 @@ class ChatSession:
     def _cmd_help(self, command: Command) -> bool:
         from dialog_agent.scenes import list_demo_scenes
 
-        self.console.print(say("help", demo_scenes=", ".join(list_demo_scenes())), highlight=False)
+        self.tell("help", None, demo_scenes=", ".join(list_demo_scenes()))
         return True
 
     def _cmd_state(self, command: Command) -> bool:
@@ -177,30 +201,31 @@ class ChatSession:
         return True
 
     def _cmd_reset(self, command: Command) -> bool:
-        self.manager.reset(self.cid)
-        self.console.print(say("reset_done"), style="dim")
+        """A new conversation (a new id); the old one is kept as it was, stored or not."""
+        self.cid = self.manager.start()
+        self.tell("reset_done", "dim", cid=self.cid)
         return True
 
     def _cmd_scene(self, command: Command) -> bool:
         from dialog_agent.perception.scene_file import SceneFileError
         from dialog_agent.scenes import demo_scene_path, list_demo_scenes
 
-        target = Path(command.argument).expanduser()
-        if not target.is_file() and command.argument in list_demo_scenes():
+        target = _existing_file(command.argument)
+        if target is None and command.argument in list_demo_scenes():
             target = demo_scene_path(command.argument)
-        elif not target.is_file():
-            self.console.print(say("scene_error", reason=f"{command.argument}: no such file or "
-                                   f"demo scene (demo scenes: {', '.join(list_demo_scenes())})"),
-                               style="bold red")
+        elif target is None:
+            self.tell("scene_error", "bold red", reason=f"{quote(command.argument)}: no such "
+                      f"file or demo scene (demo scenes: {', '.join(list_demo_scenes())})")
             return True
         try:
             self.load_scene(target)
-        except (SceneFileError, OSError) as error:
-            self.console.print(say("scene_error", reason=_one_line(error)), style="bold red")
+        except (SceneFileError, OSError, ValueError, RecursionError) as error:
+            # ValueError: a reader's decoding or number error that is no SceneFileError yet
+            self.tell("scene_error", "bold red", reason=quote(_one_line(error), 200))
             return True
-        self.console.print(say("scene_loaded", scene=self.scene.name, count=len(self.scene.objects)),
-                           style="dim")
+        self.tell("scene_loaded", "dim", scene=self.scene.name, count=len(self.scene.objects))
         self.show_scene()
+        self.show_conversation()
         return True
 
     def _cmd_point(self, command: Command) -> bool:
@@ -210,13 +235,12 @@ class ChatSession:
         try:
             turn = self.manager.poll(self.cid)
         except RuntimeError as error:
-            self.console.print(str(error), style="bold red")
+            self.console.print(plain(error, "bold red"))
             return True
         if turn is not None:
             self._show_turn(turn)
         elif self._awaiting():
-            self.console.print(say("pointed_late", window=self.options["pointing_window_s"]),
-                               style="dim")
+            self.tell("pointed_late", "dim", window=self.options["pointing_window_s"])
         return True
 
     # ----------------------------------------------------------------- output
@@ -230,4 +254,52 @@ class ChatSession:
         state = self.manager.state(self.cid)
         value = getattr(state.state, "value", state.state)
         rounds = f", round {state.rounds}/{self.options['max_rounds']}" if state.rounds else ""
-        self.console.print(f"[{value}{rounds}]", style="dim", highlight=False, markup=False)
+        self.console.print(plain(f"[{value}{rounds}]", "dim"))
+
+    # ----------------------------------------------------------------- saving
+
+    def report_saving(self) -> None:
+        """Say on this turn when the store could not be written, or can be again."""
+        if self.saver is None:
+            return
+        news = self.saver.take_news()
+        for cid in news.recovered:
+            self.tell("saved_again", "green", cid=cid, store=self.saver.path)
+        if news.failure is not None:
+            for cid in self.saver.unsaved:
+                self.tell("not_saved", "bold red", reason=news.failure, cid=cid,
+                          count=self.saver.unsaved_turns(cid))
+
+    def finish(self) -> int:
+        """The end of the chat: save what is still unsaved, else write it to a file and say
+        where. 0 when everything is in the store, 1 when something was not."""
+        if self.saver is None or not self.saver.unsaved:
+            return 0
+        self.saver.retry()
+        for cid in self.saver.take_news().recovered:
+            self.tell("saved_again", "green", cid=cid, store=self.saver.path)
+        rescued = self.saver.rescue()
+        for item in rescued:
+            if item.path is not None:
+                self.tell("unsaved_rescued", "bold red", count=item.unsaved_turns, cid=item.cid,
+                          reason=item.reason, path=item.path)
+            else:
+                self.tell("unsaved_lost", "bold red", count=item.unsaved_turns, cid=item.cid,
+                          reason=item.reason, error=item.error)
+        return 1 if rescued else 0
+
+
+def plain_lines(text: str, style: str | None = None):
+    """A chat sentence as rich Text, shown literally (multi-line sentences keep lines)."""
+    from rich.text import Text
+
+    return Text(clean(text, keep_newlines=True), style=style or "")
+
+
+def _existing_file(argument: str) -> Path | None:
+    """The file a /scene argument names, or None (also for names the OS cannot take)."""
+    try:
+        path = Path(argument).expanduser()
+        return path if path.is_file() else None
+    except (OSError, RuntimeError, ValueError):  # too long, unknown ~user, NUL byte
+        return None

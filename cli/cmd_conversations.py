@@ -1,0 +1,95 @@
+"""`dialog-agent conversations list|show|export`: what a chat `--store FILE` has kept.
+
+    dialog-agent conversations list --store chats.db
+    dialog-agent conversations show --store chats.db ID        # the transcript
+    dialog-agent conversations export --store chats.db [ID] [--out FILE]   # JSON, all without ID
+
+The export is `ConversationState.to_dict()`: the data `chat --conversation ID` continues from.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+from cli.errors import CliError
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "conversations", help="list, show or export the conversations a chat --store kept",
+        description="List, show or export stored conversations (the SQLite file given to "
+        "chat --store).")
+    actions = parser.add_subparsers(dest="action", metavar="ACTION", required=True)
+    listing = actions.add_parser("list", help="one line per conversation, newest first")
+    show = actions.add_parser("show", help="the transcript of one conversation")
+    show.add_argument("id", help="the conversation id (as the chat printed it)")
+    export = actions.add_parser("export", help="one conversation (or all) as JSON")
+    export.add_argument("id", nargs="?", help="the conversation id (default: all of them)")
+    export.add_argument("--out", metavar="FILE", help="write the JSON here instead of stdout")
+    for action in (listing, show, export):
+        action.add_argument("--store", metavar="FILE", required=True,
+                            help="the SQLite store, as given to chat --store")
+    parser.set_defaults(func=run)
+
+
+def _stamp(seconds: float) -> str:
+    return time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(seconds)) if seconds else "-"
+
+
+def transcript(conversation) -> list[str]:
+    """The conversation as lines to read: who said what, and the pointing."""
+    from dialog_agent.chat.safe_text import clean
+    from dialog_agent.state import PERCEPTION, RESET, SYSTEM_SAID, USER_SAID
+
+    lines = []
+    for event in conversation.events:
+        data = event.data
+        if event.kind == USER_SAID:
+            lines.append(f"you> {clean(data.get('text', ''))}")
+        elif event.kind == SYSTEM_SAID:
+            turn = data.get("turn") or {}
+            lines.append(f"robot> {clean(turn.get('text', ''))}  [{clean(turn.get('kind', ''))}]")
+        elif event.kind == PERCEPTION:
+            if not data.get("pointing"):
+                lines.append("(no pointing gesture)")
+            else:
+                pairs = zip(data.get("ids") or [], data.get("labels") or [])
+                named = ", ".join(f"#{i} {label}" for i, label in pairs) or "no object"
+                lines.append(f"(pointing at {clean(named)})")
+        elif event.kind == RESET:
+            lines.append("(reset)")
+    return lines
+
+
+def run(args: argparse.Namespace) -> int:
+    from dialog_agent.chat.safe_text import clean
+    from dialog_agent.store import ConversationStore, StoreError
+
+    try:
+        with ConversationStore(args.store, create=False) as store:
+            if args.action == "list":
+                rows = store.list()
+                if not rows:
+                    print(f"{clean(args.store)}: no conversations")
+                for item in rows:
+                    print(f"{clean(item.id)}\t{clean(item.state)}\t{item.turns} turns\t"
+                          f"{_stamp(item.updated_at)}\t{clean(item.original_query or '', limit=60)}")
+            elif args.action == "show":
+                conversation = store.load(args.id)
+                if conversation is None:
+                    raise StoreError(f"{args.store}: no conversation {args.id!r}")
+                print(f"conversation {clean(conversation.id)} ({conversation.state.value}, "
+                      f"{len(conversation.turns)} turns)")
+                for line in transcript(conversation):
+                    print(line)
+            elif args.out:
+                store.write_json(args.out, args.id)
+                print(f"wrote {clean(args.out)}")
+            else:
+                print(json.dumps(store.export_json(args.id), indent=2, ensure_ascii=True))
+    except StoreError as error:
+        raise CliError(clean(error, limit=300)) from None
+    except OSError as error:
+        raise CliError(clean(f"{args.out or args.store}: {error.strerror or error}")) from None
+    return 0

@@ -1,0 +1,27 @@
+"""What `dialog-agent chat` can be asked to do, as one typed value.
+
+Why: the chat app is a library piece; the command line (or a test, or another front end)
+fills in `ChatOptions` and hands it over, so the app knows nothing about argparse.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+DEFAULT_SCENE = "kitchen_table"
+
+
+@dataclass(frozen=True)
+class ChatOptions:
+    """Options of one chat; the defaults are the command line's defaults."""
+
+    scene: str = DEFAULT_SCENE  # a scene JSON file or a demo scene name
+    model: str | None = None  # NLU model directory; None: the embedded model
+    clarifier: str = "attribute"  # "attribute" or "clip"
+    clip_model: str | None = None
+    clip_pretrained: str | None = None  # an open_clip tag or a local weights file
+    store: str | None = None  # SQLite file for the conversations
+    conversation: str | None = None  # id to start or resume (with store)
+    confirm: bool = False
+    max_rounds: int = 3
+    pointing_window: float = 3.0  # seconds
+    threads: int = 1  # torch CPU threads for the NLU
