@@ -32,19 +32,19 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--clip-pretrained", metavar="TAG|FILE",
                         help="open_clip pretrained tag (local cache) or a local weights file")
     parser.add_argument("--store", metavar="FILE",
-                        help="save conversations in this SQLite file (and resume with "
-                        "--conversation)")
+                        help="save every turn in this SQLite file (resume with --conversation; "
+                        "see dialog-agent conversations)")
     parser.add_argument("--conversation", metavar="ID",
                         help="conversation id to start or resume (with --store)")
     parser.add_argument("--confirm", action="store_true",
                         help='ask "Do you mean the red cup?" before a grounded call')
     parser.add_argument("--max-rounds", type=int, default=ChatOptions.max_rounds, metavar="N",
-                        help="clarification rounds before the robot gives up (default: 3)")
+                        help="clarification rounds before the robot gives up (default: %(default)s)")
     parser.add_argument("--pointing-window", type=float,
                         default=ChatOptions.pointing_window, metavar="S",
                         help="seconds after a question in which a new gesture answers it "
-                        "(default: 3.0)")
-    parser.add_argument("--threads", type=int, default=1, metavar="N",
+                        "(default: %(default)s)")
+    parser.add_argument("--threads", type=int, default=ChatOptions.threads, metavar="N",
                         help="torch CPU threads for the NLU (default 1: fastest for one "
                         "sentence at a time)")
     parser.set_defaults(func=run)

@@ -8,6 +8,7 @@ printed. Used by tests/test_chat_fuzz.py (seconds) and scripts/fuzz_chat.py (lon
 """
 from __future__ import annotations
 
+import io
 import json
 import random
 import traceback
@@ -124,7 +125,8 @@ def fuzz(count: int, seed: int, folder: Path, *, nlu=None) -> FuzzReport:
     session = console = None
     for n in range(count):
         if session is None or n % 500 == 0:
-            console = Console(record=True, width=100, color_system=None)  # markup ON
+            console = Console(record=True, width=100, color_system=None,  # markup ON
+                              file=io.StringIO())
             session = ChatSession(console, demo_scene_path(rng.choice(list_demo_scenes())),
                                   nlu or FuzzNLU(), make_clarifier("attribute"))
         line = random_line(rng, files)

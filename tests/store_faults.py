@@ -100,7 +100,8 @@ class Chat:
 
     @property
     def text(self) -> str:
-        return "".join(self.output)
+        """Everything printed, with the terminal's line wrapping undone (one space)."""
+        return " ".join(line.rstrip("\n") for line in self.output)
 
 
 def rescued_turns(store: Path, cid: str) -> int:
@@ -204,7 +205,7 @@ def two_writers(folder: Path) -> dict[str, int]:
     b.type("open the drawer")
     b.wait_shown(2)
     code_a, code_b = a.finish(), b.finish()
-    refused = a.text.count("changed by another chat")
+    refused = a.text.count("Not saved:") if "changed by another chat" in a.text else 0
     stored, rescued = stored_turns(store, cid), rescued_turns(store, cid)
     # A's refused turn is in A's rescue file; every turn B showed is in the store.
     return {"shown": a.shown + b.shown, "stored": stored, "rescued_from_a": rescued,
