@@ -91,12 +91,12 @@ class Chat:
             self.process.stdin.close()
         except (BrokenPipeError, OSError):
             pass
-        self.process.stdin = None  # communicate() must not touch the closed pipe
-        out, err = self.process.communicate(timeout=60)
+        # Read through the pipe objects: communicate() would skip what readline() buffered.
+        out = self.process.stdout.read()
+        self.err = self.process.stderr.read()
         self.output.extend(out.splitlines(keepends=True))
         self.shown += out.count(SHOWN)
-        self.err = err
-        return self.process.returncode
+        return self.process.wait(timeout=60)
 
     @property
     def text(self) -> str:
