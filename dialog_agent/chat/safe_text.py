@@ -49,9 +49,9 @@ def quote(text: Any, limit: int = QUOTE_LIMIT) -> str:
     return clean(text, limit=limit)
 
 
-def plain(text: Any, style: str | None = None) -> Text:
-    """A rich Text that shows `text` literally (one line; escapes as in `clean`)."""
-    return Text(clean(text), style=style or "")
+def plain(text: Any, style: str | None = None, *, keep_newlines: bool = False) -> Text:
+    """A rich Text that shows `text` literally (escapes as in `clean`)."""
+    return Text(clean(text, keep_newlines=keep_newlines), style=style or "")
 
 
 def has_undecodable(text: str) -> bool:

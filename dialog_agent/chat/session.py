@@ -132,7 +132,7 @@ class ChatSession:
     def tell(self, key: str, style: str | None = None, **fields: Any) -> None:
         """Print a chat sentence; the fields (user, scene or file text) shown literally."""
         text = say(key, **{name: clean(value) for name, value in fields.items()})
-        self.console.print(plain_lines(text, style))
+        self.console.print(plain(text, style, keep_newlines=True))
 
     def show_conversation(self) -> None:
         """Which conversation this is (and where it is saved)."""
@@ -287,13 +287,6 @@ class ChatSession:
                 self.tell("unsaved_lost", "bold red", count=item.unsaved_turns, cid=item.cid,
                           reason=item.reason, error=item.error)
         return 1 if rescued else 0
-
-
-def plain_lines(text: str, style: str | None = None):
-    """A chat sentence as rich Text, shown literally (multi-line sentences keep lines)."""
-    from rich.text import Text
-
-    return Text(clean(text, keep_newlines=True), style=style or "")
 
 
 def _existing_file(argument: str) -> Path | None:
