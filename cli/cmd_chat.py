@@ -20,6 +20,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="interactive terminal dialog on a scene (the demo kitchen table by default)",
         description="Talk to the robot. Type requests; simulate pointing with /point ID..., "
         "see /help for the other commands.",
+        epilog="With --store every turn is saved as it happens; what cannot be saved is "
+        "said on that turn and written to FILE.unsaved-ID.json at the end (exit code 1). "
+        "An internal error's traceback goes to $DIALOG_AGENT_LOG_DIR/chat-errors.log "
+        "(default ~/.local/state/dialog-agent/chat-errors.log).",
     )
     parser.add_argument("--scene", metavar="FILE|NAME", default=DEFAULT_SCENE,
                         help="scene JSON file or demo scene name (default: %(default)s)")
