@@ -36,6 +36,7 @@ chat:
   conversation: "Conversation {cid}."
   conversation_stored: "Conversation {cid}, saved in {store} after every turn."
   not_saved: "Not saved: {reason}. {count} turn(s) of conversation {cid} are in memory only; the next turn saves them if the store can be written again, and leaving the chat writes them to a file."
+  not_saved_conflict: "Not saved: {reason}. Another chat is writing conversation {cid}: this chat's {count} unsaved turn(s) are written to a file when it ends; /reset goes on in a new conversation."
   saved_again: "Saved again: conversation {cid} is complete in {store}."
   unsaved_rescued: "{count} turn(s) of conversation {cid} could not be saved ({reason}); the whole conversation is written to {path}."
   unsaved_lost: "{count} turn(s) of conversation {cid} could not be saved ({reason}) nor written to a file ({error}): they are lost."

@@ -206,6 +206,11 @@ def test_a_second_chat_on_the_same_conversation_is_refused_not_overwritten(tmp_p
     first.handle("open the window")
     text = first_console.export_text()
     assert "open window" in text and "changed by another chat" in text
+    assert "Another chat is writing conversation c" in " ".join(text.split())
+    first.handle("/reset")  # goes on in a new conversation, which saves again
+    first.handle("open the oven")
+    assert "Not saved" not in first_console.export_text()
+    assert [t.text for t in ConversationStore(path).load(first.cid).turns] == ["open oven"]
     assert [t.text for t in ConversationStore(path).load("c").turns] == [
         "open fridge", "open door"]
 

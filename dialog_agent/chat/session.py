@@ -266,8 +266,11 @@ class ChatSession:
         for cid in news.recovered:
             self.tell("saved_again", "green", cid=cid, store=self.saver.path)
         if news.failure is not None:
+            from dialog_agent.store import CONFLICT
+
+            key = "not_saved_conflict" if news.failure.kind == CONFLICT else "not_saved"
             for cid in self.saver.unsaved:
-                self.tell("not_saved", "bold red", reason=news.failure, cid=cid,
+                self.tell(key, "bold red", reason=news.failure, cid=cid,
                           count=self.saver.unsaved_turns(cid))
 
     def finish(self) -> int:
