@@ -32,7 +32,7 @@ TABLE = "conversations"
 COLUMNS = ("id", "state", "original_query", "updated_at", "data", "version")
 
 _CREATE = f"""
-CREATE TABLE {TABLE} (
+CREATE TABLE IF NOT EXISTS {TABLE} (
     id TEXT PRIMARY KEY,
     state TEXT NOT NULL,
     original_query TEXT,
