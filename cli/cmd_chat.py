@@ -7,12 +7,12 @@ user reads the scene and types the first request.
 from __future__ import annotations
 
 import argparse
+from dataclasses import fields
 from pathlib import Path
 
 from cli.chat_options import add_picture_and_video_options, open_live, picture_view
 from cli.errors import CliError
-
-DEFAULT_SCENE = "kitchen_table"
+from dialog_agent.chat.options import DEFAULT_SCENE, ChatOptions
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -21,6 +21,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="interactive terminal dialog on a scene (the demo kitchen table by default)",
         description="Talk to the robot. Type requests; simulate pointing with /point ID..., "
         "see /help for the other commands.",
+        epilog="With --store every turn is saved as it happens; what cannot be saved is "
+        "said on that turn and written to FILE.unsaved-ID.json at the end (exit code 1). "
+        "An internal error's traceback goes to $DIALOG_AGENT_LOG_DIR/chat-errors.log "
+        "(default ~/.local/state/dialog-agent/chat-errors.log).",
     )
     parser.add_argument("--scene", metavar="FILE|NAME", default=DEFAULT_SCENE,
                         help="scene JSON file or demo scene name (default: %(default)s)")
@@ -33,18 +37,19 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--clip-pretrained", metavar="TAG|FILE",
                         help="open_clip pretrained tag (local cache) or a local weights file")
     parser.add_argument("--store", metavar="FILE",
-                        help="save conversations in this SQLite file (and resume with "
-                        "--conversation)")
+                        help="save every turn in this SQLite file (resume with --conversation; "
+                        "see dialog-agent conversations)")
     parser.add_argument("--conversation", metavar="ID",
                         help="conversation id to start or resume (with --store)")
     parser.add_argument("--confirm", action="store_true",
                         help='ask "Do you mean the red cup?" before a grounded call')
-    parser.add_argument("--max-rounds", type=int, default=3, metavar="N",
-                        help="clarification rounds before the robot gives up (default: 3)")
-    parser.add_argument("--pointing-window", type=float, default=3.0, metavar="S",
+    parser.add_argument("--max-rounds", type=int, default=ChatOptions.max_rounds, metavar="N",
+                        help="clarification rounds before the robot gives up (default: %(default)s)")
+    parser.add_argument("--pointing-window", type=float,
+                        default=ChatOptions.pointing_window, metavar="S",
                         help="seconds after a question in which a new gesture answers it "
-                        "(default: 3.0)")
-    parser.add_argument("--threads", type=int, default=1, metavar="N",
+                        "(default: %(default)s)")
+    parser.add_argument("--threads", type=int, default=ChatOptions.threads, metavar="N",
                         help="torch CPU threads for the NLU (default 1: fastest for one "
                         "sentence at a time)")
     add_picture_and_video_options(parser)
@@ -76,31 +81,35 @@ def check_model_dir(model_dir: str | None) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from rich.console import Console
-
     from dialog_agent.chat import render
+    from dialog_agent.chat.safe_text import ChatConsole, clean
     from dialog_agent.perception.scene_file import SceneFileError, load_scene
 
     if args.max_rounds < 1:
         raise CliError(f"--max-rounds {args.max_rounds}: expected a whole number >= 1")
-    if args.pointing_window <= 0:
+    if not 0 < args.pointing_window < float("inf"):
         raise CliError(f"--pointing-window {args.pointing_window}: expected seconds > 0")
     if args.conversation and not args.store:
         raise CliError("--conversation needs --store FILE (where the conversation is kept)")
     scene_path = resolve_scene(args.scene)
     try:
         scene = load_scene(scene_path)
-    except SceneFileError as error:
-        raise CliError(str(error)) from None
+    except (SceneFileError, OSError, ValueError, RecursionError) as error:
+        raise CliError(clean(error, limit=300)) from None
     where = check_model_dir(args.model)
 
-    console = Console()
+    console = ChatConsole()
     provider = open_live(console, args)  # --video / --camera: one-line errors before loading
     if provider is None:  # first the scene: the user reads it while the model loads
         console.print(render.scene_table(scene.name, scene.objects, scene.pointing,
                                          scene.pointed, scene.image.name if scene.image else None))
     from dialog_agent.chat.app import build_session, chat_loop
+    from dialog_agent.chat.errors import ChatError
 
-    session = build_session(console, args, scene_path, where)
+    options = ChatOptions(**{f.name: getattr(args, f.name) for f in fields(ChatOptions)})
+    try:
+        session = build_session(console, options, scene_path, where)
+    except ChatError as error:
+        raise CliError(str(error), error.exit_code) from None
     picture_view(console, args, session, provider)
     return chat_loop(session)

@@ -29,10 +29,14 @@ def demo_scene_path(name: str) -> Path:
 def resolve_scene(value: str) -> Path:
     """A scene file path (`~` expanded), or the name of a demo scene; otherwise a ValueError
     that names the value and lists the demo scenes."""
-    path = Path(value).expanduser()
-    if path.is_file():
-        return path
+    try:
+        path = Path(value).expanduser()
+        if path.is_file():
+            return path
+    except (OSError, RuntimeError, ValueError):  # too long for the OS, unknown ~user, NUL byte
+        pass
     names = list_demo_scenes()
     if value in names:
         return demo_scene_path(value)
-    raise ValueError(f"{value}: no such file or demo scene (demo scenes: {', '.join(names)})")
+    shown = value if len(value) <= 80 else value[:77] + "..."
+    raise ValueError(f"{shown}: no such file or demo scene (demo scenes: {', '.join(names)})")
