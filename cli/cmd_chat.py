@@ -10,6 +10,10 @@ import argparse
 from pathlib import Path
 
 from cli.errors import CliError
+from dialog_agent.clarifiers import CLARIFIER_KINDS, ClarifierKind
+from dialog_agent.state import DialogSettings
+
+_DEFAULTS = DialogSettings()
 
 DEFAULT_SCENE = "kitchen_table"
 
@@ -25,7 +29,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="scene JSON file or demo scene name (default: %(default)s)")
     parser.add_argument("--model", metavar="DIR",
                         help="NLU model directory (default: the embedded model)")
-    parser.add_argument("--clarifier", choices=("attribute", "clip"), default="attribute",
+    parser.add_argument("--clarifier", choices=CLARIFIER_KINDS, default=ClarifierKind.ATTRIBUTE.value,
                         help="how clarifications are matched to objects (default: %(default)s)")
     parser.add_argument("--clip-model", metavar="NAME",
                         help="open_clip model name for --clarifier clip (default ViT-B-32)")
@@ -38,11 +42,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="conversation id to start or resume (with --store)")
     parser.add_argument("--confirm", action="store_true",
                         help='ask "Do you mean the red cup?" before a grounded call')
-    parser.add_argument("--max-rounds", type=int, default=3, metavar="N",
-                        help="clarification rounds before the robot gives up (default: 3)")
-    parser.add_argument("--pointing-window", type=float, default=3.0, metavar="S",
-                        help="seconds after a question in which a new gesture answers it "
-                        "(default: 3.0)")
+    parser.add_argument("--max-rounds", type=int, default=_DEFAULTS.max_rounds, metavar="N",
+                        help="clarification rounds before the robot gives up (default: %(default)s)")
+    parser.add_argument("--pointing-window", type=float, default=_DEFAULTS.pointing_window_s,
+                        metavar="S", help="seconds after a question in which a new gesture "
+                        "answers it (default: %(default)s)")
     parser.add_argument("--threads", type=int, default=1, metavar="N",
                         help="torch CPU threads for the NLU (default 1: fastest for one "
                         "sentence at a time)")
@@ -82,10 +86,12 @@ def run(args: argparse.Namespace) -> int:
     from dialog_agent.chat import render
     from dialog_agent.perception.scene_file import SceneFileError, load_scene
 
-    if args.max_rounds < 1:
-        raise CliError(f"--max-rounds {args.max_rounds}: expected a whole number >= 1")
-    if args.pointing_window <= 0:
-        raise CliError(f"--pointing-window {args.pointing_window}: expected seconds > 0")
+    settings = DialogSettings(max_rounds=args.max_rounds, pointing_window_s=args.pointing_window)
+    flags = {"max_rounds": ("--max-rounds", args.max_rounds),
+             "pointing_window_s": ("--pointing-window", args.pointing_window)}
+    for name, problem in settings.problems():
+        flag, value = flags[name]
+        raise CliError(f"{flag} {value}: {problem}")
     if args.conversation and not args.store:
         raise CliError("--conversation needs --store FILE (where the conversation is kept)")
     scene_path = resolve_scene(args.scene)

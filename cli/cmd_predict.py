@@ -77,7 +77,7 @@ def run(args) -> int:
             elif prediction.malformed:
                 failures += 1
                 print(f"dialog-agent predict: line {number}: malformed model output "
-                      f"{prediction.meaning!r} ({prediction.malformed})", file=sys.stderr)
+                      f"{prediction.raw!r} ({prediction.malformed})", file=sys.stderr)
             sys.stdout.write(prediction.text + "\n")
         sys.stdout.flush()
     return 1 if failures else 0

@@ -24,10 +24,12 @@ def _identity_resolver(hint: str) -> str | None:
 
 @dataclass(frozen=True)
 class Decision:
-    """The outcome: either an API call (`response_key` None) or a response.
+    """The outcome: either an API call (`call`, `response_key` None) or a response.
 
-    `grounded` is the index into the candidate list of the object the `#` argument names
-    (None when the call has no `#`), so the dialog manager can hand its box to the robot.
+    `text` is the final target string (DESIGN §3). `call` is that API call as a structure,
+    so nobody parses `text` back. `grounded` is the index into the candidate list of the
+    object the `#` argument names (None when the call has no `#`): the dialog manager hands
+    that candidate's box to the robot.
     """
 
     text: str
@@ -36,6 +38,7 @@ class Decision:
     # The meaning as the decision read it: the `#` where it was taken to be (a misplaced `#`
     # moved, a named argument grounded), with the user's words as arguments.
     read_as: ApiCall | None = None
+    call: ApiCall | None = None
 
     @property
     def is_api_call(self) -> bool:
@@ -107,14 +110,15 @@ def decide(
     if slot is None:
         if pointing:
             return _ground_named_argument(call, labels, resolve)
-        return Decision(text=call.format(), read_as=call)
+        return Decision(text=call.format(), read_as=call, call=call)
     hint = call.args[slot][1:].strip() or None
     if hint is not None and is_generic_reference(hint):
         hint = None
     if not pointing:
         args = list(call.args)
         args[slot] = hint or ungrounded_generic
-        return Decision(text=ApiCall(call.verb, tuple(args)).format(), read_as=call)
+        final = ApiCall(call.verb, tuple(args))
+        return Decision(text=final.format(), read_as=call, call=final)
     key, fields, index = clarify(labels, hint, resolve)
     if key in ("cannot_see_hint_but_one", "only_see_list") and len(call.args) == 2:
         other = 1 - slot
@@ -126,7 +130,8 @@ def decide(
         return Decision(text=prompts.sentence("responses", key, **fields), response_key=key, read_as=call)
     args = list(call.args)
     args[slot] = "#" + labels[index]
-    return Decision(text=ApiCall(call.verb, tuple(args)).format(), grounded=index, read_as=call)
+    final = ApiCall(call.verb, tuple(args))
+    return Decision(text=final.format(), grounded=index, read_as=call, call=final)
 
 
 def _ground_named_argument(call: ApiCall, labels: list[str], resolve: HintResolver) -> Decision:
@@ -138,11 +143,12 @@ def _ground_named_argument(call: ApiCall, labels: list[str], resolve: HintResolv
         if (matches := [i for i, label in enumerate(labels) if hint_matches(arg, label, resolve)])
     ]
     if len(named) != 1 or len(named[0][1]) != 1:
-        return Decision(text=call.format(), read_as=call)
+        return Decision(text=call.format(), read_as=call, call=call)
     position, (index,) = named[0]
     args = list(call.args)
     args[position] = "#" + labels[index]
     read = list(call.args)
     read[position] = "#" + read[position]
-    return Decision(text=ApiCall(call.verb, tuple(args)).format(), grounded=index,
-                    read_as=ApiCall(call.verb, tuple(read)))
+    final = ApiCall(call.verb, tuple(args))
+    return Decision(text=final.format(), grounded=index, read_as=ApiCall(call.verb, tuple(read)),
+                    call=final)

@@ -17,9 +17,11 @@ Why the NLU is always re-run on the original query: the model decides from the *
 request plus the candidates, so a narrowed cache turns "bring me that cup" into
 `carry #cup` without any hand-written merging of the two utterances.
 
-The NLU is anything with `predict(sources, num_beams=...) -> list[str]` (final targets,
-DESIGN §3); the grounded object is found here from the `#label` of the call. Every sentence
-comes from `prompts/`. Each conversation has its own state and event log; times come from
+The NLU is anything with `predict_detailed(sources, num_beams=...)` returning one
+`nlu.base.NluPrediction` per source: its `Decision` says whether the answer is an API call
+(an `ApiCall`) or a question, and which candidate the `#` argument grounds. The manager
+acts on that structure; it never parses the rendered sentence back. Every sentence comes
+from `prompts/`. Each conversation has its own state and event log; times come from
 the injectable `clock`, so tests can step through the 3-second pointing window.
 """
 from __future__ import annotations
@@ -33,29 +35,24 @@ from typing import Any, Callable, Sequence
 import prompts
 from dialog_agent.cache import CacheEntry, PointingCache
 from dialog_agent.clarifiers.base import Clarifier
-from dialog_agent.nlu.base import NLU
-from dialog_agent.nlu_io import ApiCall, Response, Source, TargetGrammarError, parse_target
+from dialog_agent.nlu.base import NLU, NluPrediction
+from dialog_agent.nlu_io import ApiCall, Source
 from dialog_agent.perception.base import PerceptionProvider, PointingUpdate
 from dialog_agent.state import (
-    CLARIFIER_KEPT,
-    MALFORMED_NLU,
-    NLU_RAN,
-    PERCEPTION,
-    RESET,
-    SYSTEM_SAID,
-    USER_SAID,
     ConversationState,
+    DialogSettings,
     DialogState,
     Event,
+    EventKind,
     PendingConfirmation,
     Turn,
+    TurnKind,
 )
 
-__all__ = ["DialogManager", "DialogState", "ConversationState", "Event", "Turn"]
+__all__ = ["DialogManager", "DialogState", "ConversationState", "Event", "Turn", "TurnKind"]
 
 Clock = Callable[[], float]
-_AWAITING = (DialogState.AWAITING_CLARIFICATION, DialogState.AWAITING_CONFIRMATION)
-_DETAIL_FIELDS = ("meaning", "malformed", "input_error", "rank")
+_DEFAULTS = DialogSettings()
 
 
 def _say(key: str, **fields: str) -> str:
@@ -112,16 +109,15 @@ class DialogManager:
         perception: PerceptionProvider | None,
         *,
         clock: Clock = time.monotonic,
-        max_rounds: int = 3,
-        pointing_window_s: float = 3.0,
-        confirm: bool = False,
+        max_rounds: int = _DEFAULTS.max_rounds,
+        pointing_window_s: float = _DEFAULTS.pointing_window_s,
+        confirm: bool = _DEFAULTS.confirm,
         store: Any = None,
         num_beams: int = 4,
     ) -> None:
-        if max_rounds < 0:
-            raise ValueError(f"max_rounds must be >= 0, got {max_rounds}")
-        if pointing_window_s < 0:
-            raise ValueError(f"pointing_window_s must be >= 0, got {pointing_window_s}")
+        settings = DialogSettings(max_rounds, pointing_window_s, confirm)
+        for name, problem in settings.problems():
+            raise ValueError(f"{name}: {problem}, got {getattr(settings, name)!r}")
         self.nlu = nlu
         self.clarifier = clarifier
         self.perception = perception
@@ -171,7 +167,9 @@ class DialogManager:
             conv = self._conversations[cid]
             # What perception sees now; a resumed conversation keeps its (possibly narrowed)
             # cache when the gesture is the same one it saved.
-            self._sync(conv)
+            news = self._news(conv)
+            if news is not None:
+                self._apply(conv, news)
             self._save(conv)
             return cid
 
@@ -186,14 +184,10 @@ class DialogManager:
         """Forget the dialog (query, rounds, pending confirmation); keep the perceived gesture."""
         with self._lock:
             conv = self._get(conversation_id)
-            conv.state = DialogState.IDLE
+            self._clear_query(conv, DialogState.IDLE)
             conv.original_query = None
             conv.last_response = None
-            conv.rounds = 0
-            conv.question_at = None
-            conv.pending = None
-            conv.cache = conv.gesture.copy()
-            self._log(conv, RESET)
+            self._log(conv, EventKind.RESET)
             self._save(conv)
 
     def export_json(self, conversation_id: str) -> dict[str, Any]:
@@ -209,11 +203,14 @@ class DialogManager:
             conv = self._get(conversation_id)
             utterance = " ".join((text or "").split())
             if not utterance:
-                return self._finish(conv, Turn("info", _say("empty_utterance"), conv.state))
-            self._log(conv, USER_SAID, text=utterance, state=conv.state.value)
-            # A gesture that perception saw meanwhile belongs to this utterance's context.
-            self._sync(conv)
-            if conv.state in _AWAITING and _is_cancel(utterance):
+                return self._finish(conv, Turn(TurnKind.INFO, _say("empty_utterance"), conv.state))
+            self._log(conv, EventKind.USER_SAID, text=utterance, state=conv.state.value)
+            # A gesture that perception saw meanwhile belongs to this utterance's context:
+            # it updates the cache but answers nothing by itself.
+            news = self._news(conv)
+            if news is not None:
+                self._apply(conv, news)
+            if conv.state.awaiting and _is_cancel(utterance):
                 turn = self._cancel(conv)
             elif conv.state is DialogState.AWAITING_CONFIRMATION:
                 turn = self._answer_confirmation(conv, utterance)
@@ -224,11 +221,12 @@ class DialogManager:
             return self._finish(conv, turn)
 
     def perceive(self, conversation_id: str, update: PointingUpdate) -> Turn | None:
-        """A pointing update for this conversation. It replaces the cache; when it comes
-        within `pointing_window_s` after a question (update.at on the manager's clock), the
-        NLU is re-run on the original query and the resulting Turn is returned. Only a
-        recognised gesture answers a question: the hand going down ("no pointing") updates
-        the cache but is no better gesture, so the question stays open."""
+        """A pointing update for this conversation: the one way in for perception. It
+        replaces the cache; when it comes within `pointing_window_s` after a question
+        (update.at on the manager's clock), the NLU is re-run on the original query and the
+        resulting Turn is returned. Only a recognised gesture answers a question: the hand
+        going down ("no pointing") updates the cache but is no better gesture, so the
+        question stays open."""
         with self._lock:
             conv = self._get(conversation_id)
             changed = self._apply(conv, update)
@@ -240,23 +238,16 @@ class DialogManager:
             return self._finish(conv, self._run(conv))
 
     def poll(self, conversation_id: str) -> Turn | None:
-        """Ask the perception provider for news (at `clock()`); see `perceive`."""
+        """Ask the perception provider for news (at `clock()`) and `perceive` it."""
         with self._lock:
-            self._pull_world()
-            if self._world is None or self._applied.get(conversation_id, 0) >= self._world_seq:
-                self._get(conversation_id)  # unknown ids still raise
-                return None
-            self._applied[conversation_id] = self._world_seq
-            return self.perceive(conversation_id, self._world)
+            news = self._news(self._get(conversation_id))
+            return self.perceive(conversation_id, news) if news is not None else None
 
     # ----------------------------------------------------------------- dialog steps
 
     def _query(self, conv: ConversationState, utterance: str) -> Turn:
+        self._clear_query(conv, conv.state)
         conv.original_query = utterance
-        conv.rounds = 0
-        conv.pending = None
-        conv.question_at = None
-        conv.cache = conv.gesture.copy()  # a new query sees the whole gesture, unfiltered
         return self._run(conv)
 
     def _clarify(self, conv: ConversationState, utterance: str) -> Turn:
@@ -270,7 +261,7 @@ class DialogManager:
                 conv.question_at = self.clock()
                 question = conv.last_response or ""
                 text = _say("clarifier_kept_none", question=question).strip()
-                return Turn("question", text, conv.state)
+                return Turn(TurnKind.QUESTION, text, conv.state)
             conv.cache.keep(kept)
         return self._run(conv)
 
@@ -284,7 +275,7 @@ class DialogManager:
         kept = [i for i in result.kept if i in known]
         self._log(
             conv,
-            CLARIFIER_KEPT,
+            EventKind.CLARIFIER_KEPT,
             text=text,
             clarifier=getattr(self.clarifier, "name", type(self.clarifier).__name__),
             candidates=[entry.id for entry in candidates],
@@ -294,30 +285,28 @@ class DialogManager:
         return kept
 
     def _run(self, conv: ConversationState) -> Turn:
-        """NLU(p | labels | ORIGINAL query) on the current cache, and what it means."""
+        """NLU(p | labels | ORIGINAL query) on the current cache, and what it decided."""
         assert conv.original_query is not None
         cache = conv.cache
         source = Source(cache.pointing, tuple(cache.labels), conv.original_query).format()
-        output, details = self._predict([source])[0]
-        self._log(conv, NLU_RAN, source=source, output=output, **details)
-        try:
-            target = parse_target(output) if isinstance(output, str) else None
-        except TargetGrammarError as error:
-            return self._malformed(conv, source, output, str(error), details)
-        if target is None:
-            return self._malformed(conv, source, output, "the NLU returned no string", details)
-        if isinstance(target, Response):
-            return self._question(conv, target.text, output)
+        prediction = self._interpret([source])[0]
+        self._log(conv, EventKind.NLU_RAN, source=source, output=prediction.text,
+                  **_details(prediction))
+        decision = prediction.decision
+        if decision is None:
+            reason = prediction.input_error or prediction.malformed or "the NLU decided nothing"
+            return self._malformed(conv, source, prediction, reason)
+        if not decision.is_api_call or decision.call is None:
+            return self._question(conv, decision.text, decision.text)
         grounded = None
-        slot = target.grounded_index
-        if slot is not None:
-            grounded = self._ground(cache, target.args[slot][1:])
-            if grounded is None:
-                reason = f"{target.args[slot]!r} names none of the candidates {cache.labels}"
-                return self._malformed(conv, source, output, reason, details)
+        if decision.grounded is not None:
+            if not 0 <= decision.grounded < len(cache.entries):
+                reason = f"grounded index {decision.grounded} names none of {cache.labels}"
+                return self._malformed(conv, source, prediction, reason)
+            grounded = cache.entries[decision.grounded]
             if self.confirm:
-                return self._ask_confirmation(conv, target, grounded, output, [])
-        return self._resolved(conv, target, grounded, output)
+                return self._ask_confirmation(conv, decision.call, grounded, decision.text, [])
+        return self._resolved(conv, decision.call, grounded, decision.text)
 
     def _answer_confirmation(self, conv: ConversationState, utterance: str) -> Turn:
         pending = conv.pending
@@ -329,7 +318,7 @@ class DialogManager:
             conv.question_at = self.clock()
             text = _say("confirm_unclear", object=describe(pending.candidate),
                         the_object=f"the {describe(pending.candidate)}")
-            return Turn("confirmation", text, conv.state, grounded=pending.candidate)
+            return Turn(TurnKind.CONFIRMATION, text, conv.state, grounded=pending.candidate)
         rejected = pending.rejected + [pending.candidate.id]
         remaining = [e for e in conv.gesture.entries if e.id not in rejected]
         if rest and remaining and self.clarifier is not None:  # "no, the green one"
@@ -345,18 +334,18 @@ class DialogManager:
         assert conv.original_query is not None
         ordered = sorted(entries, key=lambda e: -e.score)  # stable: cache order on ties
         sources = [Source(True, (e.label,), conv.original_query).format() for e in ordered]
-        outputs = self._predict(sources) if sources else []
-        for entry, source, (output, details) in zip(ordered, sources, outputs):
-            self._log(conv, NLU_RAN, source=source, output=output, **details)
-            try:
-                target = parse_target(output) if isinstance(output, str) else None
-            except TargetGrammarError as error:
-                self._log(conv, MALFORMED_NLU, source=source, output=output, error=str(error),
-                          **details)
+        predictions = self._interpret(sources) if sources else []
+        for entry, source, prediction in zip(ordered, sources, predictions):
+            self._log(conv, EventKind.NLU_RAN, source=source, output=prediction.text,
+                      **_details(prediction))
+            decision = prediction.decision
+            if decision is None:
+                self._log(conv, EventKind.MALFORMED_NLU, source=source, output=prediction.text,
+                          error=prediction.input_error or prediction.malformed or "no decision",
+                          **_details(prediction))
                 continue
-            if isinstance(target, ApiCall) and target.grounded_index is not None:
-                if target.args[target.grounded_index][1:] == entry.label.strip().lower():
-                    return self._ask_confirmation(conv, target, entry, output, rejected)
+            if decision.is_api_call and decision.call is not None and decision.grounded == 0:
+                return self._ask_confirmation(conv, decision.call, entry, decision.text, rejected)
         return self._gave_up(conv, _say("confirm_exhausted"), None)
 
     # ----------------------------------------------------------------- outcomes
@@ -367,7 +356,7 @@ class DialogManager:
         conv.state = DialogState.AWAITING_CLARIFICATION
         conv.question_at = self.clock()
         conv.last_response = text
-        return Turn("question", text, conv.state, nlu_output=output)
+        return Turn(TurnKind.QUESTION, text, conv.state, nlu_output=output)
 
     def _ask_confirmation(
         self,
@@ -383,7 +372,8 @@ class DialogManager:
         name = describe(candidate)
         text = _say("confirm_question", object=name, the_object=f"the {name}")
         conv.last_response = text
-        return Turn("confirmation", text, conv.state, grounded=candidate, nlu_output=output)
+        return Turn(TurnKind.CONFIRMATION, text, conv.state, grounded=candidate,
+                    nlu_output=output)
 
     def _resolved(
         self, conv: ConversationState, call: ApiCall, grounded: CacheEntry | None, output: str
@@ -392,69 +382,57 @@ class DialogManager:
         conv.pending = None
         conv.question_at = None
         conv.last_response = call.format()
-        return Turn("api_call", call.format(), conv.state, api_call=call, grounded=grounded,
-                    nlu_output=output)
+        return Turn(TurnKind.API_CALL, call.format(), conv.state, api_call=call,
+                    grounded=grounded, nlu_output=output)
 
     def _cancel(self, conv: ConversationState) -> Turn:
-        conv.state = DialogState.IDLE
-        conv.pending = None
-        conv.question_at = None
-        conv.rounds = 0
-        conv.cache = conv.gesture.copy()
+        self._clear_query(conv, DialogState.IDLE)
         text = _say("cancelled")
         conv.last_response = text
-        return Turn("info", text, conv.state)
+        return Turn(TurnKind.INFO, text, conv.state)
 
     def _gave_up(self, conv: ConversationState, text: str, output: str | None) -> Turn:
         conv.state = DialogState.GAVE_UP
         conv.pending = None
         conv.question_at = None
         conv.last_response = text
-        return Turn("gave_up", text, conv.state, nlu_output=output)
+        return Turn(TurnKind.GAVE_UP, text, conv.state, nlu_output=output)
 
     def _malformed(
-        self, conv: ConversationState, source: str, output: Any, error: str,
-        details: dict[str, Any] | None = None,
+        self, conv: ConversationState, source: str, prediction: NluPrediction, error: str
     ) -> Turn:
         """Output that breaks the grammar is never acted on: log it, ask generically, and
         treat the next utterance as a fresh (rephrased) query."""
-        self._log(conv, MALFORMED_NLU, source=source, output=output, error=error,
-                  **(details or {}))
+        self._log(conv, EventKind.MALFORMED_NLU, source=source, output=prediction.text,
+                  error=error, **_details(prediction))
         conv.state = DialogState.IDLE
         conv.pending = None
         conv.question_at = None
         text = _say("malformed_nlu")
         conv.last_response = text
-        return Turn("question", text, conv.state, nlu_output=output if isinstance(output, str)
-                    else None, malformed=True)
+        return Turn(TurnKind.QUESTION, text, conv.state, nlu_output=prediction.text,
+                    malformed=True)
 
     # ----------------------------------------------------------------- helpers
 
-    def _predict(self, sources: list[str]) -> list[tuple[Any, dict[str, Any]]]:
-        """(final target, details) per source. Only `predict` is required of an NLU; when it
-        also offers `predict_detailed` (the T5 wrapper does), its raw output and the reason a
-        prediction was unusable go into the event log. A reply of the wrong length counts
-        as malformed for every source."""
-        detailed = getattr(self.nlu, "predict_detailed", None)
-        if callable(detailed):
-            predictions = list(detailed(sources, num_beams=self.num_beams))
-            if len(predictions) == len(sources) and all(
-                isinstance(getattr(p, "text", None), str) for p in predictions
-            ):
-                return [(p.text, {key: getattr(p, key) for key in _DETAIL_FIELDS
-                                  if getattr(p, key, None)}) for p in predictions]
-        outputs = list(self.nlu.predict(sources, num_beams=self.num_beams))
-        if len(outputs) != len(sources):
-            return [(None, {"nlu_error": f"the NLU returned {len(outputs)} outputs for "
-                                     f"{len(sources)} sources"}) for _ in sources]
-        return [(output, {}) for output in outputs]
-
     @staticmethod
-    def _ground(cache: PointingCache, label: str) -> CacheEntry | None:
-        """The cache entry a `#label` names (the highest score if several)."""
-        label = label.strip().lower()
-        matches = [e for e in cache.entries if e.label.strip().lower() == label]
-        return max(matches, key=lambda e: e.score) if matches else None
+    def _clear_query(conv: ConversationState, state: DialogState) -> None:
+        """The one reset of the query state: no open question, rounds or held candidate,
+        and the cache back to the whole gesture (unfiltered)."""
+        conv.state = state
+        conv.rounds = 0
+        conv.pending = None
+        conv.question_at = None
+        conv.cache = conv.gesture.copy()
+
+    def _interpret(self, sources: list[str]) -> list[NluPrediction]:
+        """One NluPrediction per source. A reply of the wrong length counts as malformed
+        for every source."""
+        predictions = list(self.nlu.predict_detailed(sources, num_beams=self.num_beams))
+        if len(predictions) != len(sources):
+            error = f"the NLU returned {len(predictions)} outputs for {len(sources)} sources"
+            return [NluPrediction(source=s, malformed=error) for s in sources]
+        return predictions
 
     def _image_path(self, candidates: Sequence[CacheEntry]) -> str | None:
         for entry in candidates:
@@ -463,24 +441,21 @@ class DialogManager:
         return self.perception.image_path() if self.perception is not None else None
 
     def _in_window(self, conv: ConversationState, at: float) -> bool:
-        if conv.state not in _AWAITING or conv.question_at is None:
+        if not conv.state.awaiting or conv.question_at is None:
             return False
         return conv.question_at <= at <= conv.question_at + self.pointing_window_s
 
-    def _pull_world(self) -> None:
-        if self.perception is None:
-            return
-        update = self.perception.poll(self.clock())
-        if update is not None:
-            self._world = update
-            self._world_seq += 1
-
-    def _sync(self, conv: ConversationState) -> None:
-        """Apply the provider's newest update to this conversation's cache (no re-run)."""
-        self._pull_world()
-        if self._world is not None and self._applied.get(conv.id, 0) < self._world_seq:
-            self._applied[conv.id] = self._world_seq
-            self._apply(conv, self._world)
+    def _news(self, conv: ConversationState) -> PointingUpdate | None:
+        """The provider's newest update that this conversation has not seen yet, if any."""
+        if self.perception is not None:
+            update = self.perception.poll(self.clock())
+            if update is not None:
+                self._world = update
+                self._world_seq += 1
+        if self._world is None or self._applied.get(conv.id, 0) >= self._world_seq:
+            return None
+        self._applied[conv.id] = self._world_seq
+        return self._world
 
     def _apply(self, conv: ConversationState, update: PointingUpdate) -> bool:
         """Store a new gesture as the conversation's cache and log it; returns False (and
@@ -496,7 +471,7 @@ class DialogManager:
         conv.cache = gesture.copy()
         self._log(
             conv,
-            PERCEPTION,
+            EventKind.PERCEPTION,
             at=update.at,
             pointing=update.pointing,
             ids=ids,
@@ -506,11 +481,11 @@ class DialogManager:
 
     def _finish(self, conv: ConversationState, turn: Turn) -> Turn:
         conv.turns.append(turn)
-        self._log(conv, SYSTEM_SAID, turn=turn.to_dict())
+        self._log(conv, EventKind.SYSTEM_SAID, turn=turn.to_dict())
         self._save(conv)
         return turn
 
-    def _log(self, conv: ConversationState, kind: str, **data: Any) -> None:
+    def _log(self, conv: ConversationState, kind: EventKind, **data: Any) -> None:
         conv.events.append(Event(at=self.clock(), kind=kind, data=data))
 
     def _save(self, conv: ConversationState) -> None:
@@ -524,3 +499,17 @@ class DialogManager:
             raise KeyError(
                 f"unknown conversation {conversation_id!r}: call start() first"
             ) from None
+
+
+def _details(prediction: NluPrediction) -> dict[str, Any]:
+    """What the event log keeps of a prediction besides its text (only what is set)."""
+    details: dict[str, Any] = {}
+    if prediction.meaning is not None:
+        details["meaning"] = prediction.meaning.format()
+    elif prediction.raw:
+        details["meaning"] = prediction.raw
+    for key in ("malformed", "input_error", "rank", "mended_from", "misfit"):
+        value = getattr(prediction, key)
+        if value:
+            details[key] = value
+    return details

@@ -14,8 +14,18 @@ from dialog_agent.cache import CacheEntry, PointingCache
 from dialog_agent.nlu_io import ApiCall, parse_meaning
 
 
-class DialogState(str, Enum):
-    """Where a conversation stands (DESIGN §5). A `str` enum so it serialises as its name."""
+class _Names(str, Enum):
+    """A `str` enum that prints as its value, so it serialises and formats as its name."""
+
+    def __str__(self) -> str:
+        return str(self.value)
+
+    def __format__(self, spec: str) -> str:
+        return format(str(self.value), spec)
+
+
+class DialogState(_Names):
+    """Where a conversation stands (DESIGN §5)."""
 
     IDLE = "idle"  # waiting for a query
     AWAITING_CLARIFICATION = "awaiting_clarification"  # a follow-up question was asked
@@ -23,15 +33,62 @@ class DialogState(str, Enum):
     RESOLVED = "resolved"  # an API call came out; the next utterance is a new query
     GAVE_UP = "gave_up"  # the round limit was reached; the next utterance is a new query
 
+    @property
+    def awaiting(self) -> bool:
+        """Is a question open (the next utterance answers it)?"""
+        return self in (DialogState.AWAITING_CLARIFICATION, DialogState.AWAITING_CONFIRMATION)
 
-# Event kinds of the per-conversation log (Event.kind).
-USER_SAID = "user_said"
-PERCEPTION = "perception"
-NLU_RAN = "nlu"
-CLARIFIER_KEPT = "clarifier"
-MALFORMED_NLU = "malformed_nlu"
-SYSTEM_SAID = "system_said"
-RESET = "reset"
+
+class TurnKind(_Names):
+    """What a Turn is (see `Turn`)."""
+
+    API_CALL = "api_call"
+    QUESTION = "question"
+    CONFIRMATION = "confirmation"
+    GAVE_UP = "gave_up"
+    INFO = "info"
+
+
+class EventKind(_Names):
+    """The kinds of lines in the per-conversation log (Event.kind)."""
+
+    USER_SAID = "user_said"
+    PERCEPTION = "perception"
+    NLU_RAN = "nlu"
+    CLARIFIER_KEPT = "clarifier"
+    MALFORMED_NLU = "malformed_nlu"
+    SYSTEM_SAID = "system_said"
+    RESET = "reset"
+
+
+USER_SAID = EventKind.USER_SAID
+PERCEPTION = EventKind.PERCEPTION
+NLU_RAN = EventKind.NLU_RAN
+CLARIFIER_KEPT = EventKind.CLARIFIER_KEPT
+MALFORMED_NLU = EventKind.MALFORMED_NLU
+SYSTEM_SAID = EventKind.SYSTEM_SAID
+RESET = EventKind.RESET
+
+
+@dataclass(frozen=True)
+class DialogSettings:
+    """The dialog manager's settings and their defaults (DESIGN §5), declared once: the
+    manager, the chat, the stories and the CLI all start from these."""
+
+    max_rounds: int = 3  # clarification rounds before the robot gives up
+    pointing_window_s: float = 3.0  # seconds after a question in which a gesture answers it
+    confirm: bool = False  # ask "Do you mean the red cup?" before a grounded call
+
+    def problems(self) -> list[tuple[str, str]]:
+        """(field, what is wrong) for each bad value; empty when the settings are usable."""
+        found = []
+        if isinstance(self.max_rounds, bool) or not isinstance(self.max_rounds, int) \
+                or self.max_rounds < 1:
+            found.append(("max_rounds", "expected a whole number >= 1"))
+        if isinstance(self.pointing_window_s, bool) or not isinstance(
+                self.pointing_window_s, (int, float)) or not self.pointing_window_s > 0:
+            found.append(("pointing_window_s", "expected a number of seconds > 0"))
+        return found
 
 
 @dataclass
@@ -43,7 +100,7 @@ class Event:
     data: dict[str, Any] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
-        return {"at": self.at, "kind": self.kind, "data": self.data}
+        return {"at": self.at, "kind": str(self.kind), "data": self.data}
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> "Event":
@@ -54,12 +111,12 @@ class Event:
 class Turn:
     """What the system answers to one utterance or pointing update.
 
-    kind: "api_call" (text is the call, `grounded` the `#` object), "question" (a follow-up
-    question or the generic one after malformed NLU output), "confirmation" ("Do you mean
-    the red cup?"), "gave_up" (round limit) or "info" (e.g. an empty utterance).
+    kind (TurnKind): API_CALL (text is the call, `grounded` the `#` object), QUESTION (a
+    follow-up question or the generic one after malformed NLU output), CONFIRMATION ("Do you
+    mean the red cup?"), GAVE_UP (round limit) or INFO (e.g. an empty utterance).
     """
 
-    kind: str
+    kind: TurnKind
     text: str
     state: DialogState
     api_call: ApiCall | None = None
@@ -69,7 +126,7 @@ class Turn:
 
     def to_dict(self) -> dict[str, Any]:
         return {
-            "kind": self.kind,
+            "kind": TurnKind(self.kind).value,
             "text": self.text,
             "state": self.state.value,
             "api_call": self.api_call.format() if self.api_call else None,
@@ -81,7 +138,7 @@ class Turn:
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> "Turn":
         return cls(
-            kind=str(data["kind"]),
+            kind=TurnKind(data["kind"]),
             text=str(data["text"]),
             state=DialogState(data["state"]),
             api_call=parse_meaning(data["api_call"]) if data.get("api_call") else None,

@@ -25,6 +25,7 @@ import time
 from pathlib import Path
 from typing import Any, Sequence
 from cli.bench_support import BenchError, script_main
+from dialog_agent.nlu.base import MeaningNLU
 
 TARGET_P95_MS = 50.0
 QUERIES = ("bring me that cup", "wash this cup", "give me that cup please",
@@ -34,28 +35,22 @@ CLARIFICATIONS = ("the red one", "the green one", "the left one", "the right one
 
 
 
-class KeywordNLU:
-    """A stand-in that reads a keyword meaning and lets `decide` render it (no model)."""
+class KeywordNLU(MeaningNLU):
+    """A stand-in that reads a keyword meaning and lets `decide` decide it (no model)."""
 
     VERBS = {"bring": "carry", "give": "carry", "wash": "wash", "pour": "pour", "take": "take"}
+    resolve_hints = False
 
-    def predict(self, sources: Sequence[str], *, num_beams: int = 4) -> list[str]:
-        from dialog_agent.decision import decide
+    def meaning(self, source) -> str:
         from dialog_agent.labels import COCO_LABELS
-        from dialog_agent.nlu_io import parse_source
 
-        outputs = []
-        for text in sources:
-            source = parse_source(text)
-            words = source.utterance.lower().split()
-            verb = next((self.VERBS[w] for w in words if w in self.VERBS), "take")
-            slot = "#"
-            for i, word in enumerate(words[:-1]):
-                if word in ("this", "that") and words[i + 1] in COCO_LABELS:
-                    slot = "#" + words[i + 1]
-            meaning = f"pour milk, {slot}" if verb == "pour" else f"{verb} {slot}"
-            outputs.append(decide(source.pointing, source.labels, meaning).text)
-        return outputs
+        words = source.utterance.lower().split()
+        verb = next((self.VERBS[w] for w in words if w in self.VERBS), "take")
+        slot = "#"
+        for i, word in enumerate(words[:-1]):
+            if word in ("this", "that") and words[i + 1] in COCO_LABELS:
+                slot = "#" + words[i + 1]
+        return f"pour milk, {slot}" if verb == "pour" else f"{verb} {slot}"
 
 
 class Timed:

@@ -3,15 +3,14 @@ manager's logic is tested on its own, without a model.
 
 FakeNLU understands a keyword meaning ("bring me that cup" -> `carry #cup`, "bring me this"
 -> `carry #`, "open the fridge" -> `open fridge`) and lets the real DESIGN §3 `decide` turn
-it into the final target, exactly as the trained model is meant to behave.
+it into the decision, exactly as the trained model is meant to behave.
 """
 from __future__ import annotations
 
 from dialog_agent.cache import CacheEntry
 from dialog_agent.clarifiers.base import ClarifierResult
-from dialog_agent.decision import decide
 from dialog_agent.labels import COCO_LABELS
-from dialog_agent.nlu_io import parse_source
+from dialog_agent.nlu.base import MeaningNLU
 
 VERBS = {"bring": "carry", "give": "carry", "carry": "carry", "take": "take",
          "open": "open", "wash": "wash"}
@@ -28,35 +27,36 @@ def meaning_of(utterance: str) -> str:
     return f"{verb} {words[-1]}"
 
 
-class FakeNLU:
-    """`predict` as the real NLU offers it; records every source it was asked about."""
+class FakeNLU(MeaningNLU):
+    """`predict_detailed` as the real NLU offers it; records every source it was asked about."""
+
+    resolve_hints = False
 
     def __init__(self, overrides: dict[str, str] | None = None) -> None:
         self.calls: list[str] = []
-        self.overrides = overrides or {}  # source -> raw output (e.g. a malformed one)
+        self.overrides = overrides or {}  # source -> raw meaning (e.g. a malformed one)
 
-    def predict(self, sources, *, num_beams: int = 4) -> list[str]:
-        outputs = []
-        for source in sources:
-            self.calls.append(source)
-            if source in self.overrides:
-                outputs.append(self.overrides[source])
-                continue
-            parsed = parse_source(source)
-            outputs.append(decide(parsed.pointing, parsed.labels, meaning_of(parsed.utterance)).text)
-        return outputs
+    def predict_detailed(self, sources, *, num_beams: int = 4):
+        self.calls.extend(sources)
+        return super().predict_detailed(sources, num_beams=num_beams)
+
+    def meaning(self, source) -> str:
+        return self.overrides.get(source.format(), meaning_of(source.utterance))
 
 
-class BrokenNLU:
-    """An NLU that always writes something outside the target grammar."""
+class BrokenNLU(MeaningNLU):
+    """An NLU whose meaning is always the same, e.g. one outside the meaning grammar."""
 
     def __init__(self, output: str = "carry carry #") -> None:
         self.output = output
         self.calls: list[str] = []
 
-    def predict(self, sources, *, num_beams: int = 4) -> list[str]:
+    def predict_detailed(self, sources, *, num_beams: int = 4):
         self.calls.extend(sources)
-        return [self.output for _ in sources]
+        return super().predict_detailed(sources, num_beams=num_beams)
+
+    def meaning(self, source) -> str:
+        return self.output
 
 
 class WordClarifier:

@@ -6,7 +6,6 @@ provider and attribute clarifier in milliseconds.
 """
 from __future__ import annotations
 
-from typing import Sequence
 
 import pytest
 from rich.console import Console
@@ -17,9 +16,7 @@ from dialog_agent.chat.app import chat_loop
 from dialog_agent.chat.commands import CommandError, parse_command
 from dialog_agent.chat.session import ChatSession, LazyNLU
 from dialog_agent.clarifiers import make_clarifier
-from dialog_agent.decision import decide
-from dialog_agent.lexicon import resolve_hint
-from dialog_agent.nlu_io import parse_source
+from dialog_agent.nlu.base import MeaningNLU
 from dialog_agent.perception.scene_file import load_scene
 from dialog_agent.scenes import demo_scene_path
 
@@ -28,14 +25,9 @@ MEANINGS = {"bring me that": "carry #", "bring me that cup": "carry #cup",
 IDS = range(1, 9)
 
 
-class FakeNLU:
-    def predict(self, sources: Sequence[str], *, num_beams: int = 4) -> list[str]:
-        out = []
-        for text in sources:
-            source = parse_source(text)
-            out.append(decide(source.pointing, source.labels, MEANINGS[source.utterance],
-                              resolve_hint).text)
-        return out
+class FakeNLU(MeaningNLU):
+    def meaning(self, source) -> str:
+        return MEANINGS[source.utterance]
 
 
 class Clock:

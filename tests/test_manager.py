@@ -185,17 +185,30 @@ def test_malformed_nlu_output_becomes_the_generic_question_and_is_logged():
     turn = manager.say(cid, "bring me that cup")
     assert turn.kind == "question" and turn.malformed
     assert turn.text == prompts.sentence("dialog", "malformed_nlu")
-    assert turn.nlu_output == "carry carry #"
     assert turn.api_call is None
     state = manager.state(cid)
     assert state.state is DialogState.IDLE  # the rephrased request is a new query
     bad = [e for e in state.events if e.kind == MALFORMED_NLU]
-    assert len(bad) == 1 and bad[0].data["output"] == "carry carry #"
+    assert len(bad) == 1 and bad[0].data["meaning"] == "carry carry #"
+    assert "malformed" in bad[0].data["error"]
     assert bad[0].data["source"] == "yes | cup, cup | bring me that cup"
 
 
-def test_grounded_label_that_is_not_a_candidate_counts_as_malformed():
-    manager, _, _, _ = make(nlu=BrokenNLU("carry #banana"))
+class OutOfRangeNLU:
+    """Decides a call grounded in a candidate the source does not have."""
+
+    def predict_detailed(self, sources, *, num_beams=4):
+        from dialog_agent.decision import Decision
+        from dialog_agent.nlu.base import NluPrediction
+        from dialog_agent.nlu_io import ApiCall
+
+        call = ApiCall("carry", ("#banana",))
+        return [NluPrediction(source=s, decision=Decision(call.format(), grounded=7, call=call))
+                for s in sources]
+
+
+def test_grounded_index_that_is_not_a_candidate_counts_as_malformed():
+    manager, _, _, _ = make(nlu=OutOfRangeNLU())
     cid = manager.start()
     turn = manager.say(cid, "bring me that cup")
     assert turn.malformed and turn.kind == "question" and turn.grounded is None
@@ -279,16 +292,11 @@ def test_unknown_conversation_is_a_clear_error():
 class DetailedNLU:
     """Like the T5 wrapper: `predict_detailed` says why an output was unusable."""
 
-    class Prediction:
-        def __init__(self, text, meaning=None, malformed=None):
-            self.text, self.meaning, self.malformed = text, meaning, malformed
-
-    def predict(self, sources, *, num_beams=4):
-        return [p.text for p in self.predict_detailed(sources, num_beams=num_beams)]
-
     def predict_detailed(self, sources, num_beams=4):
-        return [self.Prediction("", meaning="carry ##", malformed="malformed argument '##'")
-                for _ in sources]
+        from dialog_agent.nlu.base import NluPrediction
+
+        return [NluPrediction(source=s, raw="carry ##", malformed="malformed argument '##'")
+                for s in sources]
 
 
 def test_raw_output_and_reason_of_a_detailed_nlu_are_logged():
@@ -302,7 +310,7 @@ def test_raw_output_and_reason_of_a_detailed_nlu_are_logged():
 
 
 class ShortNLU:
-    def predict(self, sources, *, num_beams=4):
+    def predict_detailed(self, sources, *, num_beams=4):
         return []
 
 
@@ -312,7 +320,7 @@ def test_an_nlu_answer_of_the_wrong_length_is_treated_as_malformed():
     turn = manager.say(cid, "bring me that cup")
     assert turn.malformed and manager.state(cid).state is DialogState.IDLE
     bad = [e for e in manager.state(cid).events if e.kind == MALFORMED_NLU][-1]
-    assert "0 outputs for 1 sources" in bad.data["nlu_error"]
+    assert "0 outputs for 1 sources" in bad.data["error"]
 
 
 def test_demo_scene_with_the_attribute_clarifier_looks_at_pixels():

@@ -146,7 +146,7 @@ def test_the_nlu_mends_a_cut_short_hypothesis_before_taking_a_worse_one(tmp_path
     source = "no | cup | carry the pot lid to the hallway please"
     picked = nlu._render(source, ["carry lid, hallway", "carry pot lid"])
     assert (picked.text, picked.rank, picked.mended_from) == ("carry pot lid, hallway", 0, "carry lid, hallway")
-    assert picked.meaning == "carry pot lid, hallway"
+    assert picked.meaning.format() == "carry pot lid, hallway"
     unmendable = nlu._render("no | | bring a pot to the slow cooker", ["carry slow, pot", "carry pot, slow cooker"])
     assert (unmendable.text, unmendable.rank, unmendable.mended_from) == ("carry pot, slow cooker", 1, None)
     nlu.fit_checks = False

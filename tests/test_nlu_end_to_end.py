@@ -59,7 +59,7 @@ def test_loaded_model_predicts_grammatical_targets(trained, data_dir):
     hits = sum(p == s["target"] for p, s in zip(predictions, samples))
     assert hits >= 0.9 * len(samples)
     detailed = nlu.predict_detailed(["yes | bowl | bring me this"])[0]
-    assert detailed.meaning == "carry #" and detailed.text == "carry #bowl" and detailed.decision.grounded == 0
+    assert detailed.meaning.format() == "carry #" and detailed.text == "carry #bowl" and detailed.decision.grounded == 0
 
 
 def test_fast_decoder_agrees_with_hf_generate(trained, data_dir):

@@ -11,13 +11,11 @@ Two runs of each story:
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Sequence
 
 import pytest
 
-from dialog_agent.decision import decide
-from dialog_agent.lexicon import resolve_hint
-from dialog_agent.nlu_io import parse_response, parse_source
+from dialog_agent.nlu.base import MeaningNLU
+from dialog_agent.nlu_io import parse_response
 from dialog_agent.paths import EMBEDDED_NLU_DIR
 from dialog_agent.stories.loader import load_story
 from dialog_agent.stories.runner import run_story
@@ -62,16 +60,11 @@ MEANINGS = {
 }
 
 
-class OracleNLU:
-    """The right meaning for every known query, rendered by the real decision."""
+class OracleNLU(MeaningNLU):
+    """The right meaning for every known query, decided by the real decision."""
 
-    def predict(self, sources: Sequence[str], *, num_beams: int = 4) -> list[str]:
-        outputs = []
-        for text in sources:
-            source = parse_source(text)
-            meaning = MEANINGS[source.utterance]  # KeyError: add the new story's query above
-            outputs.append(decide(source.pointing, source.labels, meaning, resolve_hint).text)
-        return outputs
+    def meaning(self, source) -> str:
+        return MEANINGS[source.utterance]  # KeyError: add the new story's query above
 
 
 def embedded_model_built() -> bool:

@@ -16,9 +16,7 @@ import pytest
 from cli import cmd_test
 from cli.main import main
 from dialog_agent.clarifiers.base import ClarifierResult
-from dialog_agent.decision import decide
-from dialog_agent.lexicon import resolve_hint
-from dialog_agent.nlu_io import parse_source
+from dialog_agent.nlu.base import MeaningNLU
 from dialog_agent.stories.junit import write_junit
 from dialog_agent.stories.loader import StoryError, find_story_files, load_story
 from dialog_agent.stories.results import ERROR, FAILED, PASSED
@@ -32,23 +30,18 @@ MEANINGS = {
 }
 
 
-class FakeNLU:
-    """Meaning by table lookup, target by the real decision; unknown text is malformed."""
+class FakeNLU(MeaningNLU):
+    """Meaning by table lookup, decision by the real decision; unknown text is malformed."""
 
     def __init__(self) -> None:
         self.sources: list[str] = []
 
-    def predict(self, sources: Sequence[str], *, num_beams: int = 4) -> list[str]:
-        outputs = []
-        for text in sources:
-            self.sources.append(text)
-            source = parse_source(text)
-            meaning = MEANINGS.get(source.utterance)
-            if meaning is None:
-                outputs.append("%% not a target %%")
-                continue
-            outputs.append(decide(source.pointing, source.labels, meaning, resolve_hint).text)
-        return outputs
+    def predict_detailed(self, sources: Sequence[str], *, num_beams: int = 4):
+        self.sources.extend(sources)
+        return super().predict_detailed(sources, num_beams=num_beams)
+
+    def meaning(self, source) -> str | None:
+        return MEANINGS.get(source.utterance)
 
 
 class ColourClarifier:
@@ -186,7 +179,7 @@ turns:
 
 def test_a_crash_during_the_run_is_an_error_result(tmp_path):
     class BrokenNLU:
-        def predict(self, sources, *, num_beams=4):
+        def predict_detailed(self, sources, *, num_beams=4):
             raise RuntimeError("model exploded")
 
     result = run_story(load_story(write(tmp_path, "boom.yaml", WHICH_CUP)), BrokenNLU(), fake_factory)

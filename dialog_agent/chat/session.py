@@ -21,6 +21,9 @@ from rich.console import Console
 import prompts
 from dialog_agent.chat import render
 from dialog_agent.chat.commands import Command, CommandError, is_command, parse_command
+from dialog_agent.state import DialogSettings
+
+_DEFAULTS = DialogSettings()
 
 
 def say(key: str, **fields: Any) -> str:
@@ -73,8 +76,8 @@ class LazyNLU:
             raise RuntimeError(say("model_failed", reason=_one_line(self._error)))
         return self._nlu
 
-    def predict(self, sources, *, num_beams: int = 4):
-        return self.wait().predict(sources, num_beams=num_beams)
+    def predict_detailed(self, sources, *, num_beams: int = 4):
+        return self.wait().predict_detailed(sources, num_beams=num_beams)
 
 
 def _one_line(error: BaseException) -> str:
@@ -93,9 +96,9 @@ class ChatSession:
         clarifier: Any,
         *,
         clock: Callable[[], float] = time.monotonic,
-        max_rounds: int = 3,
-        pointing_window_s: float = 3.0,
-        confirm: bool = False,
+        max_rounds: int = _DEFAULTS.max_rounds,
+        pointing_window_s: float = _DEFAULTS.pointing_window_s,
+        confirm: bool = _DEFAULTS.confirm,
         store: Any = None,
         conversation_id: str | None = None,
     ) -> None:
@@ -222,12 +225,11 @@ class ChatSession:
     # ----------------------------------------------------------------- output
 
     def _awaiting(self) -> bool:
-        state = self.manager.state(self.cid).state
-        return str(getattr(state, "value", state)).startswith("awaiting")
+        return self.manager.state(self.cid).state.awaiting
 
     def _show_turn(self, turn: Any) -> None:
         self.console.print(render.turn_view(turn))
         state = self.manager.state(self.cid)
-        value = getattr(state.state, "value", state.state)
+        value = state.state.value
         rounds = f", round {state.rounds}/{self.options['max_rounds']}" if state.rounds else ""
         self.console.print(f"[{value}{rounds}]", style="dim", highlight=False, markup=False)

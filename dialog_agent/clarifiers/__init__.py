@@ -8,15 +8,24 @@ usable weights is not an error: the attribute clarifier takes over, and says why
 from __future__ import annotations
 
 import logging
+from enum import Enum
 
 from dialog_agent.clarifiers.base import Clarifier, ClarifierResult
 
 log = logging.getLogger(__name__)
 
-CLARIFIER_KINDS = ("attribute", "clip")
+
+class ClarifierKind(str, Enum):
+    """The clarifiers `make_clarifier` builds."""
+
+    ATTRIBUTE = "attribute"  # colours, positions, sizes, order, labels; no weights
+    CLIP = "clip"  # open_clip image-text similarity, when its weights are local
 
 
-def make_clarifier(kind: str = "attribute", clip_model: str | None = None,
+CLARIFIER_KINDS = tuple(kind.value for kind in ClarifierKind)
+
+
+def make_clarifier(kind: str = ClarifierKind.ATTRIBUTE.value, clip_model: str | None = None,
                    clip_pretrained: str | None = None, clip_checkpoint: str | None = None,
                    threshold: float | None = None, cache_dir: str | None = None,
                    **clip_options) -> Clarifier:
@@ -29,9 +38,9 @@ def make_clarifier(kind: str = "attribute", clip_model: str | None = None,
     The attribute clarifier has no threshold: its constraints hold or not."""
     from dialog_agent.clarifiers.attribute import AttributeClarifier
 
-    if kind == "attribute":
+    if kind == ClarifierKind.ATTRIBUTE:
         return AttributeClarifier()
-    if kind != "clip":
+    if kind != ClarifierKind.CLIP:
         raise ValueError(f"clarifier: expected one of {', '.join(CLARIFIER_KINDS)}, got {kind!r}")
     from dialog_agent.clarifiers.clip import DEFAULT_MODEL, ClipClarifier, ClipWeightsMissing
 
@@ -46,4 +55,4 @@ def make_clarifier(kind: str = "attribute", clip_model: str | None = None,
         return AttributeClarifier(fallback_reason=reason)
 
 
-__all__ = ["CLARIFIER_KINDS", "Clarifier", "ClarifierResult", "make_clarifier"]
+__all__ = ["CLARIFIER_KINDS", "ClarifierKind", "Clarifier", "ClarifierResult", "make_clarifier"]

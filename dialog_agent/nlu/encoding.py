@@ -15,7 +15,7 @@ import re
 from pathlib import Path
 from typing import Sequence
 
-from dialog_agent.nlu_io import parse_source
+from dialog_agent.nlu_io import Source, parse_source
 
 PAD_ID = 0
 EOS_ID = 1
@@ -30,12 +30,16 @@ MODEL_INPUTS = ("no-labels", "full")
 
 
 def normalize_source(text: str, model_input: str = "full") -> str:
-    """Canonical, lower-cased `p | o1, o2 | utterance` (raises SourceFormatError).
+    """Canonical, lower-cased `p | o1, o2 | utterance` (raises SourceFormatError)."""
+    return encode_source(parse_source(text), model_input)
+
+
+def encode_source(source: Source, model_input: str = "full") -> str:
+    """The model's input text for a parsed source: `p | o1, o2 | utterance`, lower-cased.
 
     With `model_input="no-labels"` the candidate labels are left out (`p | utterance`): the
     meaning does not depend on them (`decide` uses them afterwards), and a model that never
     sees them cannot copy a distractor label into its output."""
-    source = parse_source(text)
     flag = "yes" if source.pointing else "no"
     if model_input == "no-labels":
         return f"{flag} | {source.utterance.lower()}"

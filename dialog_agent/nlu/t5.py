@@ -10,47 +10,32 @@ malformed (never passed on as if it were valid).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
 
 from dialog_agent.decision import Decision, decide
 from dialog_agent.lexicon import resolve_hint
+from dialog_agent.nlu.base import NluPrediction
 from dialog_agent.nlu.checkpoint import CheckpointError, load_t5, read_card
 from dialog_agent.nlu.consistency import MENDABLE, misfit, whole_phrases
 from dialog_agent.nlu.encoding import (
     SPIECE_FILE,
     Tokenizer,
+    encode_source,
     model_text_to_output,
-    normalize_source,
 )
-from dialog_agent.nlu_io import ApiCall, SourceFormatError, TargetGrammarError, parse_meaning, parse_source, parse_target
+from dialog_agent.nlu_io import (
+    ApiCall,
+    Source,
+    SourceFormatError,
+    TargetGrammarError,
+    parse_meaning,
+    parse_source,
+    parse_target,
+)
+
+__all__ = ["NluPrediction", "T5NLU", "load_nlu"]
 from dialog_agent.paths import EMBEDDED_NLU_DIR
-
-
-@dataclass(frozen=True)
-class NluPrediction:
-    """Everything about one prediction. `text` is the final target ("" when unusable).
-
-    `input_error` is set when the source line itself is bad; `malformed` when no beam
-    hypothesis passed the grammar (`meaning` then holds the raw top output). `rank` is the
-    position of the beam hypothesis that was used (0 = the best one). `mended_from` holds
-    that hypothesis when a cut-short argument was grown to its whole phrase ("carry lid"
-    -> "carry pot lid" for "bring the pot lid"); `meaning` is then the mended one.
-    """
-
-    source: str
-    text: str
-    meaning: str | None = None
-    decision: Decision | None = None
-    malformed: str | None = None
-    input_error: str | None = None
-    rank: int = 0
-    mended_from: str | None = None
-
-    @property
-    def ok(self) -> bool:
-        return self.malformed is None and self.input_error is None
 
 
 class T5NLU:
@@ -109,98 +94,103 @@ class T5NLU:
     # -- public API ---------------------------------------------------------------------
     def predict_detailed(self, sources: Sequence[str], num_beams: int = 4, batch_size: int = 32) -> list[NluPrediction]:
         """One NluPrediction per source, in order; bad sources do not stop the batch."""
-        normalized: list[str | None] = []
+        parsed: list[Source | None] = []
         errors: list[str | None] = []
         for text in sources:
             try:
-                normalized.append(normalize_source(text, self.model_input))
+                parsed.append(parse_source(text))
                 errors.append(None)
             except SourceFormatError as error:
-                normalized.append(None)
+                parsed.append(None)
                 errors.append(str(error))
-        valid = [i for i, n in enumerate(normalized) if n is not None]
-        utterances = [parse_source(sources[i]).utterance for i in valid]
-        hyps = self._hypotheses([normalized[i] for i in valid], num_beams, batch_size, utterances) if valid else []
+        valid = [i for i, p in enumerate(parsed) if p is not None]
+        normalized = [encode_source(parsed[i], self.model_input) for i in valid]
+        utterances = [parsed[i].utterance for i in valid]
+        hyps = self._hypotheses(normalized, num_beams, batch_size, utterances) if valid else []
         by_index = dict(zip(valid, hyps))
         out = []
         for i, text in enumerate(sources):
             if errors[i] is not None:
-                out.append(NluPrediction(source=text, text="", input_error=errors[i]))
+                out.append(NluPrediction(source=text, input_error=errors[i]))
             else:
-                out.append(self._render(text, by_index[i]))
+                out.append(self._render(text, by_index[i], parsed[i]))
         return out
 
     def predict(self, sources: Sequence[str], *, num_beams: int = 4) -> list[str]:
         """Final targets (DESIGN §3), each grammar-checked; "" where no valid output exists
-        (see `predict_detailed` for the reason)."""
+        (see `predict_detailed` for the reason). For callers that only print targets."""
         return [p.text for p in self.predict_detailed(sources, num_beams=num_beams)]
 
-    def predict_meaning(self, sources: Sequence[str], *, num_beams: int = 4) -> list[str]:
-        """The model's own output (meaning or, for a direct model, target), before rendering."""
-        return [p.meaning or "" for p in self.predict_detailed(sources, num_beams=num_beams)]
-
     # -- rendering ------------------------------------------------------------------------
-    def _render(self, text: str, hypotheses: list[str]) -> NluPrediction:
+    def _render(self, text: str, hypotheses: list[str], source: Source | None = None) -> NluPrediction:
         """In beam order, the first hypothesis that parses and fits the utterance
         (`consistency.misfit`) or fits once its cut-short arguments are grown to the whole
-        phrase; else the best one that parses; else a malformed prediction."""
-        source = parse_source(text)
+        phrase; else the best one that parses; else a malformed prediction. `source` is
+        `text` parsed, when the caller has it already."""
+        source = source if source is not None else parse_source(text)
         first_error = None
         parsed: list[NluPrediction] = []
         for rank, hyp in enumerate(hypotheses):
             try:
-                decision = self._decide(source, hyp)
+                meaning, decision = self._decide(source, hyp)
             except TargetGrammarError as error:
                 first_error = first_error or str(error)
                 continue
-            prediction = NluPrediction(source=text, text=decision.text, meaning=hyp, decision=decision, rank=rank)
+            prediction = NluPrediction(source=text, decision=decision, meaning=meaning, raw=hyp,
+                                       rank=rank)
             if not self.fit_checks:
                 return prediction
-            rule = self._misfit(hyp, decision, source.utterance)
+            rule = self._misfit(meaning, decision, source.utterance)
             if rule is None:
                 return prediction
-            mended = self._mended(source, hyp) if rule in MENDABLE else None
+            mended = self._mended(source, meaning) if rule in MENDABLE else None
             if mended is not None:
-                meaning, decision = mended
-                return NluPrediction(source=text, text=decision.text, meaning=meaning, decision=decision,
+                grown, decision = mended
+                return NluPrediction(source=text, decision=decision, meaning=grown, raw=hyp,
                                      rank=rank, mended_from=hyp)
-            parsed.append(prediction)
+            parsed.append(NluPrediction(source=text, decision=decision, meaning=meaning,
+                                        raw=hyp, rank=rank, misfit=rule))
         if parsed:
             return parsed[0]
         top = hypotheses[0] if hypotheses else ""
-        return NluPrediction(source=text, text="", meaning=top, malformed=first_error or "no output")
+        return NluPrediction(source=text, raw=top, malformed=first_error or "no output")
 
-    def _mended(self, source, hyp: str) -> tuple[str, Decision] | None:
-        """`hyp` with its short-copied arguments grown to the whole phrase said
-        (`consistency.whole_phrases`), when that mended meaning parses and fits."""
-        grown = whole_phrases(parse_meaning(hyp), source.utterance)
+    def _mended(self, source: Source, meaning: ApiCall) -> tuple[ApiCall, Decision] | None:
+        """`meaning` with its short-copied arguments grown to the whole phrase said
+        (`consistency.whole_phrases`), when that mended meaning fits."""
+        grown = whole_phrases(meaning, source.utterance)
         if grown is None:
             return None
-        meaning = grown.format()
         try:
-            mended = self._decide(source, meaning)
+            grown = parse_meaning(grown.format())  # the grown words must still be a meaning
         except TargetGrammarError:
             return None
-        return (meaning, mended) if self._misfit(meaning, mended, source.utterance) is None else None
+        mended = decide(source.pointing, source.labels, grown, resolve_hint)
+        return (grown, mended) if self._misfit(grown, mended, source.utterance) is None else None
 
     @staticmethod
-    def _misfit(hyp: str, decision: Decision, utterance: str) -> str | None:
+    def _misfit(meaning: ApiCall | None, decision: Decision, utterance: str) -> str | None:
         """The fit rule the meaning breaks, checked as decided (`decide` may have moved its `#`)."""
-        return misfit(decision.read_as or parse_meaning(hyp), utterance)
+        read = decision.read_as or meaning
+        return misfit(read, utterance) if read is not None else None
 
-    def _decide(self, source, hyp: str) -> Decision:
+    def _decide(self, source: Source, hyp: str) -> tuple[ApiCall | None, Decision]:
+        """The hypothesis as a structure, and what it means for this source's candidates.
+        Raises TargetGrammarError for a hypothesis outside the grammar."""
         if self.target_field == "meaning":
-            return decide(source.pointing, source.labels, parse_meaning(hyp), resolve_hint)
-        target = parse_target(hyp)
+            meaning = parse_meaning(hyp)
+            return meaning, decide(source.pointing, source.labels, meaning, resolve_hint)
+        target = parse_target(hyp)  # a direct model writes the final target itself
         if not isinstance(target, ApiCall):
-            return Decision(text=target.text, response_key=target.key)
+            return None, Decision(text=target.text, response_key=target.key)
         slot = target.grounded_index
         if slot is None:
-            return Decision(text=target.format())
+            return target, Decision(text=target.format(), read_as=target, call=target)
         label = target.args[slot][1:]
         if not source.pointing or label not in source.labels:
             raise TargetGrammarError(f"'#{label}' names no pointing candidate of this source")
-        return Decision(text=target.format(), grounded=source.labels.index(label))
+        return target, Decision(text=target.format(), grounded=source.labels.index(label),
+                                read_as=target, call=target)
 
 
 def load_nlu(model_dir: str | Path | None = None) -> T5NLU:

@@ -9,12 +9,17 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from dialog_agent.clarifiers import CLARIFIER_KINDS, ClarifierKind
+from dialog_agent.state import DialogSettings, DialogState, TurnKind
+
+_DEFAULTS = DialogSettings()
 # The values `expect_kind` accepts: Turn kinds of the dialog manager, plus "none" for a
 # perception event the manager does not answer.
-TURN_KINDS = ("api_call", "question", "confirmation", "gave_up", "info", "none")
+NO_REPLY = "none"
+TURN_KINDS = tuple(kind.value for kind in TurnKind) + (NO_REPLY,)
 # The values `expect_state` accepts (DialogState names, lower case).
-DIALOG_STATES = ("idle", "awaiting_clarification", "awaiting_confirmation", "resolved", "gave_up")
-CLARIFIERS = ("attribute", "clip")
+DIALOG_STATES = tuple(state.value for state in DialogState)
+CLARIFIERS = CLARIFIER_KINDS
 
 
 @dataclass(frozen=True)
@@ -31,10 +36,10 @@ class SceneSpec:
 class StoryConfig:
     """Dialog manager settings for one story (DESIGN §5 defaults)."""
 
-    max_rounds: int = 3
-    confirm: bool = False
-    clarifier: str = "attribute"
-    pointing_window_s: float = 3.0
+    max_rounds: int = _DEFAULTS.max_rounds
+    confirm: bool = _DEFAULTS.confirm
+    clarifier: str = ClarifierKind.ATTRIBUTE.value
+    pointing_window_s: float = _DEFAULTS.pointing_window_s
 
 
 @dataclass(frozen=True)
