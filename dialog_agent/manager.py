@@ -34,10 +34,21 @@ from typing import Any, Callable, Sequence
 
 import prompts
 from dialog_agent.cache import CacheEntry, PointingCache
+from dialog_agent.clarifiers.attribute import (
+    COLOUR_WORDS,
+    FILLER_AFTER_COLOUR,
+    FILLERS,
+    MIDDLE_WORDS,
+    ORDINALS,
+    RELATION_WORDS,
+)
 from dialog_agent.clarifiers.base import Clarifier
+from dialog_agent.decision import Decision, hint_matches
+from dialog_agent.lexicon import resolve_hint
 from dialog_agent.nlu.base import NLU, NluPrediction
 from dialog_agent.nlu_io import ApiCall, Source
 from dialog_agent.perception.base import PerceptionProvider, PointingUpdate
+from dialog_agent.scope import Scope, classify
 from dialog_agent.state import (
     ConversationState,
     DialogSettings,
@@ -45,6 +56,7 @@ from dialog_agent.state import (
     Event,
     EventKind,
     PendingConfirmation,
+    SecondObject,
     Turn,
     TurnKind,
 )
@@ -53,6 +65,13 @@ __all__ = ["DialogManager", "DialogState", "ConversationState", "Event", "Turn",
 
 Clock = Callable[[], float]
 _DEFAULTS = DialogSettings()
+# Responses that ask which of the pointed candidates is meant: words of the request itself
+# ("the red cup", "the left one") may already say it.
+_WHICH_ONE = frozenset({"multiple_hint", "which_one_class", "point_or_describe", "only_see_list",
+                        "cannot_see_hint_but_one"})
+# Words that describe a candidate rather than name it (the attribute clarifier reads them).
+_ATTRIBUTE_WORDS = frozenset(COLOUR_WORDS) | frozenset(RELATION_WORDS) | frozenset(ORDINALS) \
+    | MIDDLE_WORDS | FILLERS | FILLER_AFTER_COLOUR
 
 
 def _say(key: str, **fields: str) -> str:
@@ -87,10 +106,66 @@ def _is_cancel(text: str) -> bool:
     return any(words == _words(str(p)) for p in prompts.load("dialog").get("cancel_words", []))
 
 
+def _is_correction(text: str) -> bool:
+    """After a call: does the user say it was the wrong object ("no, the other one", "not
+    that one", "the other cup")?"""
+    words = set(_words(text))
+    listed = {str(w) for w in prompts.load("dialog").get("correction_words", [])}
+    return _match_answer(text)[0] == "no" or bool(words & listed)
+
+
 def describe(entry: CacheEntry) -> str:
     """How the robot names a candidate in a confirmation: its colour, if known, and label."""
     colour = entry.attributes.get("colour") or entry.attributes.get("color")
     return f"{colour} {entry.label}" if colour else entry.label
+
+
+def _only_attributes(text: str) -> bool:
+    """Is the phrase only describing words ("right", "the left one"), naming no object?"""
+    words = _words(text)
+    return bool(words) and all(w in _ATTRIBUTE_WORDS for w in words)
+
+
+def _hint_fits(hint: str, entry: CacheEntry) -> bool:
+    """Does the `#hint` the user said fit this candidate once its describing words are set
+    aside? "red cup" and "green" fit a cup; "red thermos" does not."""
+    rest = " ".join(w for w in _words(hint) if w not in _ATTRIBUTE_WORDS)
+    return not rest or hint_matches(rest, entry.label.strip().lower(), resolve_hint)
+
+
+def _with_object(call: ApiCall, slot: int, label: str) -> ApiCall:
+    """The call with its `#` argument grounded in `label`. An other argument that only
+    describes ("carry right, #cup" for "the cup on the right") is no object and goes."""
+    args = list(call.args)
+    args[slot] = "#" + label
+    if len(args) == 2 and _only_attributes(args[1 - slot]):
+        del args[1 - slot]
+    return ApiCall(call.verb, tuple(args))
+
+
+def _by_position(entries: Sequence[CacheEntry]) -> list[CacheEntry]:
+    return sorted(entries, key=lambda e: (e.bbox[0] + e.bbox[2]) / 2)
+
+
+def narrowed_question(entries: Sequence[CacheEntry]) -> str:
+    """The question that names what is left: "Which white bowl do you mean: the left one or
+    the right one?" (alike candidates by position), "Which one do you mean: the red cup or
+    the green cup?" (different ones by name)."""
+    table = prompts.load("dialog")
+    ordered = _by_position(entries)
+    names = [describe(e) for e in ordered]
+    if len(set(names)) == len(names):
+        kind, labels = table["narrowed_kind_any"], names
+    else:
+        kind = names[0] if len(set(names)) == 1 else table["narrowed_kind_any"]
+        labels = list(table.get("positions", {}).get(len(ordered), []))
+        if len(labels) != len(ordered):
+            ordinals = list(table["ordinals"])
+            labels = [_say("ordinal_position", ordinal=ordinals[i % len(ordinals)])
+                      for i in range(len(ordered))]
+    options = [_say("narrowed_option", option=label) for label in labels]
+    joined = ", ".join(options[:-1]) + table["narrowed_or"] + options[-1]
+    return _say("narrowed_question", kind=kind, options=joined)
 
 
 class DialogManager:
@@ -132,6 +207,8 @@ class DialogManager:
         self._world: PointingUpdate | None = None
         self._world_seq = 0
         self._applied: dict[str, int] = {}
+        # Why the last gesture answered no open question, per conversation (for the chat).
+        self._gesture_notes: dict[str, str] = {}
         self._lock = threading.RLock()
 
     @classmethod
@@ -214,10 +291,20 @@ class DialogManager:
                 turn = self._cancel(conv)
             elif conv.state is DialogState.AWAITING_CONFIRMATION:
                 turn = self._answer_confirmation(conv, utterance)
+            elif conv.state is DialogState.AWAITING_CLARIFICATION and conv.second is not None:
+                turn = self._answer_second(conv, utterance)
             elif conv.state is DialogState.AWAITING_CLARIFICATION:
                 turn = self._clarify(conv, utterance)
+            elif _is_cancel(utterance):  # nothing is open
+                turn = Turn(TurnKind.INFO, _say("nothing_to_cancel"), conv.state)
+            elif conv.resolved is not None and _is_correction(utterance):
+                turn = self._correct(conv, utterance)
             else:
-                turn = self._query(conv, utterance)
+                scope = classify(utterance)
+                if scope is Scope.REQUEST:
+                    turn = self._query(conv, utterance)
+                else:
+                    turn = self._out_of_scope(conv, utterance, scope)
             return self._finish(conv, turn)
 
     def perceive(self, conversation_id: str, update: PointingUpdate) -> Turn | None:
@@ -230,12 +317,25 @@ class DialogManager:
         with self._lock:
             conv = self._get(conversation_id)
             changed = self._apply(conv, update)
+            self._gesture_notes.pop(conv.id, None)
             if not (changed and update.pointing and self._in_window(conv, update.at)):
+                note = self._why_no_answer(conv, update, changed)
+                if note:
+                    self._gesture_notes[conv.id] = note
                 self._save(conv)
                 return None
+            if conv.second is not None:  # pointing at one of the objects the question names
+                return self._point_second(conv, update)
             conv.rounds += 1
             conv.pending = None  # a new gesture replaces a candidate awaiting confirmation
             return self._finish(conv, self._run(conv))
+
+    def gesture_note(self, conversation_id: str) -> str | None:
+        """Why the last pointing update answered no open question ("That gesture came 4.2 s
+        after the question, ..."), or None when it did or no question was open."""
+        with self._lock:
+            self._get(conversation_id)
+            return self._gesture_notes.get(conversation_id)
 
     def poll(self, conversation_id: str) -> Turn | None:
         """Ask the perception provider for news (at `clock()`) and `perceive` it."""
@@ -297,7 +397,7 @@ class DialogManager:
             reason = prediction.input_error or prediction.malformed or "the NLU decided nothing"
             return self._malformed(conv, source, prediction, reason)
         if not decision.is_api_call or decision.call is None:
-            return self._question(conv, decision.text, decision.text)
+            return self._which_one(conv, decision)
         grounded = None
         if decision.grounded is not None:
             if not 0 <= decision.grounded < len(cache.entries):
@@ -306,14 +406,57 @@ class DialogManager:
             grounded = cache.entries[decision.grounded]
             if self.confirm:
                 return self._ask_confirmation(conv, decision.call, grounded, decision.text, [])
-        return self._resolved(conv, decision.call, grounded, decision.text)
+        return self._deliver(conv, decision.call, grounded, decision.text)
+
+    def _which_one(self, conv: ConversationState, decision: Decision) -> Turn:
+        """The NLU asks which candidate is meant. The request's own words may say it ("the
+        red cup", "the left one", "the second cup"): the clarifier reads them over the
+        candidates, as it reads answers. One fits: it is grounded in the call the NLU read.
+        Several (fewer than all) fit: they are kept and the question names them. Else, and
+        after an answer narrowed the candidates to several, the question says what is left."""
+        cache = conv.cache
+        chosen = self._request_selects(conv, decision)
+        if chosen is not None and len(chosen) == 1:
+            read = decision.read_as
+            assert read is not None and read.grounded_index is not None
+            call = _with_object(read, read.grounded_index, chosen[0].label.strip().lower())
+            if self.confirm:
+                return self._ask_confirmation(conv, call, chosen[0], decision.text, [])
+            return self._deliver(conv, call, chosen[0], decision.text)
+        if chosen:
+            cache.keep([e.id for e in chosen])
+            return self._question(conv, narrowed_question(chosen), decision.text)
+        narrowed = 1 < len(cache.entries) < len(conv.gesture.entries)
+        if narrowed and decision.response_key in _WHICH_ONE:
+            return self._question(conv, narrowed_question(cache.entries), decision.text)
+        return self._question(conv, decision.text, decision.text)
+
+    def _request_selects(
+        self, conv: ConversationState, decision: Decision
+    ) -> list[CacheEntry] | None:
+        """The candidates the words of the request select, when they select some but not
+        all of several (or the one left); None when they say nothing about which."""
+        read = decision.read_as
+        entries = list(conv.cache.entries)
+        if (self.clarifier is None or read is None or read.grounded_index is None
+                or decision.response_key not in _WHICH_ONE or not conv.cache.pointing
+                or not entries or conv.original_query is None):
+            return None
+        hint = read.args[read.grounded_index][1:]
+        kept = set(self._filter(conv, conv.original_query, entries))
+        named = [e for e in entries if _hint_fits(hint, e)]
+        chosen = [e for e in named if e.id in kept]
+        if not chosen or (len(chosen) == len(named) > 1):  # the words only name the kind
+            return None
+        return chosen
 
     def _answer_confirmation(self, conv: ConversationState, utterance: str) -> Turn:
         pending = conv.pending
         assert pending is not None
         answer, rest = _match_answer(utterance)
         if answer == "yes":
-            return self._resolved(conv, pending.call, pending.candidate, pending.nlu_output)
+            return self._deliver(conv, pending.call, pending.candidate, pending.nlu_output,
+                                 pending.rejected)
         if answer is None:
             conv.question_at = self.clock()
             text = _say("confirm_unclear", object=describe(pending.candidate),
@@ -348,6 +491,126 @@ class DialogManager:
                 return self._ask_confirmation(conv, decision.call, entry, decision.text, rejected)
         return self._gave_up(conv, _say("confirm_exhausted"), None)
 
+    def _correct(self, conv: ConversationState, utterance: str) -> Turn:
+        """"No, the other one" after a grounded call: the next candidate of the same gesture
+        (the same label first: "the other one" is another of its kind), with the verb and
+        the other argument of the call unchanged; confirmed first when confirm=True."""
+        last = conv.resolved
+        assert last is not None
+        rejected = last.rejected + [last.candidate.id]
+        remaining = [e for e in conv.gesture.entries if e.id not in rejected]
+        _, rest = _match_answer(utterance)
+        words = rest or utterance
+        if remaining and self.clarifier is not None:  # "no, the green one", "the other cup"
+            kept = set(self._filter(conv, words, remaining))
+            remaining = [e for e in remaining if e.id in kept] or remaining
+        if not remaining:
+            self._clear_query(conv, DialogState.IDLE)
+            text = _say("correction_none", object=describe(last.candidate),
+                        the_object=f"the {describe(last.candidate)}")
+            conv.last_response = text
+            return Turn(TurnKind.INFO, text, conv.state)
+        label = last.candidate.label
+        entry = sorted(remaining, key=lambda e: (e.label != label, -e.score))[0]
+        slot = last.call.grounded_index
+        assert slot is not None
+        call = _with_object(last.call, slot, entry.label.strip().lower())
+        conv.rounds = 0
+        if self.confirm:
+            return self._ask_confirmation(conv, call, entry, last.nlu_output, rejected)
+        return self._deliver(conv, call, entry, last.nlu_output, rejected)
+
+    def _deliver(
+        self, conv: ConversationState, call: ApiCall, grounded: CacheEntry | None, output: str,
+        rejected: Sequence[int] = (),
+    ) -> Turn:
+        """The call goes out, unless its other argument names several visible objects
+        ("put this in the bowl" with two bowls): then the robot asks which one first."""
+        found = self._second_candidates(call, grounded)
+        if found is None:
+            return self._resolved(conv, call, grounded, output, rejected)
+        slot, candidates = found
+        if len(candidates) == 1:
+            return self._resolved(conv, call, grounded, output, rejected, second=candidates[0])
+        conv.second = SecondObject(call, grounded, output, slot, candidates, list(rejected))
+        conv.rounds = 0
+        labels = {e.label for e in candidates}
+        if len(labels) == 1:
+            text = prompts.sentence("responses", "which_one_class", A=candidates[0].label)
+        else:
+            text = narrowed_question(candidates)
+        return self._question(conv, text, output)
+
+    def _second_candidates(
+        self, call: ApiCall, grounded: CacheEntry | None
+    ) -> tuple[int, list[CacheEntry]] | None:
+        """The visible objects (besides the grounded one) that the call's other argument
+        names, narrowed by its own describing words ("the blue bowl"); None if none."""
+        slot = call.grounded_index
+        if slot is None or len(call.args) != 2 or self.perception is None:
+            return None
+        other = 1 - slot
+        arg = call.args[other]
+        matches = [o for o in self.perception.objects()
+                   if (grounded is None or o.id != grounded.id)
+                   and _hint_fits(arg, o)]
+        if not matches or _only_attributes(arg):
+            return None
+        if len(matches) > 1 and self.clarifier is not None and arg != _bare_noun(arg):
+            result = self.clarifier.clarify(arg, matches, self._image_path(matches))
+            kept = [o for o in matches if o.id in set(result.kept)]
+            matches = kept or matches
+        return other, matches
+
+    def _answer_second(self, conv: ConversationState, utterance: str) -> Turn:
+        """An answer to "Which bowl do you mean?" about the call's other argument."""
+        second = conv.second
+        assert second is not None
+        conv.rounds += 1
+        kept = set(self._filter(conv, utterance, second.candidates)) if self.clarifier else set()
+        chosen = [e for e in second.candidates if e.id in kept]
+        if len(chosen) == 1:
+            return self._resolved(conv, second.call, second.grounded, second.nlu_output,
+                                  second.rejected, second=chosen[0])
+        if conv.rounds >= self.max_rounds:
+            return self._gave_up(conv, _say("gave_up"), None)
+        conv.question_at = self.clock()
+        if 1 < len(chosen) < len(second.candidates):
+            second.candidates = chosen
+            text = narrowed_question(chosen)
+            conv.last_response = text
+        else:
+            text = _say("clarifier_kept_none", question=conv.last_response or "").strip()
+        return Turn(TurnKind.QUESTION, text, conv.state)
+
+    def _point_second(self, conv: ConversationState, update: PointingUpdate) -> Turn | None:
+        """A gesture while "Which bowl do you mean?" is open: pointing at exactly one of
+        those objects answers it; anything else answers nothing."""
+        second = conv.second
+        assert second is not None
+        ids = {e.id for e in update.candidates}
+        chosen = [e for e in second.candidates if e.id in ids]
+        if len(chosen) != 1:
+            self._save(conv)
+            return None
+        turn = self._resolved(conv, second.call, second.grounded, second.nlu_output,
+                              second.rejected, second=chosen[0])
+        return self._finish(conv, turn)
+
+    def _out_of_scope(self, conv: ConversationState, utterance: str, scope: Scope) -> Turn:
+        """No request in the utterance: say what the robot can do (or suggest something for
+        a stated need); nothing goes to the NLU and the dialog state does not change."""
+        needs = prompts.load("dialog").get("needs", {})
+        said = [str(needs[w]) for w in _words(utterance) if w in needs]
+        if said:
+            text = said[0]
+        elif scope is Scope.QUESTION:
+            text = _say("out_of_scope_question")
+        else:
+            text = _say("out_of_scope")
+        self._log(conv, EventKind.OUT_OF_SCOPE, text=utterance, scope=scope.value)
+        return Turn(TurnKind.INFO, text, conv.state)
+
     # ----------------------------------------------------------------- outcomes
 
     def _question(self, conv: ConversationState, text: str, output: str) -> Turn:
@@ -376,14 +639,19 @@ class DialogManager:
                     nlu_output=output)
 
     def _resolved(
-        self, conv: ConversationState, call: ApiCall, grounded: CacheEntry | None, output: str
+        self, conv: ConversationState, call: ApiCall, grounded: CacheEntry | None, output: str,
+        rejected: Sequence[int] = (), *, second: CacheEntry | None = None,
     ) -> Turn:
         conv.state = DialogState.RESOLVED
         conv.pending = None
+        conv.second = None
         conv.question_at = None
         conv.last_response = call.format()
+        # Kept so that "no, the other one" can move on to the next candidate.
+        conv.resolved = (PendingConfirmation(call, grounded, output, list(rejected))
+                         if grounded is not None else None)
         return Turn(TurnKind.API_CALL, call.format(), conv.state, api_call=call,
-                    grounded=grounded, nlu_output=output)
+                    grounded=grounded, nlu_output=output, second=second)
 
     def _cancel(self, conv: ConversationState) -> Turn:
         self._clear_query(conv, DialogState.IDLE)
@@ -394,6 +662,7 @@ class DialogManager:
     def _gave_up(self, conv: ConversationState, text: str, output: str | None) -> Turn:
         conv.state = DialogState.GAVE_UP
         conv.pending = None
+        conv.second = None
         conv.question_at = None
         conv.last_response = text
         return Turn(TurnKind.GAVE_UP, text, conv.state, nlu_output=output)
@@ -407,6 +676,7 @@ class DialogManager:
                   error=error, **_details(prediction))
         conv.state = DialogState.IDLE
         conv.pending = None
+        conv.second = None
         conv.question_at = None
         text = _say("malformed_nlu")
         conv.last_response = text
@@ -422,6 +692,8 @@ class DialogManager:
         conv.state = state
         conv.rounds = 0
         conv.pending = None
+        conv.resolved = None
+        conv.second = None
         conv.question_at = None
         conv.cache = conv.gesture.copy()
 
@@ -439,6 +711,22 @@ class DialogManager:
             if entry.image:
                 return entry.image
         return self.perception.image_path() if self.perception is not None else None
+
+    def _why_no_answer(
+        self, conv: ConversationState, update: PointingUpdate, changed: bool
+    ) -> str | None:
+        """The chat's note on a gesture that answered no open question, with the real time."""
+        if not conv.state.awaiting or conv.question_at is None:
+            return None
+        if not update.pointing:
+            return _say("gesture_none")
+        if not changed:
+            return _say("gesture_same")
+        elapsed = update.at - conv.question_at
+        if elapsed > self.pointing_window_s:
+            return _say("gesture_late", elapsed=f"{elapsed:.1f}",
+                        window=f"{self.pointing_window_s:g}")
+        return None
 
     def _in_window(self, conv: ConversationState, at: float) -> bool:
         if not conv.state.awaiting or conv.question_at is None:
@@ -499,6 +787,11 @@ class DialogManager:
             raise KeyError(
                 f"unknown conversation {conversation_id!r}: call start() first"
             ) from None
+
+
+def _bare_noun(phrase: str) -> str:
+    """The phrase without its describing words ("the blue bowl" -> "bowl")."""
+    return " ".join(w for w in _words(phrase) if w not in _ATTRIBUTE_WORDS)
 
 
 def _details(prediction: NluPrediction) -> dict[str, Any]:

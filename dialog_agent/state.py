@@ -59,6 +59,7 @@ class EventKind(_Names):
     MALFORMED_NLU = "malformed_nlu"
     SYSTEM_SAID = "system_said"
     RESET = "reset"
+    OUT_OF_SCOPE = "out_of_scope"  # no request in the utterance: not sent to the NLU
 
 
 USER_SAID = EventKind.USER_SAID
@@ -123,6 +124,9 @@ class Turn:
     grounded: CacheEntry | None = None
     nlu_output: str | None = None
     malformed: bool = False
+    # The scene object the call's other argument names ("the bowl" of "put this in the
+    # bowl"), when exactly one is visible: extra information, the call string is unchanged.
+    second: CacheEntry | None = None
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -133,6 +137,7 @@ class Turn:
             "grounded": self.grounded.to_dict() if self.grounded else None,
             "nlu_output": self.nlu_output,
             "malformed": self.malformed,
+            "second": self.second.to_dict() if self.second else None,
         }
 
     @classmethod
@@ -145,6 +150,7 @@ class Turn:
             grounded=CacheEntry.from_dict(data["grounded"]) if data.get("grounded") else None,
             nlu_output=data.get("nlu_output"),
             malformed=bool(data.get("malformed", False)),
+            second=CacheEntry.from_dict(data["second"]) if data.get("second") else None,
         )
 
 
@@ -179,13 +185,50 @@ class PendingConfirmation:
 
 
 @dataclass
+class SecondObject:
+    """A grounded call whose other argument names several visible objects ("put this in
+    the bowl" with two bowls): held until the user says which one. `slot` is the argument's
+    position in `call`; `candidates` the objects it may name (narrowed by each answer)."""
+
+    call: ApiCall
+    grounded: CacheEntry | None
+    nlu_output: str
+    slot: int
+    candidates: list[CacheEntry]
+    rejected: list[int] = field(default_factory=list)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "call": self.call.format(),
+            "grounded": self.grounded.to_dict() if self.grounded else None,
+            "nlu_output": self.nlu_output,
+            "slot": self.slot,
+            "candidates": [entry.to_dict() for entry in self.candidates],
+            "rejected": list(self.rejected),
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> "SecondObject":
+        return cls(
+            call=parse_meaning(data["call"]),
+            grounded=CacheEntry.from_dict(data["grounded"]) if data.get("grounded") else None,
+            nlu_output=str(data.get("nlu_output", "")),
+            slot=int(data["slot"]),
+            candidates=[CacheEntry.from_dict(e) for e in data.get("candidates", [])],
+            rejected=[int(i) for i in data.get("rejected", [])],
+        )
+
+
+@dataclass
 class ConversationState:
     """Everything about one conversation (DESIGN §5).
 
     `cache` is what the NLU reads (narrowed by the clarifier); `gesture` is the last pointing
     gesture as perception reported it, kept unfiltered so that a "no" to a confirmation can
     move on to the next candidate. `question_at` is when the last follow-up question was
-    asked (manager clock), for the pointing window.
+    asked (manager clock), for the pointing window. `resolved` is the last grounded call
+    that went out (so "no, the other one" can move on from it); `second` a call waiting for
+    the user to say which object its other argument means.
     """
 
     id: str
@@ -197,6 +240,8 @@ class ConversationState:
     rounds: int = 0
     question_at: float | None = None
     pending: PendingConfirmation | None = None
+    resolved: PendingConfirmation | None = None
+    second: SecondObject | None = None
     events: list[Event] = field(default_factory=list)
     turns: list[Turn] = field(default_factory=list)
     created_at: float = 0.0
@@ -212,6 +257,8 @@ class ConversationState:
             "rounds": self.rounds,
             "question_at": self.question_at,
             "pending": self.pending.to_dict() if self.pending else None,
+            "resolved": self.resolved.to_dict() if self.resolved else None,
+            "second": self.second.to_dict() if self.second else None,
             "events": [event.to_dict() for event in self.events],
             "turns": [turn.to_dict() for turn in self.turns],
             "created_at": self.created_at,
@@ -230,6 +277,8 @@ class ConversationState:
             rounds=int(data.get("rounds", 0)),
             question_at=float(question_at) if question_at is not None else None,
             pending=PendingConfirmation.from_dict(data["pending"]) if data.get("pending") else None,
+            resolved=PendingConfirmation.from_dict(data["resolved"]) if data.get("resolved") else None,
+            second=SecondObject.from_dict(data["second"]) if data.get("second") else None,
             events=[Event.from_dict(e) for e in data.get("events", [])],
             turns=[Turn.from_dict(t) for t in data.get("turns", [])],
             created_at=float(data.get("created_at", 0.0)),

@@ -21,3 +21,31 @@ dialog:
   # The words (first word of the answer, or the whole answer) that mean yes or no.
   yes_words: ["yes", "yeah", "yep", "yup", "y", "correct", "right", "exactly", "sure", "ok", "okay", "affirmative", "that one", "yes please"]
   no_words: ["no", "nope", "nah", "n", "wrong", "not that one", "no way", "negative", "incorrect"]
+  # Out of scope (dialog_agent/scope.py): no request in the utterance, so no API call.
+  out_of_scope: "I can only do things with the objects around us. Tell me what to do, for example \"bring me that cup\", and point at the object."
+  out_of_scope_question: "I cannot answer questions, but I can handle the objects around us. Tell me what to do, for example \"bring me that cup\", and point at the object."
+  # A bare statement of a need: a suggestion. Keys are words of the statement.
+  needs:
+    thirsty: "Shall I bring you something to drink? Point at it and say \"bring me that\"."
+    hungry: "Shall I bring you something to eat? Point at it and say \"bring me that\"."
+    starving: "Shall I bring you something to eat? Point at it and say \"bring me that\"."
+  # "never mind" when no question is open.
+  nothing_to_cancel: "All right, nothing to do then. Tell me when you need something."
+  # A correction after a call ("no, the other one"): these words (or a no-word first) mean
+  # the user wants another of the objects pointed at, with the same action.
+  correction_words: ["other", "another", "wrong", "different"]
+  correction_none: "I see no other object there than {the_object}. Please point exactly to the one you mean."
+  # An answer narrowed the candidates to several: the next question names what is left.
+  # {kind} is what they share ("white bowl", or "one"), {options} how they differ.
+  narrowed_question: "Which {kind} do you mean: {options}?"
+  narrowed_option: "the {option}"
+  narrowed_or: " or "
+  narrowed_kind_any: "one"
+  # How candidates that look alike are told apart, by position from left to right.
+  positions: {2: ["left one", "right one"], 3: ["left one", "middle one", "right one"]}
+  ordinal_position: "{ordinal} one from the left"
+  ordinals: ["first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth"]
+  # A pointing gesture that is no answer to the open question (chat /point), with the real time.
+  gesture_late: "(That gesture came {elapsed} s after the question, after the {window} s window: it is no answer. The robot now sees it and still waits for your answer.)"
+  gesture_same: "(You still point at the same objects: that is no new answer. The robot still waits for your answer.)"
+  gesture_none: "(No pointing gesture now: that is no answer. The robot still waits for your answer.)"

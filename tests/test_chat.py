@@ -127,8 +127,22 @@ def test_pointing_within_the_window_answers_and_late_pointing_does_not():
     clock.now += 5.0
     session.handle("/point 3")
     text = said(console)
-    assert "more than 3.0 s after the question: this gesture is no answer" in text
+    assert "That gesture came 5.0 s after the question, after the 3 s window" in text
     assert "carry" not in text
+
+
+def test_a_repeated_gesture_within_the_window_is_not_called_late():
+    """The same gesture again 1 s after the question answers nothing, and the chat says so
+    without claiming it came too late."""
+    session, console, clock = make_session()
+    session.handle("/point 3 4")
+    session.handle("bring me that")
+    said(console)
+    clock.now += 1.0
+    session.handle("/point 3 4")
+    text = said(console)
+    assert "You still point at the same objects" in text
+    assert "after the question" not in text
 
 
 def test_no_gesture_gives_a_plain_call():

@@ -280,7 +280,8 @@ def test_reset_returns_to_idle_and_keeps_the_gesture():
     state = manager.state(cid)
     assert state.state is DialogState.IDLE and state.original_query is None
     assert [e.id for e in state.cache.entries] == [1, 2]
-    assert manager.say(cid, "the red one").kind == "api_call"  # a query now, not a clarification
+    # a query now, not a clarification
+    assert manager.say(cid, "bring me the red one").kind == "api_call"
 
 
 def test_unknown_conversation_is_a_clear_error():

@@ -133,7 +133,7 @@ turns:
 
 def test_no_gesture_and_two_entity_calls(tmp_path):
     text = """\
-scene: kitchen_table
+scene: fruit_bowl
 turns:
   - point: none
   - user: "open the fridge"

@@ -89,6 +89,10 @@ def turn_view(turn: Any) -> Panel | Text:
                     style=POINTED_STYLE)
     else:
         body.append(f"\n{_say('no_grounded')}", style="dim")
+    second = getattr(turn, "second", None)
+    if second is not None:  # the object the other argument names ("the bowl")
+        body.append(f"\n{_say('second_grounded')}: ", style="white")
+        body.append(f"{describe_entry(second)}  box {format_bbox(second.bbox)}", style="white")
     return Panel(body, title=_say("api_call"), title_align="left", expand=False,
                  border_style="green")
 

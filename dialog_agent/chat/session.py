@@ -217,9 +217,8 @@ class ChatSession:
             return True
         if turn is not None:
             self._show_turn(turn)
-        elif self._awaiting():
-            self.console.print(say("pointed_late", window=self.options["pointing_window_s"]),
-                               style="dim")
+        elif (note := self.manager.gesture_note(self.cid)) is not None:
+            self.console.print(note, style="dim", highlight=False)
         return True
 
     # ----------------------------------------------------------------- output
