@@ -443,7 +443,7 @@ class DialogManager:
                 or not entries or conv.original_query is None):
             return None
         hint = read.args[read.grounded_index][1:]
-        kept = set(self._filter(conv, conv.original_query, entries))
+        kept = set(self._filter(conv, _about_pointed(conv.original_query, read), entries))
         named = [e for e in entries if _hint_fits(hint, e)]
         chosen = [e for e in named if e.id in kept]
         if not chosen or (len(chosen) == len(named) > 1):  # the words only name the kind
@@ -787,6 +787,19 @@ class DialogManager:
             raise KeyError(
                 f"unknown conversation {conversation_id!r}: call start() first"
             ) from None
+
+
+def _about_pointed(query: str, read: ApiCall) -> str:
+    """The request without the words of its other, named argument: "put the banana in the
+    white bowl" -> "put the in the white bowl", so "banana" does not rule out every bowl."""
+    words = _words(query)
+    for position, arg in enumerate(read.args):
+        if position == read.grounded_index or _only_attributes(arg):
+            continue
+        for word in _words(arg):
+            if word in words and word not in _ATTRIBUTE_WORDS:
+                words.remove(word)
+    return " ".join(words)
 
 
 def _bare_noun(phrase: str) -> str:

@@ -57,6 +57,18 @@ MEANINGS = {
     "can you bring me that bottle?": "carry #bottle",
     "give me the banana": "carry #banana",
     "could you bring me that?": "carry #",
+    "could you pass me the green cup?": "carry #green cup",
+    "hand me the one on the right": "carry #",
+    "please give me the largest bowl": "carry #largest bowl",
+    "get me the first bowl": "carry #first bowl",
+    "wash the white bowl": "wash #white bowl",
+    "fetch me the red cup": "carry #red cup",
+    "put the banana in the white bowl": "insert banana, #white bowl",
+    "bring me the left cup": "carry #left cup",
+    "place this in the bowl": "insert #, bowl",
+    "put this apple in the bowl": "insert #apple, bowl",
+    "could you put this into the bowl?": "insert #, bowl",
+    "put this in the bowl": "insert #, bowl",
 }
 
 

@@ -33,5 +33,5 @@ prefixes: ["could you", "could you please", "could you quickly", "can you", "can
 # A first word that is never the verb of a request: pronouns, greetings, chit-chat.
 not_verbs: [i, i'm, im, i'd, i'll, i've, me, my, you, you're, your, we, we're, he, she, it,
             it's, its, they, they're, there, there's, here, here's, hello, hi, hey, thanks,
-            thank, good, great, nice, cool, yes, yeah, no, nope, sorry, bye, goodbye, not,
+            thank, good, great, nice, cool, "yes", yeah, "no", nope, sorry, bye, goodbye, not,
             never, maybe, wow, ok, okay, lol, haha, hmm, well, fine]
