@@ -3,10 +3,16 @@
 A conversation is a small state machine:
 
     IDLE/RESOLVED/GAVE_UP --query--> NLU(p | labels | query)
+        no request evidence (`scope`) -> a short reply, no NLU, the state stays
         API call            -> RESOLVED (or AWAITING_CONFIRMATION when confirm=True and grounded)
-        follow-up question  -> AWAITING_CLARIFICATION
+        follow-up question  -> the request's own words may pick the candidate ("the red
+                               cup") -> as API call; else AWAITING_CLARIFICATION
+        API call whose other argument names several visible objects -> "Which bowl do
+                               you mean?" (AWAITING_CLARIFICATION about that argument)
+    RESOLVED --"no, the other one"--> the next candidate, same verb and other argument
     AWAITING_CLARIFICATION --utterance--> clarifier filters the cache, NLU re-run on the
-                                          ORIGINAL query
+                                          ORIGINAL query (still several: the question
+                                          names what is left)
                            --pointing update within `pointing_window_s` of the question-->
                                           the new gesture replaces the cache, NLU re-run
         still a question after `max_rounds` rounds -> GAVE_UP
@@ -26,7 +32,6 @@ the injectable `clock`, so tests can step through the 3-second pointing window.
 """
 from __future__ import annotations
 
-import re
 import threading
 import time
 import uuid
@@ -34,17 +39,8 @@ from typing import Any, Callable, Sequence
 
 import prompts
 from dialog_agent.cache import CacheEntry, PointingCache
-from dialog_agent.clarifiers.attribute import (
-    COLOUR_WORDS,
-    FILLER_AFTER_COLOUR,
-    FILLERS,
-    MIDDLE_WORDS,
-    ORDINALS,
-    RELATION_WORDS,
-)
 from dialog_agent.clarifiers.base import Clarifier
-from dialog_agent.decision import Decision, hint_matches
-from dialog_agent.lexicon import resolve_hint
+from dialog_agent.decision import Decision
 from dialog_agent.nlu.base import NLU, NluPrediction
 from dialog_agent.nlu_io import ApiCall, Source
 from dialog_agent.perception.base import PerceptionProvider, PointingUpdate
@@ -60,6 +56,19 @@ from dialog_agent.state import (
     Turn,
     TurnKind,
 )
+from dialog_agent.utterances import (
+    about_pointed,
+    bare_noun,
+    describe,
+    hint_fits,
+    is_cancel,
+    is_correction,
+    match_answer,
+    narrowed_question,
+    only_attributes,
+    with_object,
+    split_words,
+)
 
 __all__ = ["DialogManager", "DialogState", "ConversationState", "Event", "Turn", "TurnKind"]
 
@@ -69,103 +78,8 @@ _DEFAULTS = DialogSettings()
 # ("the red cup", "the left one") may already say it.
 _WHICH_ONE = frozenset({"multiple_hint", "which_one_class", "point_or_describe", "only_see_list",
                         "cannot_see_hint_but_one"})
-# Words that describe a candidate rather than name it (the attribute clarifier reads them).
-_ATTRIBUTE_WORDS = frozenset(COLOUR_WORDS) | frozenset(RELATION_WORDS) | frozenset(ORDINALS) \
-    | MIDDLE_WORDS | FILLERS | FILLER_AFTER_COLOUR
-
-
 def _say(key: str, **fields: str) -> str:
     return prompts.sentence("dialog", key, **fields)
-
-
-def _words(text: str) -> list[str]:
-    """Lower-case words without punctuation: "No, the green one!" -> [no, the, green, one]."""
-    return re.sub(r"[^\w\s'-]", " ", text.lower()).split()
-
-
-def _match_answer(text: str) -> tuple[str | None, str]:
-    """Is a confirmation answer yes or no? Returns ("yes"|"no"|None, the rest of the answer).
-
-    The longest listed phrase that starts the answer wins, so "not that one" is a no and
-    "no, the green one" is a no followed by a clarification ("the green one")."""
-    words = _words(text)
-    table = prompts.load("dialog")
-    best: tuple[int, str | None] = (0, None)
-    for answer, key in (("yes", "yes_words"), ("no", "no_words")):
-        for phrase in table.get(key, []):
-            phrase_words = _words(str(phrase))
-            n = len(phrase_words)
-            if n > best[0] and words[:n] == phrase_words:
-                best = (n, answer)
-    return best[1], " ".join(words[best[0]:]) if best[1] else ""
-
-
-def _is_cancel(text: str) -> bool:
-    """Is the whole answer "cancel", "never mind", ...? (Then the open request is dropped.)"""
-    words = _words(text)
-    return any(words == _words(str(p)) for p in prompts.load("dialog").get("cancel_words", []))
-
-
-def _is_correction(text: str) -> bool:
-    """After a call: does the user say it was the wrong object ("no, the other one", "not
-    that one", "the other cup")?"""
-    words = set(_words(text))
-    listed = {str(w) for w in prompts.load("dialog").get("correction_words", [])}
-    return _match_answer(text)[0] == "no" or bool(words & listed)
-
-
-def describe(entry: CacheEntry) -> str:
-    """How the robot names a candidate in a confirmation: its colour, if known, and label."""
-    colour = entry.attributes.get("colour") or entry.attributes.get("color")
-    return f"{colour} {entry.label}" if colour else entry.label
-
-
-def _only_attributes(text: str) -> bool:
-    """Is the phrase only describing words ("right", "the left one"), naming no object?"""
-    words = _words(text)
-    return bool(words) and all(w in _ATTRIBUTE_WORDS for w in words)
-
-
-def _hint_fits(hint: str, entry: CacheEntry) -> bool:
-    """Does the `#hint` the user said fit this candidate once its describing words are set
-    aside? "red cup" and "green" fit a cup; "red thermos" does not."""
-    rest = " ".join(w for w in _words(hint) if w not in _ATTRIBUTE_WORDS)
-    return not rest or hint_matches(rest, entry.label.strip().lower(), resolve_hint)
-
-
-def _with_object(call: ApiCall, slot: int, label: str) -> ApiCall:
-    """The call with its `#` argument grounded in `label`. An other argument that only
-    describes ("carry right, #cup" for "the cup on the right") is no object and goes."""
-    args = list(call.args)
-    args[slot] = "#" + label
-    if len(args) == 2 and _only_attributes(args[1 - slot]):
-        del args[1 - slot]
-    return ApiCall(call.verb, tuple(args))
-
-
-def _by_position(entries: Sequence[CacheEntry]) -> list[CacheEntry]:
-    return sorted(entries, key=lambda e: (e.bbox[0] + e.bbox[2]) / 2)
-
-
-def narrowed_question(entries: Sequence[CacheEntry]) -> str:
-    """The question that names what is left: "Which white bowl do you mean: the left one or
-    the right one?" (alike candidates by position), "Which one do you mean: the red cup or
-    the green cup?" (different ones by name)."""
-    table = prompts.load("dialog")
-    ordered = _by_position(entries)
-    names = [describe(e) for e in ordered]
-    if len(set(names)) == len(names):
-        kind, labels = table["narrowed_kind_any"], names
-    else:
-        kind = names[0] if len(set(names)) == 1 else table["narrowed_kind_any"]
-        labels = list(table.get("positions", {}).get(len(ordered), []))
-        if len(labels) != len(ordered):
-            ordinals = list(table["ordinals"])
-            labels = [_say("ordinal_position", ordinal=ordinals[i % len(ordinals)])
-                      for i in range(len(ordered))]
-    options = [_say("narrowed_option", option=label) for label in labels]
-    joined = ", ".join(options[:-1]) + table["narrowed_or"] + options[-1]
-    return _say("narrowed_question", kind=kind, options=joined)
 
 
 class DialogManager:
@@ -287,7 +201,7 @@ class DialogManager:
             news = self._news(conv)
             if news is not None:
                 self._apply(conv, news)
-            if conv.state.awaiting and _is_cancel(utterance):
+            if conv.state.awaiting and is_cancel(utterance):
                 turn = self._cancel(conv)
             elif conv.state is DialogState.AWAITING_CONFIRMATION:
                 turn = self._answer_confirmation(conv, utterance)
@@ -295,9 +209,9 @@ class DialogManager:
                 turn = self._answer_second(conv, utterance)
             elif conv.state is DialogState.AWAITING_CLARIFICATION:
                 turn = self._clarify(conv, utterance)
-            elif _is_cancel(utterance):  # nothing is open
+            elif is_cancel(utterance):  # nothing is open
                 turn = Turn(TurnKind.INFO, _say("nothing_to_cancel"), conv.state)
-            elif conv.resolved is not None and _is_correction(utterance):
+            elif conv.resolved is not None and is_correction(utterance):
                 turn = self._correct(conv, utterance)
             else:
                 scope = classify(utterance)
@@ -419,7 +333,7 @@ class DialogManager:
         if chosen is not None and len(chosen) == 1:
             read = decision.read_as
             assert read is not None and read.grounded_index is not None
-            call = _with_object(read, read.grounded_index, chosen[0].label.strip().lower())
+            call = with_object(read, read.grounded_index, chosen[0].label.strip().lower())
             if self.confirm:
                 return self._ask_confirmation(conv, call, chosen[0], decision.text, [])
             return self._deliver(conv, call, chosen[0], decision.text)
@@ -443,8 +357,8 @@ class DialogManager:
                 or not entries or conv.original_query is None):
             return None
         hint = read.args[read.grounded_index][1:]
-        kept = set(self._filter(conv, _about_pointed(conv.original_query, read), entries))
-        named = [e for e in entries if _hint_fits(hint, e)]
+        kept = set(self._filter(conv, about_pointed(conv.original_query, read), entries))
+        named = [e for e in entries if hint_fits(hint, e)]
         chosen = [e for e in named if e.id in kept]
         if not chosen or (len(chosen) == len(named) > 1):  # the words only name the kind
             return None
@@ -453,7 +367,7 @@ class DialogManager:
     def _answer_confirmation(self, conv: ConversationState, utterance: str) -> Turn:
         pending = conv.pending
         assert pending is not None
-        answer, rest = _match_answer(utterance)
+        answer, rest = match_answer(utterance)
         if answer == "yes":
             return self._deliver(conv, pending.call, pending.candidate, pending.nlu_output,
                                  pending.rejected)
@@ -499,10 +413,10 @@ class DialogManager:
         assert last is not None
         rejected = last.rejected + [last.candidate.id]
         remaining = [e for e in conv.gesture.entries if e.id not in rejected]
-        _, rest = _match_answer(utterance)
-        words = rest or utterance
+        _, rest = match_answer(utterance)
+        said = rest or utterance
         if remaining and self.clarifier is not None:  # "no, the green one", "the other cup"
-            kept = set(self._filter(conv, words, remaining))
+            kept = set(self._filter(conv, said, remaining))
             remaining = [e for e in remaining if e.id in kept] or remaining
         if not remaining:
             self._clear_query(conv, DialogState.IDLE)
@@ -514,7 +428,7 @@ class DialogManager:
         entry = sorted(remaining, key=lambda e: (e.label != label, -e.score))[0]
         slot = last.call.grounded_index
         assert slot is not None
-        call = _with_object(last.call, slot, entry.label.strip().lower())
+        call = with_object(last.call, slot, entry.label.strip().lower())
         conv.rounds = 0
         if self.confirm:
             return self._ask_confirmation(conv, call, entry, last.nlu_output, rejected)
@@ -553,10 +467,10 @@ class DialogManager:
         arg = call.args[other]
         matches = [o for o in self.perception.objects()
                    if (grounded is None or o.id != grounded.id)
-                   and _hint_fits(arg, o)]
-        if not matches or _only_attributes(arg):
+                   and hint_fits(arg, o)]
+        if not matches or only_attributes(arg):
             return None
-        if len(matches) > 1 and self.clarifier is not None and arg != _bare_noun(arg):
+        if len(matches) > 1 and self.clarifier is not None and arg != bare_noun(arg):
             result = self.clarifier.clarify(arg, matches, self._image_path(matches))
             kept = [o for o in matches if o.id in set(result.kept)]
             matches = kept or matches
@@ -601,7 +515,7 @@ class DialogManager:
         """No request in the utterance: say what the robot can do (or suggest something for
         a stated need); nothing goes to the NLU and the dialog state does not change."""
         needs = prompts.load("dialog").get("needs", {})
-        said = [str(needs[w]) for w in _words(utterance) if w in needs]
+        said = [str(needs[w]) for w in split_words(utterance) if w in needs]
         if said:
             text = said[0]
         elif scope is Scope.QUESTION:
@@ -787,24 +701,6 @@ class DialogManager:
             raise KeyError(
                 f"unknown conversation {conversation_id!r}: call start() first"
             ) from None
-
-
-def _about_pointed(query: str, read: ApiCall) -> str:
-    """The request without the words of its other, named argument: "put the banana in the
-    white bowl" -> "put the in the white bowl", so "banana" does not rule out every bowl."""
-    words = _words(query)
-    for position, arg in enumerate(read.args):
-        if position == read.grounded_index or _only_attributes(arg):
-            continue
-        for word in _words(arg):
-            if word in words and word not in _ATTRIBUTE_WORDS:
-                words.remove(word)
-    return " ".join(words)
-
-
-def _bare_noun(phrase: str) -> str:
-    """The phrase without its describing words ("the blue bowl" -> "bowl")."""
-    return " ".join(w for w in _words(phrase) if w not in _ATTRIBUTE_WORDS)
 
 
 def _details(prediction: NluPrediction) -> dict[str, Any]:

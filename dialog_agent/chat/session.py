@@ -223,9 +223,6 @@ class ChatSession:
 
     # ----------------------------------------------------------------- output
 
-    def _awaiting(self) -> bool:
-        return self.manager.state(self.cid).state.awaiting
-
     def _show_turn(self, turn: Any) -> None:
         self.console.print(render.turn_view(turn))
         state = self.manager.state(self.cid)
