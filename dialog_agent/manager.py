@@ -279,10 +279,29 @@ class DialogManager:
             conv.cache.keep(kept)
         return self._run(conv)
 
+    def _fitting(
+        self, conv: ConversationState, text: str, pool: Sequence[CacheEntry]
+    ) -> list[CacheEntry]:
+        """The objects of `pool` that the words fit; all of them when the words describe
+        none ("the other one"); none when they describe something no object has."""
+        if not pool or self.clarifier is None:
+            return list(pool)
+        kept, understood = self._filter_explained(conv, text, pool)
+        if kept:
+            return [e for e in pool if e.id in set(kept)]
+        return [] if understood else list(pool)
+
     def _filter(
         self, conv: ConversationState, text: str, candidates: Sequence[CacheEntry]
     ) -> list[int]:
         """Run the clarifier; the ids it keeps (unknown ids ignored), logged."""
+        return self._filter_explained(conv, text, candidates)[0]
+
+    def _filter_explained(
+        self, conv: ConversationState, text: str, candidates: Sequence[CacheEntry]
+    ) -> tuple[list[int], bool]:
+        """`_filter`, and whether the clarifier understood anything in the text (only an
+        explaining clarifier says; otherwise True when it kept something)."""
         assert self.clarifier is not None
         result = self.clarifier.clarify(text, candidates, self._image_path(candidates))
         known = {entry.id for entry in candidates}
@@ -296,7 +315,7 @@ class DialogManager:
             scores={str(k): float(v) for k, v in result.scores.items()},
             kept=kept,
         )
-        return kept
+        return kept, bool(getattr(result, "understood", kept))
 
     def _run(self, conv: ConversationState) -> Turn:
         """NLU(p | labels | ORIGINAL query) on the current cache, and what it decided."""
@@ -412,19 +431,25 @@ class DialogManager:
         last = conv.resolved
         assert last is not None
         rejected = last.rejected + [last.candidate.id]
-        remaining = [e for e in conv.gesture.entries if e.id not in rejected]
         _, rest = match_answer(utterance)
-        said = rest or utterance
-        if remaining and self.clarifier is not None:  # "no, the green one", "the other cup"
-            kept = set(self._filter(conv, said, remaining))
-            remaining = [e for e in remaining if e.id in kept] or remaining
+        said = rest or utterance  # "no, the green one", "the other cup"
+        label = last.candidate.label
+        gesture = [e for e in conv.gesture.entries if e.id not in rejected]
+        # Nothing else pointed at: another object of the same kind in the scene will do.
+        scene = [o for o in (self.perception.objects() if self.perception is not None else ())
+                 if o.label == label and o.id not in rejected
+                 and o.id not in {e.id for e in gesture}]
+        remaining: list[CacheEntry] = []
+        for pool in (gesture, scene):
+            remaining = self._fitting(conv, said, pool)
+            if remaining:
+                break
         if not remaining:
             self._clear_query(conv, DialogState.IDLE)
             text = _say("correction_none", object=describe(last.candidate),
                         the_object=f"the {describe(last.candidate)}")
             conv.last_response = text
             return Turn(TurnKind.INFO, text, conv.state)
-        label = last.candidate.label
         entry = sorted(remaining, key=lambda e: (e.label != label, -e.score))[0]
         slot = last.call.grounded_index
         assert slot is not None

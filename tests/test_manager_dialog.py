@@ -257,3 +257,17 @@ def test_the_settings_are_declared_once_and_checked_once():
     with pytest.raises(ValueError, match="max_rounds: expected a whole number >= 1"):
         DialogManager(TableNLU(), None, None, max_rounds=0)
     assert TurnKind.API_CALL == "api_call" and f"{TurnKind.INFO}" == "info"
+
+
+def test_a_correction_finds_another_of_the_kind_in_the_scene_when_none_is_pointed_at():
+    manager, cid, _, _ = make([1])
+    assert manager.say(cid, "bring me that cup").grounded.id == 1
+    turn = manager.say(cid, "the other cup")
+    assert (turn.text, turn.grounded.id) == ("carry #cup", 2)
+
+
+def test_a_correction_that_describes_what_no_object_has_moves_nowhere():
+    manager, cid, _, _ = make([1, 3])
+    manager.say(cid, "bring me the red cup")
+    turn = manager.say(cid, "no, the purple one")
+    assert turn.kind == "info" and manager.state(cid).state is DialogState.IDLE
