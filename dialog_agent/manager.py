@@ -359,7 +359,11 @@ class DialogManager:
         if chosen:
             cache.keep([e.id for e in chosen])
             return self._question(conv, narrowed_question(chosen), decision.text)
-        narrowed = 1 < len(cache.entries) < len(conv.gesture.entries)
+        # Fewer than the gesture (a described answer) or than the last question was about
+        # (a better gesture): say what is left.
+        left = len(cache.entries)
+        narrowed = 1 < left and (left < len(conv.gesture.entries)
+                                 or (conv.rounds > 0 and left < conv.asked_among))
         if narrowed and decision.response_key in _WHICH_ONE:
             return self._question(conv, narrowed_question(cache.entries), decision.text)
         return self._question(conv, decision.text, decision.text)
@@ -558,6 +562,7 @@ class DialogManager:
         conv.state = DialogState.AWAITING_CLARIFICATION
         conv.question_at = self.clock()
         conv.last_response = text
+        conv.asked_among = len(conv.cache.entries)
         return Turn(TurnKind.QUESTION, text, conv.state, nlu_output=output)
 
     def _ask_confirmation(

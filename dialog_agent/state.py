@@ -239,6 +239,7 @@ class ConversationState:
     gesture: PointingCache = field(default_factory=PointingCache)
     rounds: int = 0
     question_at: float | None = None
+    asked_among: int = 0  # how many candidates the last question was about
     pending: PendingConfirmation | None = None
     resolved: PendingConfirmation | None = None
     second: SecondObject | None = None
@@ -256,6 +257,7 @@ class ConversationState:
             "gesture": self.gesture.to_dict(),
             "rounds": self.rounds,
             "question_at": self.question_at,
+            "asked_among": self.asked_among,
             "pending": self.pending.to_dict() if self.pending else None,
             "resolved": self.resolved.to_dict() if self.resolved else None,
             "second": self.second.to_dict() if self.second else None,
@@ -276,6 +278,7 @@ class ConversationState:
             gesture=PointingCache.from_dict(data.get("gesture") or {}),
             rounds=int(data.get("rounds", 0)),
             question_at=float(question_at) if question_at is not None else None,
+            asked_among=int(data.get("asked_among", 0)),
             pending=PendingConfirmation.from_dict(data["pending"]) if data.get("pending") else None,
             resolved=PendingConfirmation.from_dict(data["resolved"]) if data.get("resolved") else None,
             second=SecondObject.from_dict(data["second"]) if data.get("second") else None,

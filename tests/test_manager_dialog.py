@@ -271,3 +271,14 @@ def test_a_correction_that_describes_what_no_object_has_moves_nowhere():
     manager.say(cid, "bring me the red cup")
     turn = manager.say(cid, "no, the purple one")
     assert turn.kind == "info" and manager.state(cid).state is DialogState.IDLE
+
+
+def test_a_better_gesture_that_keeps_several_is_acknowledged_too():
+    clock = FakeClock(100.0)
+    provider = TimelineProvider(OBJECTS, [(0.0, [4, 5, 6]), (101.0, [4, 6])])
+    manager = DialogManager(TableNLU(), AttributeClarifier(), provider, clock=clock)
+    cid = manager.start()
+    assert manager.say(cid, "bring me that").text == "Which bowl do you mean?"
+    clock.advance(1.0)
+    turn = manager.poll(cid)
+    assert turn.text == "Which white bowl do you mean: the left one or the right one?"
