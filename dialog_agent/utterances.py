@@ -24,6 +24,7 @@ from dialog_agent.clarifiers.attribute import (
 from dialog_agent.decision import hint_matches
 from dialog_agent.lexicon import resolve_hint
 from dialog_agent.nlu_io import ApiCall
+from dialog_agent.scope import has_action_word, words_of
 
 
 def _say(key: str, **fields: str) -> str:
@@ -65,10 +66,14 @@ def is_cancel(text: str) -> bool:
 
 def is_correction(text: str) -> bool:
     """After a call: does the user say it was the wrong object ("no, the other one", "not
-    that one", "the other cup")?"""
+    that one", "the other cup", "bring me the other one")? A "no" followed by a new
+    request ("no, bring me the banana") is that request, not a correction."""
     words = set(split_words(text))
     listed = {str(w) for w in prompts.load("dialog").get("correction_words", [])}
-    return match_answer(text)[0] == "no" or bool(words & listed)
+    if words & listed:
+        return True
+    answer, rest = match_answer(text)
+    return answer == "no" and not has_action_word(words_of(rest))
 
 
 def describe(entry: CacheEntry) -> str:

@@ -282,3 +282,10 @@ def test_a_better_gesture_that_keeps_several_is_acknowledged_too():
     clock.advance(1.0)
     turn = manager.poll(cid)
     assert turn.text == "Which white bowl do you mean: the left one or the right one?"
+
+
+def test_a_no_followed_by_a_new_request_is_that_request():
+    from dialog_agent.utterances import is_correction
+
+    assert is_correction("no, the green one") and is_correction("bring me the other one")
+    assert not is_correction("no, bring me the banana")
