@@ -34,8 +34,9 @@ from dialog_agent.nlu_io import (
     parse_target,
 )
 
-__all__ = ["NluPrediction", "T5NLU", "load_nlu"]
 from dialog_agent.paths import EMBEDDED_NLU_DIR
+
+__all__ = ["NluPrediction", "T5NLU", "load_nlu"]
 
 
 class T5NLU:
