@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from cli.errors import CliError
+from dialog_agent.clarifiers import CLARIFIER_KINDS
 
 DEFAULT_STORIES = Path(__file__).resolve().parents[1] / "stories"
 
@@ -27,7 +28,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--model", metavar="DIR",
                         help="NLU model directory (default: the embedded model)")
     parser.add_argument("--junit", metavar="FILE", help="also write the results as JUnit XML")
-    parser.add_argument("--clarifier", choices=("attribute", "clip"),
+    parser.add_argument("--clarifier", choices=CLARIFIER_KINDS,
                         help="use this clarifier for every story (default: each story's config)")
     parser.add_argument("--threads", type=int, default=1, metavar="N",
                         help="torch CPU threads (default 1: one short sentence at a time "

@@ -25,6 +25,7 @@ import time
 from pathlib import Path
 from typing import Any, Sequence
 from cli.bench_support import BenchError, script_main
+from dialog_agent.clarifiers import CLARIFIER_KINDS
 from dialog_agent.nlu.base import MeaningNLU
 
 TARGET_P95_MS = 50.0
@@ -113,7 +114,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         "(default: the embedded model)")
     parser.add_argument("--nlu", choices=("model", "keyword"), default="model",
                         help="'keyword' times the manager and clarifier without a model")
-    parser.add_argument("--clarifier", choices=("attribute", "clip"), default="attribute")
+    parser.add_argument("--clarifier", choices=CLARIFIER_KINDS, default=CLARIFIER_KINDS[0])
     parser.add_argument("--beams", type=int, default=4, help="beam size (default 4)")
     parser.add_argument("--threads", type=int, default=1,
                         help="torch CPU threads (default 1: one short sequence gains nothing "
