@@ -66,8 +66,9 @@ from dialog_agent.utterances import (
     match_answer,
     narrowed_question,
     only_attributes,
-    with_object,
     split_words,
+    unsaid_argument,
+    with_object,
 )
 
 __all__ = ["DialogManager", "DialogState", "ConversationState", "Event", "Turn", "TurnKind"]
@@ -331,6 +332,10 @@ class DialogManager:
             return self._malformed(conv, source, prediction, reason)
         if not decision.is_api_call or decision.call is None:
             return self._which_one(conv, decision)
+        unsaid = unsaid_argument(decision.call, conv.original_query)
+        if unsaid is not None:
+            reason = f"the argument {unsaid!r} is not in the request"
+            return self._malformed(conv, source, prediction, reason)
         grounded = None
         if decision.grounded is not None:
             if not 0 <= decision.grounded < len(cache.entries):
@@ -424,7 +429,8 @@ class DialogManager:
                           error=prediction.input_error or prediction.malformed or "no decision",
                           **_details(prediction))
                 continue
-            if decision.is_api_call and decision.call is not None and decision.grounded == 0:
+            if (decision.is_api_call and decision.call is not None and decision.grounded == 0
+                    and unsaid_argument(decision.call, conv.original_query) is None):
                 return self._ask_confirmation(conv, decision.call, entry, decision.text, rejected)
         return self._gave_up(conv, _say("confirm_exhausted"), None)
 

@@ -146,3 +146,17 @@ def about_pointed(query: str, read: ApiCall) -> str:
 def bare_noun(phrase: str) -> str:
     """The phrase without its describing words ("the blue bowl" -> "bowl")."""
     return " ".join(w for w in split_words(phrase) if w not in ATTRIBUTE_WORDS)
+
+
+def unsaid_argument(call: ApiCall, utterance: str, generic: str = "object") -> str | None:
+    """The first argument of the call (other than the pointed `#` one and the generic
+    placeholder) with a word the user did not say, or None. A call must be about what was
+    said: an argument from nowhere means the input was no request the NLU understood."""
+    said = set(words_of(utterance))
+    for arg in call.args:
+        if arg.startswith("#") or arg == generic:
+            continue
+        for word in words_of(arg):
+            if not ({word, word + "s", word + "es", word.rstrip("s")} & said):
+                return arg
+    return None

@@ -289,3 +289,18 @@ def test_a_no_followed_by_a_new_request_is_that_request():
 
     assert is_correction("no, the green one") and is_correction("bring me the other one")
     assert not is_correction("no, bring me the banana")
+
+
+def test_a_call_with_an_argument_nobody_said_never_goes_out():
+    """Whatever slips past the request check, a call about words the user did not say is
+    not acted on (the generic question instead)."""
+    class Inventing(TableNLU):
+        def meaning(self, source):
+            return "turn-on television"
+
+    clock = FakeClock(100.0)
+    manager = DialogManager(Inventing(), AttributeClarifier(), TimelineProvider(OBJECTS, []),
+                            clock=clock)
+    cid = manager.start()
+    turn = manager.say(cid, "please switch the light on")
+    assert turn.malformed and turn.api_call is None
