@@ -13,6 +13,8 @@ from pathlib import Path
 from cli.chat_options import add_picture_and_video_options, open_live, picture_view
 from cli.errors import CliError
 from dialog_agent.chat.options import DEFAULT_SCENE, ChatOptions
+from dialog_agent.clarifiers import CLARIFIER_KINDS, ClarifierKind
+from dialog_agent.state import DialogSettings
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -30,7 +32,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="scene JSON file or demo scene name (default: %(default)s)")
     parser.add_argument("--model", metavar="DIR",
                         help="NLU model directory (default: the embedded model)")
-    parser.add_argument("--clarifier", choices=("attribute", "clip"), default="attribute",
+    parser.add_argument("--clarifier", choices=CLARIFIER_KINDS, default=ClarifierKind.ATTRIBUTE.value,
                         help="how clarifications are matched to objects (default: %(default)s)")
     parser.add_argument("--clip-model", metavar="NAME",
                         help="open_clip model name for --clarifier clip (default ViT-B-32)")
@@ -45,10 +47,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help='ask "Do you mean the red cup?" before a grounded call')
     parser.add_argument("--max-rounds", type=int, default=ChatOptions.max_rounds, metavar="N",
                         help="clarification rounds before the robot gives up (default: %(default)s)")
-    parser.add_argument("--pointing-window", type=float,
-                        default=ChatOptions.pointing_window, metavar="S",
-                        help="seconds after a question in which a new gesture answers it "
-                        "(default: %(default)s)")
+    parser.add_argument("--pointing-window", type=float, default=ChatOptions.pointing_window,
+                        metavar="S", help="seconds after a question in which a new gesture "
+                        "answers it (default: %(default)s)")
     parser.add_argument("--threads", type=int, default=ChatOptions.threads, metavar="N",
                         help="torch CPU threads for the NLU (default 1: fastest for one "
                         "sentence at a time)")
@@ -85,10 +86,12 @@ def run(args: argparse.Namespace) -> int:
     from dialog_agent.chat.safe_text import ChatConsole, clean
     from dialog_agent.perception.scene_file import SceneFileError, load_scene
 
-    if args.max_rounds < 1:
-        raise CliError(f"--max-rounds {args.max_rounds}: expected a whole number >= 1")
-    if not 0 < args.pointing_window < float("inf"):
-        raise CliError(f"--pointing-window {args.pointing_window}: expected seconds > 0")
+    settings = DialogSettings(max_rounds=args.max_rounds, pointing_window_s=args.pointing_window)
+    flags = {"max_rounds": ("--max-rounds", args.max_rounds),
+             "pointing_window_s": ("--pointing-window", args.pointing_window)}
+    for name, problem in settings.problems():
+        flag, value = flags[name]
+        raise CliError(f"{flag} {value}: {problem}")
     if args.conversation and not args.store:
         raise CliError("--conversation needs --store FILE (where the conversation is kept)")
     scene_path = resolve_scene(args.scene)

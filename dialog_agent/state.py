@@ -14,8 +14,18 @@ from dialog_agent.cache import CacheEntry, PointingCache
 from dialog_agent.nlu_io import ApiCall, parse_meaning
 
 
-class DialogState(str, Enum):
-    """Where a conversation stands (DESIGN §5). A `str` enum so it serialises as its name."""
+class _Names(str, Enum):
+    """A `str` enum that prints as its value, so it serialises and formats as its name."""
+
+    def __str__(self) -> str:
+        return str(self.value)
+
+    def __format__(self, spec: str) -> str:
+        return format(str(self.value), spec)
+
+
+class DialogState(_Names):
+    """Where a conversation stands (DESIGN §5)."""
 
     IDLE = "idle"  # waiting for a query
     AWAITING_CLARIFICATION = "awaiting_clarification"  # a follow-up question was asked
@@ -23,15 +33,63 @@ class DialogState(str, Enum):
     RESOLVED = "resolved"  # an API call came out; the next utterance is a new query
     GAVE_UP = "gave_up"  # the round limit was reached; the next utterance is a new query
 
+    @property
+    def awaiting(self) -> bool:
+        """Is a question open (the next utterance answers it)?"""
+        return self in (DialogState.AWAITING_CLARIFICATION, DialogState.AWAITING_CONFIRMATION)
 
-# Event kinds of the per-conversation log (Event.kind).
-USER_SAID = "user_said"
-PERCEPTION = "perception"
-NLU_RAN = "nlu"
-CLARIFIER_KEPT = "clarifier"
-MALFORMED_NLU = "malformed_nlu"
-SYSTEM_SAID = "system_said"
-RESET = "reset"
+
+class TurnKind(_Names):
+    """What a Turn is (see `Turn`)."""
+
+    API_CALL = "api_call"
+    QUESTION = "question"
+    CONFIRMATION = "confirmation"
+    GAVE_UP = "gave_up"
+    INFO = "info"
+
+
+class EventKind(_Names):
+    """The kinds of lines in the per-conversation log (Event.kind)."""
+
+    USER_SAID = "user_said"
+    PERCEPTION = "perception"
+    NLU_RAN = "nlu"
+    CLARIFIER_KEPT = "clarifier"
+    MALFORMED_NLU = "malformed_nlu"
+    SYSTEM_SAID = "system_said"
+    RESET = "reset"
+    OUT_OF_SCOPE = "out_of_scope"  # no request in the utterance: not sent to the NLU
+
+
+USER_SAID = EventKind.USER_SAID
+PERCEPTION = EventKind.PERCEPTION
+NLU_RAN = EventKind.NLU_RAN
+CLARIFIER_KEPT = EventKind.CLARIFIER_KEPT
+MALFORMED_NLU = EventKind.MALFORMED_NLU
+SYSTEM_SAID = EventKind.SYSTEM_SAID
+RESET = EventKind.RESET
+
+
+@dataclass(frozen=True)
+class DialogSettings:
+    """The dialog manager's settings and their defaults (DESIGN §5), declared once: the
+    manager, the chat, the stories and the CLI all start from these."""
+
+    max_rounds: int = 3  # clarification rounds before the robot gives up
+    pointing_window_s: float = 3.0  # seconds after a question in which a gesture answers it
+    confirm: bool = False  # ask "Do you mean the red cup?" before a grounded call
+
+    def problems(self) -> list[tuple[str, str]]:
+        """(field, what is wrong) for each bad value; empty when the settings are usable."""
+        found = []
+        if isinstance(self.max_rounds, bool) or not isinstance(self.max_rounds, int) \
+                or self.max_rounds < 1:
+            found.append(("max_rounds", "expected a whole number >= 1"))
+        if isinstance(self.pointing_window_s, bool) or not isinstance(
+                self.pointing_window_s, (int, float)) or not self.pointing_window_s > 0:
+            found.append(("pointing_window_s", "expected a number of seconds > 0"))
+        return found
 
 
 @dataclass
@@ -43,7 +101,7 @@ class Event:
     data: dict[str, Any] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
-        return {"at": self.at, "kind": self.kind, "data": self.data}
+        return {"at": self.at, "kind": str(self.kind), "data": self.data}
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> "Event":
@@ -54,40 +112,45 @@ class Event:
 class Turn:
     """What the system answers to one utterance or pointing update.
 
-    kind: "api_call" (text is the call, `grounded` the `#` object), "question" (a follow-up
-    question or the generic one after malformed NLU output), "confirmation" ("Do you mean
-    the red cup?"), "gave_up" (round limit) or "info" (e.g. an empty utterance).
+    kind (TurnKind): API_CALL (text is the call, `grounded` the `#` object), QUESTION (a
+    follow-up question or the generic one after malformed NLU output), CONFIRMATION ("Do you
+    mean the red cup?"), GAVE_UP (round limit) or INFO (e.g. an empty utterance).
     """
 
-    kind: str
+    kind: TurnKind
     text: str
     state: DialogState
     api_call: ApiCall | None = None
     grounded: CacheEntry | None = None
     nlu_output: str | None = None
     malformed: bool = False
+    # The scene object the call's other argument names ("the bowl" of "put this in the
+    # bowl"), when exactly one is visible: extra information, the call string is unchanged.
+    second: CacheEntry | None = None
 
     def to_dict(self) -> dict[str, Any]:
         return {
-            "kind": self.kind,
+            "kind": TurnKind(self.kind).value,
             "text": self.text,
             "state": self.state.value,
             "api_call": self.api_call.format() if self.api_call else None,
             "grounded": self.grounded.to_dict() if self.grounded else None,
             "nlu_output": self.nlu_output,
             "malformed": self.malformed,
+            "second": self.second.to_dict() if self.second else None,
         }
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> "Turn":
         return cls(
-            kind=str(data["kind"]),
+            kind=TurnKind(data["kind"]),
             text=str(data["text"]),
             state=DialogState(data["state"]),
             api_call=parse_meaning(data["api_call"]) if data.get("api_call") else None,
             grounded=CacheEntry.from_dict(data["grounded"]) if data.get("grounded") else None,
             nlu_output=data.get("nlu_output"),
             malformed=bool(data.get("malformed", False)),
+            second=CacheEntry.from_dict(data["second"]) if data.get("second") else None,
         )
 
 
@@ -122,13 +185,50 @@ class PendingConfirmation:
 
 
 @dataclass
+class SecondObject:
+    """A grounded call whose other argument names several visible objects ("put this in
+    the bowl" with two bowls): held until the user says which one. `slot` is the argument's
+    position in `call`; `candidates` the objects it may name (narrowed by each answer)."""
+
+    call: ApiCall
+    grounded: CacheEntry | None
+    nlu_output: str
+    slot: int
+    candidates: list[CacheEntry]
+    rejected: list[int] = field(default_factory=list)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "call": self.call.format(),
+            "grounded": self.grounded.to_dict() if self.grounded else None,
+            "nlu_output": self.nlu_output,
+            "slot": self.slot,
+            "candidates": [entry.to_dict() for entry in self.candidates],
+            "rejected": list(self.rejected),
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> "SecondObject":
+        return cls(
+            call=parse_meaning(data["call"]),
+            grounded=CacheEntry.from_dict(data["grounded"]) if data.get("grounded") else None,
+            nlu_output=str(data.get("nlu_output", "")),
+            slot=int(data["slot"]),
+            candidates=[CacheEntry.from_dict(e) for e in data.get("candidates", [])],
+            rejected=[int(i) for i in data.get("rejected", [])],
+        )
+
+
+@dataclass
 class ConversationState:
     """Everything about one conversation (DESIGN §5).
 
     `cache` is what the NLU reads (narrowed by the clarifier); `gesture` is the last pointing
     gesture as perception reported it, kept unfiltered so that a "no" to a confirmation can
     move on to the next candidate. `question_at` is when the last follow-up question was
-    asked (manager clock), for the pointing window.
+    asked (manager clock), for the pointing window. `resolved` is the last grounded call
+    that went out (so "no, the other one" can move on from it); `second` a call waiting for
+    the user to say which object its other argument means.
     """
 
     id: str
@@ -139,7 +239,10 @@ class ConversationState:
     gesture: PointingCache = field(default_factory=PointingCache)
     rounds: int = 0
     question_at: float | None = None
+    asked_among: int = 0  # how many candidates the last question was about
     pending: PendingConfirmation | None = None
+    resolved: PendingConfirmation | None = None
+    second: SecondObject | None = None
     events: list[Event] = field(default_factory=list)
     turns: list[Turn] = field(default_factory=list)
     created_at: float = 0.0
@@ -154,7 +257,10 @@ class ConversationState:
             "gesture": self.gesture.to_dict(),
             "rounds": self.rounds,
             "question_at": self.question_at,
+            "asked_among": self.asked_among,
             "pending": self.pending.to_dict() if self.pending else None,
+            "resolved": self.resolved.to_dict() if self.resolved else None,
+            "second": self.second.to_dict() if self.second else None,
             "events": [event.to_dict() for event in self.events],
             "turns": [turn.to_dict() for turn in self.turns],
             "created_at": self.created_at,
@@ -172,7 +278,10 @@ class ConversationState:
             gesture=PointingCache.from_dict(data.get("gesture") or {}),
             rounds=int(data.get("rounds", 0)),
             question_at=float(question_at) if question_at is not None else None,
+            asked_among=int(data.get("asked_among", 0)),
             pending=PendingConfirmation.from_dict(data["pending"]) if data.get("pending") else None,
+            resolved=PendingConfirmation.from_dict(data["resolved"]) if data.get("resolved") else None,
+            second=SecondObject.from_dict(data["second"]) if data.get("second") else None,
             events=[Event.from_dict(e) for e in data.get("events", [])],
             turns=[Turn.from_dict(t) for t in data.get("turns", [])],
             created_at=float(data.get("created_at", 0.0)),

@@ -20,8 +20,7 @@ from rich.console import Console
 from dialog_agent.chat.commands import CommandError, parse_command
 from dialog_agent.chat.session import ChatSession
 from dialog_agent.clarifiers import make_clarifier
-from dialog_agent.decision import decide
-from dialog_agent.nlu_io import TargetGrammarError, parse_source
+from dialog_agent.nlu.base import MeaningNLU
 from dialog_agent.scenes import demo_scene_path, list_demo_scenes
 
 COMMAND_WORDS = ["/point", "/POINT", "/scene", "/state", "/reset", "/help", "/quit", "/exit",
@@ -38,25 +37,17 @@ HOSTILE = ["[/]", "[bold]", "[/bold]", "[red]x[/]", ":smile:", "[link=x]", "\\["
            "é", "none", "nothing", "off", "NONE", "all"]
 
 
-class FuzzNLU:
-    """The model's interface (`predict`), answering with the real decision on a meaning
-    made from the utterance's own words, so user text reaches the robot's replies; a
-    meaning outside the grammar is returned raw, as a bad model output would be."""
+class FuzzNLU(MeaningNLU):
+    """A stand-in model whose meaning is made from the utterance's own words, so user text
+    reaches the robot's replies; a meaning outside the grammar is a malformed prediction,
+    as a bad model output would be, and the manager must handle it."""
 
     MEANINGS = ("carry #", "carry #{w}", "take {w}", "put #, {w}", "open {w}", "wash #")
 
-    def predict(self, sources, *, num_beams: int = 4) -> list[str]:
-        outputs = []
-        for text in sources:
-            source = parse_source(text)
-            words = source.utterance.split()
-            template = self.MEANINGS[len(source.utterance) % len(self.MEANINGS)]
-            meaning = template.format(w=words[len(words) // 2].lower())
-            try:
-                outputs.append(decide(source.pointing, source.labels, meaning).text)
-            except TargetGrammarError:  # a model can write anything: the manager checks it
-                outputs.append(meaning)
-        return outputs
+    def meaning(self, source) -> str:
+        words = source.utterance.split() or [""]
+        template = self.MEANINGS[len(source.utterance) % len(self.MEANINGS)]
+        return template.format(w=words[len(words) // 2].lower())
 
 
 def random_piece(rng: random.Random) -> str:

@@ -119,7 +119,7 @@ def test_invalid_utf8_is_refused_and_nothing_happens():
 
 def test_a_real_bug_is_one_line_and_its_traceback_is_logged(tmp_path, monkeypatch):
     class Buggy(FakeNLU):
-        def predict(self, sources, *, num_beams=4):
+        def predict_detailed(self, sources, *, num_beams=4):
             raise ZeroDivisionError("a bug deep inside")
 
     monkeypatch.setenv("DIALOG_AGENT_LOG_DIR", str(tmp_path / "logs"))
@@ -136,7 +136,7 @@ def test_a_real_bug_is_one_line_and_its_traceback_is_logged(tmp_path, monkeypatc
 
 def test_ctrl_c_during_decoding_ends_the_chat_cleanly():
     class Slow(FakeNLU):
-        def predict(self, sources, *, num_beams=4):
+        def predict_detailed(self, sources, *, num_beams=4):
             raise KeyboardInterrupt  # what Ctrl-C raises in the middle of decoding
 
     session, console = session_on(nlu=Slow())

@@ -11,13 +11,11 @@ Two runs of each story:
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Sequence
 
 import pytest
 
-from dialog_agent.decision import decide
-from dialog_agent.lexicon import resolve_hint
-from dialog_agent.nlu_io import parse_response, parse_source
+from dialog_agent.nlu.base import MeaningNLU
+from dialog_agent.nlu_io import parse_response
 from dialog_agent.paths import EMBEDDED_NLU_DIR
 from dialog_agent.stories.loader import load_story
 from dialog_agent.stories.runner import run_story
@@ -59,19 +57,26 @@ MEANINGS = {
     "can you bring me that bottle?": "carry #bottle",
     "give me the banana": "carry #banana",
     "could you bring me that?": "carry #",
+    "could you pass me the green cup?": "carry #green cup",
+    "hand me the one on the right": "carry #",
+    "please give me the largest bowl": "carry #largest bowl",
+    "get me the first bowl": "carry #first bowl",
+    "wash the white bowl": "wash #white bowl",
+    "fetch me the red cup": "carry #red cup",
+    "put the banana in the white bowl": "insert banana, #white bowl",
+    "bring me the left cup": "carry #left cup",
+    "place this in the bowl": "insert #, bowl",
+    "put this apple in the bowl": "insert #apple, bowl",
+    "could you put this into the bowl?": "insert #, bowl",
+    "put this in the bowl": "insert #, bowl",
 }
 
 
-class OracleNLU:
-    """The right meaning for every known query, rendered by the real decision."""
+class OracleNLU(MeaningNLU):
+    """The right meaning for every known query, decided by the real decision."""
 
-    def predict(self, sources: Sequence[str], *, num_beams: int = 4) -> list[str]:
-        outputs = []
-        for text in sources:
-            source = parse_source(text)
-            meaning = MEANINGS[source.utterance]  # KeyError: add the new story's query above
-            outputs.append(decide(source.pointing, source.labels, meaning, resolve_hint).text)
-        return outputs
+    def meaning(self, source) -> str:
+        return MEANINGS[source.utterance]  # KeyError: add the new story's query above
 
 
 def embedded_model_built() -> bool:

@@ -16,6 +16,7 @@ from cli.main import main
 from dialog_agent.stories.model import Expectation, SceneSpec, Story, StoryConfig, StoryTurn
 from dialog_agent.stories.report import plain_lines, print_quiet, print_report
 from dialog_agent.stories.results import ERROR, FAILED, PASSED, Reply, StoryResult, TurnOutcome
+from dialog_agent.nlu.base import MeaningNLU
 
 LONG_NAME = ("a pointing gesture at two cups and a colour word in the request picks the one "
              "the user names, with the box of that cup on the result")
@@ -110,9 +111,9 @@ def test_quiet_report_wraps_the_failures(terminal):
 
 # ----------------------------------------------------------------- the command, piped
 
-class _NoNLU:
-    def predict(self, sources, *, num_beams=4):
-        return ["carry #" for _ in sources]
+class _NoNLU(MeaningNLU):
+    def meaning(self, source):
+        return "carry #"
 
 
 STORY = """name: {name}

@@ -7,6 +7,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from dialog_agent.clarifiers import ClarifierKind
+from dialog_agent.state import DialogSettings
+
+_DIALOG = DialogSettings()
+
 DEFAULT_SCENE = "kitchen_table"
 
 
@@ -16,12 +21,12 @@ class ChatOptions:
 
     scene: str = DEFAULT_SCENE  # a scene JSON file or a demo scene name
     model: str | None = None  # NLU model directory; None: the embedded model
-    clarifier: str = "attribute"  # "attribute" or "clip"
+    clarifier: str = ClarifierKind.ATTRIBUTE.value  # a ClarifierKind value
     clip_model: str | None = None
     clip_pretrained: str | None = None  # an open_clip tag or a local weights file
     store: str | None = None  # SQLite file for the conversations
     conversation: str | None = None  # id to start or resume (with store)
-    confirm: bool = False
-    max_rounds: int = 3
-    pointing_window: float = 3.0  # seconds
+    confirm: bool = _DIALOG.confirm
+    max_rounds: int = _DIALOG.max_rounds
+    pointing_window: float = _DIALOG.pointing_window_s  # seconds
     threads: int = 1  # torch CPU threads for the NLU
