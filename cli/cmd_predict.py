@@ -10,6 +10,7 @@ import os
 import sys
 
 from cli.errors import CliError
+from dialog_agent.nlu_io import MAX_SOURCE_CHARS, excerpt
 
 CHUNK = 64
 
@@ -39,18 +40,32 @@ def _batches(stream, size: int):
         for start in range(0, len(lines), size):
             yield lines[start : start + size]
         return
-    pending = b""
+    pending: list[bytes] = []  # the pieces of the unfinished line (joined once it ends)
+    size_of_pending = 0
     while True:
         data = os.read(fd, 1 << 16)
         if not data:
             break
-        pending += data
-        *complete, pending = pending.split(b"\n")
-        lines = [line.decode("utf-8", errors="replace").rstrip("\r") for line in complete]
+        if b"\n" not in data:
+            if size_of_pending <= _LINE_BYTES:  # past that, the line is refused: keep no more
+                pending.append(data)
+                size_of_pending += len(data)
+            continue
+        first, *complete, rest = data.split(b"\n")
+        lines = [_decode(b"".join(pending) + first)] + [_decode(line) for line in complete]
+        pending, size_of_pending = [rest], len(rest)
         for start in range(0, len(lines), size):
             yield lines[start : start + size]
-    if pending:
-        yield [pending.decode("utf-8", errors="replace").rstrip("\r")]
+    if any(pending):
+        yield [_decode(b"".join(pending))]
+
+
+# Enough bytes of an overlong line for `parse_source` to refuse it as overlong.
+_LINE_BYTES = 4 * MAX_SOURCE_CHARS + 4
+
+
+def _decode(line: bytes) -> str:
+    return line[: _LINE_BYTES + 1].decode("utf-8", errors="replace").rstrip("\r")
 
 
 def run(args) -> int:
@@ -77,7 +92,7 @@ def run(args) -> int:
             elif prediction.malformed:
                 failures += 1
                 print(f"dialog-agent predict: line {number}: malformed model output "
-                      f"{prediction.meaning!r} ({prediction.malformed})", file=sys.stderr)
+                      f"{excerpt(prediction.meaning or '')} ({prediction.malformed})", file=sys.stderr)
             sys.stdout.write(prediction.text + "\n")
         sys.stdout.flush()
     return 1 if failures else 0

@@ -13,7 +13,7 @@ from typing import Callable, Sequence
 import prompts
 from dialog_agent.labels import counted_list, pluralize, with_article
 from dialog_agent.lexicon import is_generic_reference
-from dialog_agent.nlu_io import ApiCall, parse_meaning
+from dialog_agent.nlu_io import ApiCall, parse_meaning, parse_target
 
 HintResolver = Callable[[str], "str | None"]
 
@@ -100,7 +100,24 @@ def decide(
     that names no candidate while the other argument names one or more ("pour #coffee, cup"
     while pointing at a cup) is read as pointing at that other argument: the user named the
     object they point at, the model only misplaced the `#`.
+
+    The rendered text is checked by the target grammar before it is returned: whatever the
+    candidates hold, `decide` never hands on a string that is not an API call or one of the
+    responses (TargetGrammarError instead).
     """
+    decision = _decide(pointing, candidates, meaning, resolve, ungrounded_generic=ungrounded_generic)
+    parse_target(decision.text)
+    return decision
+
+
+def _decide(
+    pointing: bool,
+    candidates: Sequence[str],
+    meaning: ApiCall | str,
+    resolve: HintResolver,
+    *,
+    ungrounded_generic: str,
+) -> Decision:
     call = parse_meaning(meaning) if isinstance(meaning, str) else meaning
     labels = [label.strip().lower() for label in candidates]
     slot = call.grounded_index
@@ -121,7 +138,8 @@ def decide(
         if any(hint_matches(call.args[other], label, resolve) for label in labels):
             args = list(call.args)
             args[slot], args[other] = hint, "#" + call.args[other]
-            return decide(pointing, labels, ApiCall(call.verb, tuple(args)), resolve)
+            return _decide(pointing, labels, ApiCall(call.verb, tuple(args)), resolve,
+                           ungrounded_generic=ungrounded_generic)
     if key is not None:
         return Decision(text=prompts.sentence("responses", key, **fields), response_key=key, read_as=call)
     args = list(call.args)

@@ -9,10 +9,20 @@ same as an API call, except that the slot grounded by pointing is written `#` (a
 reference: "this", "that fruit") or `#hint` (the noun the user said: "this apple" ->
 `#apple`).  `dialog_agent.decision.render` turns a meaning plus the candidates into the
 exact target string, so the sentences come from `prompts/`, not from the network.
+
+Labels become API call arguments (`carry #cup`), so `parse_source` only accepts a label that
+can be one: after lower-casing and collapsing white space it must be 1-60 characters of
+`a-z 0-9`, space and `' - . / & :`, starting with a letter or digit (the argument grammar
+without `#`). Anything else (`#cup`, `{x}`, a control or format character, an overlong
+label) is refused with a `SourceFormatError`; `,` and `|` cannot occur in a label because
+they separate the fields. In the utterance, format characters (zero-width spaces, bidi
+marks) are dropped and control characters count as white space. A leading UTF-8 BOM is
+ignored. Error messages quote at most `QUOTE_CHARS` characters of the bad input.
 """
 from __future__ import annotations
 
 import re
+import unicodedata
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -20,6 +30,13 @@ from pathlib import Path
 import prompts
 
 VERB_CLASSES_FILE = Path(__file__).resolve().parent / "data" / "verb_classes.txt"
+
+MAX_SOURCE_CHARS = 4096  # a source line longer than this is refused (the model reads 128 tokens)
+MAX_LABEL_CHARS = 60
+QUOTE_CHARS = 80  # the most of a bad input an error message repeats
+_LABEL_RE = re.compile(r"[a-z0-9][a-z0-9 '\-./&:]*")
+_LABEL_CHAR_RE = re.compile(r"[a-z0-9 '\-./&:]")
+_LABEL_CHARS = "a-z, 0-9, space and ' - . / & :"
 
 
 class SourceFormatError(ValueError):
@@ -43,23 +60,70 @@ class Source:
         return f"{'yes' if self.pointing else 'no'} | {', '.join(self.labels)} | {self.utterance}"
 
 
+def excerpt(text: str, limit: int = QUOTE_CHARS) -> str:
+    """`repr` of at most `limit` characters of `text`, so an error never echoes a huge line."""
+    if len(text) <= limit:
+        return repr(text)
+    return f"{text[:limit]!r}... ({len(text)} characters)"
+
+
+def _clean_utterance(text: str) -> str:
+    """Drop format characters, read control characters as spaces, collapse white space."""
+    if text.isascii() and text.isprintable():
+        return " ".join(text.split())
+    chars = []
+    for char in text:
+        category = unicodedata.category(char)
+        if category == "Cf":
+            continue
+        chars.append(" " if category == "Cc" else char)
+    return " ".join("".join(chars).split())
+
+
+def check_label(raw: str) -> str:
+    """The label as an API call argument can carry it (lower case, single spaces), or a
+    SourceFormatError naming what is wrong (see the module docstring for the rule)."""
+    label = " ".join(raw.split()).lower()
+    if len(label) > MAX_LABEL_CHARS:
+        raise SourceFormatError(
+            f"label {excerpt(label)} is longer than {MAX_LABEL_CHARS} characters"
+        )
+    if not _LABEL_RE.fullmatch(label):
+        bad = next((c for c in label if not _LABEL_CHAR_RE.fullmatch(c)), None)
+        if bad is None:
+            what = f"it starts with {label[:1]!r}"
+        elif unicodedata.category(bad)[0] == "C":
+            what = f"it holds the control or format character U+{ord(bad):04X}"
+        else:
+            what = f"it holds {bad!r}"
+        raise SourceFormatError(
+            f"label {excerpt(label)} cannot be part of an API call: {what} (a label is "
+            f"{_LABEL_CHARS}, starting with a letter or digit)"
+        )
+    return label
+
+
 def parse_source(text: str) -> Source:
     """Parse `p | o1, ..., oN | u`, accepting what real producers emit (DESIGN §2):
-    trailing commas, empty lists, extra spaces, mixed case; a `|` inside u stays in u."""
+    trailing commas, empty lists, extra spaces, mixed case, a leading BOM; a `|` inside u
+    stays in u. Labels an API call cannot carry are refused (module docstring)."""
     if text is None or not text.strip():
         raise SourceFormatError("empty input line: expected 'p | objects | utterance'")
+    text = text.lstrip("\ufeff")
+    if len(text) > MAX_SOURCE_CHARS:
+        raise SourceFormatError(
+            f"input line is longer than the {MAX_SOURCE_CHARS} characters accepted"
+        )
     parts = text.split("|", 2)
     if len(parts) < 3:
         raise SourceFormatError(
-            f"expected 'p | objects | utterance' with two '|' separators, got {text.strip()!r}"
+            f"expected 'p | objects | utterance' with two '|' separators, got {excerpt(text.strip())}"
         )
     flag = parts[0].strip().lower()
     if flag not in ("yes", "no"):
-        raise SourceFormatError(f"pointing flag must be 'yes' or 'no', got {parts[0].strip()!r}")
-    labels = tuple(
-        " ".join(label.split()).lower() for label in parts[1].split(",") if label.strip()
-    )
-    utterance = " ".join(parts[2].split())
+        raise SourceFormatError(f"pointing flag must be 'yes' or 'no', got {excerpt(parts[0].strip())}")
+    labels = tuple(check_label(label) for label in parts[1].split(",") if label.strip())
+    utterance = _clean_utterance(parts[2])
     if not utterance:
         raise SourceFormatError("the utterance after the second '|' is empty")
     return Source(pointing=flag == "yes", labels=labels, utterance=utterance)
@@ -100,22 +164,22 @@ class Response:
     slots: tuple[str, ...] = field(default_factory=tuple)
 
 
-_ARG_RE = re.compile(r"^#?[a-z0-9][a-z0-9 '\-./&:]*$|^#$")
+_ARG_RE = re.compile(r"#?[a-z0-9][a-z0-9 '\-./&:]*|#")
 
 
 def _parse_call(text: str, *, allow_bare_hash: bool) -> ApiCall:
     stripped = text.strip()
     verb, _, rest = stripped.partition(" ")
     if verb not in verb_classes():
-        raise TargetGrammarError(f"unknown verb {verb!r} in {stripped!r}")
+        raise TargetGrammarError(f"unknown verb {excerpt(verb)} in {excerpt(stripped)}")
     args = tuple(arg.strip() for arg in rest.split(","))
     if not rest.strip() or len(args) > 2 or any(not arg for arg in args):
-        raise TargetGrammarError(f"an API call needs one or two arguments: {stripped!r}")
+        raise TargetGrammarError(f"an API call needs one or two arguments: {excerpt(stripped)}")
     for arg in args:
-        if not _ARG_RE.match(arg) or (arg == "#" and not allow_bare_hash) or "  " in arg:
-            raise TargetGrammarError(f"malformed argument {arg!r} in {stripped!r}")
+        if not _ARG_RE.fullmatch(arg) or (arg == "#" and not allow_bare_hash) or "  " in arg:
+            raise TargetGrammarError(f"malformed argument {excerpt(arg)} in {excerpt(stripped)}")
     if sum(arg.startswith("#") for arg in args) > 1:
-        raise TargetGrammarError(f"at most one '#' argument is allowed: {stripped!r}")
+        raise TargetGrammarError(f"at most one '#' argument is allowed: {excerpt(stripped)}")
     return ApiCall(verb=verb, args=args)
 
 

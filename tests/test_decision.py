@@ -137,3 +137,12 @@ def test_misplaced_hash_moves_to_the_argument_that_names_the_pointed_object():
 def test_misplaced_hash_on_an_object_seen_twice_asks_which():
     d = decide(True, ["bowl", "bowl"], "insert #apple, bowl")
     assert d.text == "I see multiple bowls. Which bowl do you mean?"
+
+
+def test_decide_never_renders_an_ungrammatical_target():
+    from dialog_agent.nlu_io import TargetGrammarError
+
+    with pytest.raises(TargetGrammarError):
+        decide(True, ["cup'; drop table"], "carry #")
+    with pytest.raises(TargetGrammarError):
+        decide(True, ["#cup"], "carry #")

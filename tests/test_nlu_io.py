@@ -53,3 +53,43 @@ def test_bad_targets_raise(bad):
 
 def test_meaning_allows_bare_hash():
     assert parse_meaning("carry #").args == ("#",)
+
+
+@pytest.mark.parametrize("label, reason", [
+    ("cup'; drop table turns;--", "holds ';'"),
+    ("{x}", "holds '{'"),
+    ("c\x00up", "U+0000"),
+    ("cu\u200bp", "U+200B"),
+    ("#cup", "holds '#'"),
+    ("-cup", "starts with '-'"),
+    ("caf\u00e9", "holds '\u00e9'"),
+    ("x" * 61, "longer than 60 characters"),
+])
+def test_labels_an_api_call_cannot_carry_are_refused(label, reason):
+    with pytest.raises(SourceFormatError, match="label") as caught:
+        parse_source(f"yes | cup, {label} | bring that")
+    assert reason in str(caught.value)
+
+
+def test_a_leading_bom_is_ignored_and_utterance_controls_are_spaces():
+    source = parse_source("\ufeffyes | cup | bring\x00the\u200b cup")
+    assert source.pointing and source.labels == ("cup",)
+    assert source.utterance == "bring the cup"
+
+
+@pytest.mark.parametrize("line", [
+    "maybe" * 100_000 + " | cup | hi",
+    "yes cup " * 100_000,
+    "yes | " + "x" * 100_000 + " | hi",
+    "yes | cup | " + "a" * 100_000,
+])
+def test_error_messages_quote_at_most_about_80_characters(line):
+    with pytest.raises(SourceFormatError) as caught:
+        parse_source(line)
+    assert len(str(caught.value)) < 300
+
+
+def test_target_errors_quote_a_bounded_excerpt():
+    with pytest.raises(TargetGrammarError) as caught:
+        parse_target("carry " + "a;" * 50_000)
+    assert len(str(caught.value)) < 300
