@@ -313,3 +313,54 @@ def test_a_broken_scene_file_is_reported_at_load_time(tmp_path):
         load_story(path)
     assert str(caught.value).startswith(f"{path}:1: scene: ")
     assert "objects[0].bbox: expected 4 numbers x1 y1 x2 y2" in str(caught.value)
+
+
+ALIAS_BOMB = (
+    "scene: kitchen_table\nturns:\n  - user: hi\n    expect_state: &a [x,x,x,x,x,x,x,x,x]\n"
+    "    expect: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a]\n    expect_kind: [*b,*b,*b,*b,*b,*b,*b,*b,*b]\n"
+)
+
+
+@pytest.mark.parametrize("text, expected", [
+    (ALIAS_BOMB, ":5: not valid YAML (aliases (*a) are not allowed)"),
+    ("scene: kitchen_table\nturns:\n  - user: " + "[" * 20000 + "]" * 20000 + "\n",
+     "nested more than 32 levels deep"),
+    ("scene: kitchen_table\nturns:\n  - point: [" + "9" * 5000 + "]\n",
+     ":3: not valid YAML (a number with more than 100 digits)"),
+    ("scene: kitchen_table\nturns:\n  - point: [" + "9" * 60 + "]\n",
+     "turns[0].point: expected a list of object ids"),
+    ("scene: kitchen_table\nturns:\n  - user: hi\n    after: .nan\n",
+     ":4: turns[0].after: expected a number of seconds >= 0"),
+    ("scene: kitchen_table\nturns:\n  - user: hi\n    after: .inf\n", "turns[0].after: expected"),
+    ("scene: kitchen_table\nconfig: {pointing_window_s: .inf}\nturns: [{user: hi}]\n",
+     "config.pointing_window_s: expected a number of seconds > 0"),
+    ("scene: kitchen_table\nconfig: {max_rounds: 1000000}\nturns: [{user: hi}]\n",
+     "config.max_rounds: expected a whole number >= 1 (at most 100)"),
+    ("scene: kitchen_table\nturns:\n  - user: " + "x" * 20000 + "\n", "turns[0].user: expected"),
+    ("scene: kitchen_table\nturns:\n  - 5\n", ":3: turns[0]: expected a mapping with user:"),
+])
+def test_hostile_story_files_fail_fast_with_one_line(tmp_path, text, expected):
+    import time
+
+    path = write(tmp_path, "hostile.yaml", text)
+    start = time.perf_counter()
+    with pytest.raises(StoryError) as caught:
+        load_story(path)
+    assert time.perf_counter() - start < 2.0
+    message = str(caught.value)
+    assert message.startswith(str(path)) and expected in message, message
+    assert "\n" not in message and len(message) < len(str(path)) + 400
+
+
+def test_a_story_that_is_not_utf8_is_one_error_and_the_others_still_run(tmp_path, monkeypatch, capsys):
+    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads: FakeNLU())
+    monkeypatch.setattr("dialog_agent.stories.runner.default_clarifier_factory",
+                        lambda: fake_factory)
+    (tmp_path / "a_utf16.yaml").write_text(WHICH_CUP, encoding="utf-16")
+    (tmp_path / "b_latin1.yaml").write_bytes(WHICH_CUP.replace("cup", "c\xfcp").encode("latin-1"))
+    (tmp_path / "c_bom.yaml").write_bytes("\ufeff".encode() + WHICH_CUP.encode())
+    with pytest.raises(StoryError, match="a_utf16.yaml: expected a UTF-8 text file.*UTF-16"):
+        load_story(tmp_path / "a_utf16.yaml")
+    assert main(["test", str(tmp_path)]) == 1
+    out = capsys.readouterr().out
+    assert "3 stories: 1 passed, 0 failed, 2 errors" in out

@@ -15,7 +15,10 @@ A story file looks like this (see `stories/` for real ones):
         expect_state: resolved
 
 Every error names the file, the line, the field and what was expected, because story files
-are written by hand and a traceback tells their author nothing.
+are written by hand and a traceback tells their author nothing. The fields, their bounds and
+their messages are declared once, in `stories.schema`; this module reads the file within
+limits (`bounded_io`: size, UTF-8, no YAML aliases, nesting depth), validates it against the
+schema, checks the object ids against the scene, and builds the `stories.model` objects.
 """
 from __future__ import annotations
 
@@ -23,13 +26,11 @@ from pathlib import Path
 from typing import Any, Iterable
 
 import yaml
+from pydantic import ValidationError
 
-from dialog_agent.nlu_io import ApiCall, TargetGrammarError, parse_target
+from dialog_agent.bounded_io import BoundedReadError, load_yaml, read_text
+from dialog_agent.schema_errors import first_problem
 from dialog_agent.stories.model import (
-    CLARIFIERS,
-    DIALOG_STATES,
-    NO_OBJECT,
-    TURN_KINDS,
     Expectation,
     PointEvent,
     SceneSpec,
@@ -37,15 +38,10 @@ from dialog_agent.stories.model import (
     StoryConfig,
     StoryTurn,
 )
+from dialog_agent.stories.schema import STORY_EXPECTED, SceneDoc, StoryDoc, TurnDoc
 
 STORY_SUFFIXES = (".yaml", ".yml")
-TOP_LEVEL_KEYS = ("name", "description", "scene", "config", "turns")
-SCENE_KEYS = ("name", "file", "pointed", "pointing")
-CONFIG_KEYS = ("max_rounds", "confirm", "clarifier", "pointing_window_s")
-TURN_KEYS = (
-    "user", "point", "after",
-    "expect", "expect_call", "expect_grounded", "expect_state", "expect_kind",
-)
+MAX_STORY_BYTES = 1 << 20
 
 
 class StoryError(ValueError):
@@ -103,64 +99,51 @@ def find_story_files(paths: Iterable[str | Path]) -> list[Path]:
 
 
 def load_story(path: str | Path) -> Story:
-    """Parse and check one story file."""
+    """Parse and check one story file (StoryError, one line, for anything wrong with it)."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as error:
-        raise StoryError(f"{path}: cannot read the story file ({error.strerror or error})")
-    try:
-        root = yaml.compose(text)
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as error:
-        mark = getattr(error, "problem_mark", None)
-        line = f":{mark.line + 1}" if mark is not None else ""
-        problem = getattr(error, "problem", None) or str(error).splitlines()[0]
-        raise StoryError(f"{path}{line}: not valid YAML ({problem})")
+        root, data = load_yaml(read_text(path, MAX_STORY_BYTES, "story file"))
+    except BoundedReadError as error:
+        message = str(error)
+        if message.startswith("line "):  # `line N: problem` -> `file:N: problem`
+            number, _, message = message[len("line "):].partition(": ")
+            raise StoryError(f"{path}:{number}: {message}") from None
+        raise StoryError(f"{path}: {message}") from None
     return story_from_data(data, path, root)
 
 
 def story_from_data(data: Any, path: Path, root: yaml.Node | None = None) -> Story:
     """Build a Story from already-parsed YAML data (`root` only gives line numbers)."""
     where = _Where(path, root)
-    if not isinstance(data, dict):
-        raise where.error("story", "expected a mapping with the keys scene and turns")
-    _check_keys(data, TOP_LEVEL_KEYS, "story", where)
-    if "scene" not in data:
-        raise where.error("scene", "missing: expected a demo scene name or a scene JSON path")
-    if "turns" not in data:
-        raise where.error("turns", "missing: expected a list of turns")
-    name = data.get("name", path.stem)
-    if not isinstance(name, str) or not name.strip():
-        raise where.error("name", "expected a non-empty string", "name")
-    description = data.get("description", "")
-    if not isinstance(description, str):
-        raise where.error("description", "expected a string", "description")
-    scene = _scene(data["scene"], path, where)
-    config = _config(data.get("config") or {}, where)
-    turns = _turns(data["turns"], _scene_ids(scene, where), where)
+    try:
+        doc = StoryDoc.model_validate(data)
+    except ValidationError as error:
+        problem = first_problem(error, StoryDoc, "story", STORY_EXPECTED)
+        raise where.error(problem.field, problem.message, *problem.loc) from None
+    name = doc.name.strip() if doc.name is not None else path.stem
+    scene = _scene(doc.scene, path, where)
+    ids = _scene_ids(scene, where)
+    turns = tuple(_turn(turn, index, ids, where) for index, turn in enumerate(doc.turns))
     return Story(
-        name=name.strip(), path=path, scene=scene, config=config, turns=turns,
-        description=description.strip(),
+        name=name, path=path, scene=scene, config=StoryConfig(**_given(doc.config)),
+        turns=turns, description=doc.description.strip(),
     )
 
 
-def _check_keys(mapping: dict, allowed: tuple[str, ...], field: str, where: _Where,
-                *keys: str | int) -> None:
-    for key in mapping:
-        if key not in allowed:
-            raise where.error(
-                f"{field}.{key}" if field != "story" else str(key),
-                f"unknown field; expected one of {', '.join(allowed)}",
-                *keys, str(key),
-            )
+def _given(doc) -> dict[str, Any]:
+    """The fields a document sets (the rest keep the defaults of the model dataclass)."""
+    return {key: getattr(doc, key) for key in doc.model_fields_set}
 
 
 def _resolve_scene_path(value: str, story_path: Path, where: _Where, *keys: str) -> tuple[Path, str]:
     """A demo scene name ("kitchen_table") or a JSON path relative to the story file."""
     if value.endswith(".json") or "/" in value or "\\" in value:
-        scene_path = (story_path.parent / value).resolve()
-        if not scene_path.is_file():
+        try:
+            scene_path = (story_path.parent / value).resolve()
+            exists = scene_path.is_file()
+        except (OSError, ValueError) as error:  # a NUL byte, a name too long
+            raise where.error("scene", f"unusable scene path ({error})", *keys) from None
+        if not exists:
             raise where.error("scene", f"scene file {scene_path} does not exist", *keys)
         return scene_path, scene_path.stem
     from dialog_agent.scenes import demo_scene_path, list_demo_scenes
@@ -168,34 +151,16 @@ def _resolve_scene_path(value: str, story_path: Path, where: _Where, *keys: str)
     names = list_demo_scenes()
     if value not in names:
         raise where.error(
-            "scene", f"unknown demo scene {value!r}; expected one of {', '.join(names)} "
+            "scene", f"unknown demo scene {value[:80]!r}; expected one of {', '.join(names)} "
             "or a path to a scene .json file", *keys,
         )
     return Path(demo_scene_path(value)), value
 
 
-def _scene(value: Any, story_path: Path, where: _Where) -> SceneSpec:
-    if isinstance(value, str) and value.strip():
-        path, name = _resolve_scene_path(value.strip(), story_path, where, "scene")
-        return SceneSpec(path=path, name=name)
-    if not isinstance(value, dict):
-        raise where.error(
-            "scene", "expected a demo scene name, a scene JSON path, or a mapping with "
-            "name|file and optional pointed/pointing", "scene",
-        )
-    _check_keys(value, SCENE_KEYS, "scene", where, "scene")
-    source = value.get("name", value.get("file"))
-    if ("name" in value) == ("file" in value) or not isinstance(source, str):
-        raise where.error("scene", "expected exactly one of name (demo scene) or file (JSON path)",
-                          "scene")
+def _scene(doc: SceneDoc, story_path: Path, where: _Where) -> SceneSpec:
+    source = doc.name if doc.name is not None else doc.file
     path, name = _resolve_scene_path(source.strip(), story_path, where, "scene")
-    pointed = None
-    if "pointed" in value:
-        pointed = _ids(value["pointed"], "scene.pointed", where, "scene", "pointed")
-    pointing = value.get("pointing")
-    if pointing is not None and not isinstance(pointing, bool):
-        raise where.error("scene.pointing", "expected true or false", "scene", "pointing")
-    return SceneSpec(path=path, name=name, pointed=pointed, pointing=pointing)
+    return SceneSpec(path=path, name=name, pointed=doc.pointed, pointing=doc.pointing)
 
 
 def _scene_ids(scene: SceneSpec, where: _Where) -> frozenset[int]:
@@ -216,131 +181,25 @@ def _scene_ids(scene: SceneSpec, where: _Where) -> frozenset[int]:
 
 
 def _unknown_ids_message(unknown: list[int], ids: frozenset[int]) -> str:
-    return (f"no object with id {', '.join(map(str, unknown))} in the scene; "
-            f"expected ids among {', '.join(map(str, sorted(ids)))}")
+    shown = sorted(ids)
+    listed = ", ".join(map(str, shown[:20])) + (f" ... ({len(shown)} ids)" if len(shown) > 20 else "")
+    return (f"no object with id {', '.join(map(str, unknown[:10]))} in the scene; "
+            f"expected ids among {listed}")
 
 
-def _ids(value: Any, field: str, where: _Where, *keys: str | int) -> tuple[int, ...]:
-    if not isinstance(value, list) or not all(
-        isinstance(v, int) and not isinstance(v, bool) for v in value
-    ):
-        raise where.error(field, "expected a list of object ids like [2, 5]", *keys)
-    return tuple(value)
-
-
-def _config(value: Any, where: _Where) -> StoryConfig:
-    if not isinstance(value, dict):
-        raise where.error("config", f"expected a mapping with {', '.join(CONFIG_KEYS)}", "config")
-    _check_keys(value, CONFIG_KEYS, "config", where, "config")
-    config = StoryConfig()
-    max_rounds = value.get("max_rounds", config.max_rounds)
-    if not isinstance(max_rounds, int) or isinstance(max_rounds, bool) or max_rounds < 1:
-        raise where.error("config.max_rounds", "expected a whole number >= 1",
-                          "config", "max_rounds")
-    confirm = value.get("confirm", config.confirm)
-    if not isinstance(confirm, bool):
-        raise where.error("config.confirm", "expected true or false", "config", "confirm")
-    clarifier = value.get("clarifier", config.clarifier)
-    if clarifier not in CLARIFIERS:
-        raise where.error("config.clarifier", f"expected one of {', '.join(CLARIFIERS)}",
-                          "config", "clarifier")
-    window = value.get("pointing_window_s", config.pointing_window_s)
-    if not isinstance(window, (int, float)) or isinstance(window, bool) or window <= 0:
-        raise where.error("config.pointing_window_s", "expected a number of seconds > 0",
-                          "config", "pointing_window_s")
-    return StoryConfig(max_rounds=max_rounds, confirm=confirm, clarifier=clarifier,
-                       pointing_window_s=float(window))
-
-
-def _turns(value: Any, scene_ids: frozenset[int], where: _Where) -> tuple[StoryTurn, ...]:
-    if not isinstance(value, list) or not value:
-        raise where.error("turns", "expected a non-empty list of turns", "turns")
-    return tuple(_turn(item, index, scene_ids, where) for index, item in enumerate(value))
-
-
-def _turn(item: Any, index: int, scene_ids: frozenset[int], where: _Where) -> StoryTurn:
-    field = f"turns[{index}]"
+def _turn(doc: TurnDoc, index: int, scene_ids: frozenset[int], where: _Where) -> StoryTurn:
     keys = ("turns", index)
-    if not isinstance(item, dict):
-        raise where.error(field, "expected a mapping with user: or point: and expectations", *keys)
-    _check_keys(item, TURN_KEYS, field, where, *keys)
-    if ("user" in item) == ("point" in item):
-        raise where.error(field, "expected exactly one of user: (an utterance) or point: "
-                          "(a perception event)", *keys)
-    user = None
     point = None
-    if "user" in item:
-        user = item["user"]
-        if not isinstance(user, str):
-            raise where.error(f"{field}.user", "expected the utterance as a string",
-                              *keys, "user")
-    else:
-        point = _point(item["point"], f"{field}.point", scene_ids, where, *keys, "point")
-    after = item.get("after", 0.0)
-    if not isinstance(after, (int, float)) or isinstance(after, bool) or after < 0:
-        raise where.error(f"{field}.after", "expected a number of seconds >= 0", *keys, "after")
-    return StoryTurn(
-        index=index, line=where.line_of(*keys), after=float(after), user=user, point=point,
-        expect=_expectation(item, field, where, keys),
-    )
-
-
-def _point(value: Any, field: str, scene_ids: frozenset[int], where: _Where,
-           *keys: str | int) -> PointEvent:
-    if value is None or (isinstance(value, str) and value.strip().lower() == "none") or value is False:
-        return PointEvent(pointing=False)
-    if isinstance(value, int) and not isinstance(value, bool):
-        value = [value]
-    if not isinstance(value, list):
-        raise where.error(field, "expected a list of object ids like [2, 5], [] (a gesture "
-                          "that hits nothing) or none (no gesture)", *keys)
-    ids = _ids(value, field, where, *keys)
-    unknown = [i for i in ids if i not in scene_ids]
-    if unknown:
-        raise where.error(field, _unknown_ids_message(unknown, scene_ids), *keys)
-    return PointEvent(pointing=True, ids=ids)
-
-
-def _expectation(item: dict, field: str, where: _Where, keys: tuple[str | int, ...]) -> Expectation:
-    text = item.get("expect")
-    if text is not None and not isinstance(text, str):
-        raise where.error(f"{field}.expect", "expected the exact reply as a string",
-                          *keys, "expect")
-    call = item.get("expect_call")
-    if call is not None:
-        if not isinstance(call, str):
-            raise where.error(f"{field}.expect_call", "expected an API call like 'carry #cup'",
-                              *keys, "expect_call")
-        try:
-            parsed = parse_target(call)
-        except TargetGrammarError as error:
-            raise where.error(f"{field}.expect_call", f"expected an API call like 'carry #cup' "
-                              f"({error})", *keys, "expect_call")
-        if not isinstance(parsed, ApiCall):
-            raise where.error(f"{field}.expect_call", "expected an API call, got one of the "
-                              "responses (use expect: for replies)", *keys, "expect_call")
-        call = parsed.format()
-    grounded: int | str | None = None
-    if "expect_grounded" in item:
-        raw = item["expect_grounded"]
-        if raw is None or (isinstance(raw, str) and raw.strip().lower() == NO_OBJECT):
-            grounded = NO_OBJECT
-        elif isinstance(raw, int) and not isinstance(raw, bool):
-            grounded = raw
+    if "point" in doc.model_fields_set:
+        if doc.point is None:
+            point = PointEvent(pointing=False)
         else:
-            raise where.error(f"{field}.expect_grounded", "expected an object id or none",
-                              *keys, "expect_grounded")
-    state = item.get("expect_state")
-    if state is not None:
-        state = str(state).strip().lower()
-        if state not in DIALOG_STATES:
-            raise where.error(f"{field}.expect_state", f"expected one of {', '.join(DIALOG_STATES)}",
-                              *keys, "expect_state")
-    kind = None
-    if "expect_kind" in item:  # a YAML null (`expect_kind: ~`) also means "no reply"
-        raw_kind = item["expect_kind"]
-        kind = "none" if raw_kind is None else str(raw_kind).strip().lower()
-        if kind not in TURN_KINDS:
-            raise where.error(f"{field}.expect_kind", f"expected one of {', '.join(TURN_KINDS)}",
-                              *keys, "expect_kind")
-    return Expectation(text=text, call=call, grounded=grounded, state=state, kind=kind)
+            unknown = [i for i in doc.point if i not in scene_ids]
+            if unknown:
+                raise where.error(f"turns[{index}].point", _unknown_ids_message(unknown, scene_ids),
+                                  *keys, "point")
+            point = PointEvent(pointing=True, ids=doc.point)
+    expect = Expectation(text=doc.expect, call=doc.expect_call, grounded=doc.expect_grounded,
+                         state=doc.expect_state, kind=doc.expect_kind)
+    return StoryTurn(index=index, line=where.line_of(*keys), after=float(doc.after),
+                     user=doc.user, point=point, expect=expect)

@@ -1,0 +1,142 @@
+"""Reading hand-written files (stories, scenes) with limits, so bad input fails fast.
+
+A story or scene file is written by a person or a script and may be anything: a UTF-16 file,
+a 478-byte YAML alias bomb that expands to gigabytes, 100,000 nested brackets, a 5000-digit
+number. Each of these becomes one `BoundedReadError` line here, in time linear in the file
+size, instead of a traceback, a hang or a MemoryError further on.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+MAX_DEPTH = 32  # nesting of lists/mappings; real files use 4
+MAX_NODES = 1_000_000  # YAML nodes in one document
+
+
+class BoundedReadError(ValueError):
+    """A file that is too large, not UTF-8, or not parseable within the limits (one line)."""
+
+
+def read_text(path: Path, max_bytes: int, what: str) -> str:
+    """The file as text, refused when larger than `max_bytes` or not UTF-8 (a BOM is fine)."""
+    try:
+        size = path.stat().st_size
+        if size > max_bytes:
+            raise BoundedReadError(
+                f"{what} is {size} bytes; at most {max_bytes} are accepted"
+            )
+        data = path.read_bytes()
+    except OSError as error:
+        raise BoundedReadError(f"cannot read the {what} ({error.strerror or error})") from None
+    if len(data) > max_bytes:  # grew while we looked
+        raise BoundedReadError(f"{what} is over {max_bytes} bytes")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        hint = " (it looks like UTF-16: save it as UTF-8)" if data[:2] in (b"\xff\xfe", b"\xfe\xff") else ""
+        raise BoundedReadError(
+            f"expected a UTF-8 text file, byte 0x{data[error.start]:02x} at offset "
+            f"{error.start} is not UTF-8{hint}"
+        ) from None
+
+
+class _LimitedLoader(yaml.SafeLoader):
+    """SafeLoader that refuses aliases (`*name`) and bounds depth and node count; anchors
+    alone are harmless, an alias is how a tiny file expands exponentially."""
+
+    def __init__(self, stream: str) -> None:
+        super().__init__(stream)
+        self._depth = 0
+        self._nodes = 0
+
+    def compose_node(self, parent, index):  # noqa: ANN001 (yaml's signature)
+        event = self.peek_event()
+        if isinstance(event, yaml.AliasEvent):
+            raise yaml.composer.ComposerError(
+                None, None, f"aliases (*{event.anchor}) are not allowed", event.start_mark
+            )
+        self._nodes += 1
+        if self._nodes > MAX_NODES:
+            raise yaml.composer.ComposerError(
+                None, None, f"more than {MAX_NODES} values", event.start_mark
+            )
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH:
+                raise yaml.composer.ComposerError(
+                    None, None, f"nested more than {MAX_DEPTH} levels deep", event.start_mark
+                )
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+
+MAX_DIGITS = 100  # of a YAML integer: int() of thousands of digits is slow, then refused
+
+
+def _construct_int(loader: _LimitedLoader, node: yaml.ScalarNode) -> int:
+    if len(node.value) > MAX_DIGITS:
+        raise yaml.constructor.ConstructorError(
+            None, None, f"a number with more than {MAX_DIGITS} digits", node.start_mark)
+    return yaml.SafeLoader.construct_yaml_int(loader, node)
+
+
+_LimitedLoader.add_constructor("tag:yaml.org,2002:int", _construct_int)
+
+
+def load_yaml(text: str) -> tuple[yaml.Node | None, Any]:
+    """(node tree for line numbers, data) of one YAML document; BoundedReadError naming
+    the line on a syntax error, an alias, too deep a nesting, or a number out of range."""
+    loader = _LimitedLoader(text)
+    try:
+        root = loader.get_single_node()
+        data = loader.construct_document(root) if root is not None else None
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        line = f"line {mark.line + 1}: " if mark is not None else ""
+        problem = getattr(error, "problem", None) or str(error).splitlines()[0]
+        raise BoundedReadError(f"{line}not valid YAML ({problem})") from None
+    except (ValueError, OverflowError) as error:  # e.g. int() of a 5000-digit number
+        raise BoundedReadError(f"not valid YAML (a value out of range: {str(error)[:80]})") from None
+    except RecursionError:
+        raise BoundedReadError(f"not valid YAML (nested more than {MAX_DEPTH} levels deep)") from None
+    finally:
+        loader.dispose()
+    return root, data
+
+
+def load_json(text: str) -> Any:
+    """Parsed JSON; BoundedReadError on a syntax error (with line and column), nesting
+    deeper than MAX_DEPTH, or a number Python refuses (over 4300 digits)."""
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as error:
+        raise BoundedReadError(
+            f"line {error.lineno} column {error.colno}: invalid JSON ({error.msg})"
+        ) from None
+    except RecursionError:
+        raise BoundedReadError(f"invalid JSON (nested more than {MAX_DEPTH} levels deep)") from None
+    except ValueError as error:
+        raise BoundedReadError(f"invalid JSON ({str(error)[:80]})") from None
+    if _depth(data) > MAX_DEPTH:
+        raise BoundedReadError(f"invalid JSON (nested more than {MAX_DEPTH} levels deep)")
+    return data
+
+
+def _depth(value: Any) -> int:
+    """Nesting depth, iteratively (no recursion limit), stopping early past MAX_DEPTH."""
+    deepest = 0
+    stack = [(value, 1)]
+    while stack:
+        item, depth = stack.pop()
+        if isinstance(item, (dict, list)):
+            deepest = max(deepest, depth)
+            if depth > MAX_DEPTH:
+                return depth
+            children = item.values() if isinstance(item, dict) else item
+            stack.extend((child, depth + 1) for child in children if isinstance(child, (dict, list)))
+    return deepest
