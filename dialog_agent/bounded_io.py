@@ -111,7 +111,8 @@ def load_yaml(text: str) -> tuple[yaml.Node | None, Any]:
 
 def load_json(text: str) -> Any:
     """Parsed JSON; BoundedReadError on a syntax error (with line and column), nesting
-    deeper than MAX_DEPTH, or a number Python refuses (over 4300 digits)."""
+    deeper than the interpreter allows, or a number Python refuses (over 4300 digits).
+    (Only the nesting the caller's schema declares is accepted after that.)"""
     try:
         data = json.loads(text)
     except json.JSONDecodeError as error:
@@ -119,24 +120,7 @@ def load_json(text: str) -> Any:
             f"line {error.lineno} column {error.colno}: invalid JSON ({error.msg})"
         ) from None
     except RecursionError:
-        raise BoundedReadError(f"invalid JSON (nested more than {MAX_DEPTH} levels deep)") from None
+        raise BoundedReadError("invalid JSON (nested too deeply)") from None
     except ValueError as error:
         raise BoundedReadError(f"invalid JSON ({str(error)[:80]})") from None
-    if _depth(data) > MAX_DEPTH:
-        raise BoundedReadError(f"invalid JSON (nested more than {MAX_DEPTH} levels deep)")
     return data
-
-
-def _depth(value: Any) -> int:
-    """Nesting depth, iteratively (no recursion limit), stopping early past MAX_DEPTH."""
-    deepest = 0
-    stack = [(value, 1)]
-    while stack:
-        item, depth = stack.pop()
-        if isinstance(item, (dict, list)):
-            deepest = max(deepest, depth)
-            if depth > MAX_DEPTH:
-                return depth
-            children = item.values() if isinstance(item, dict) else item
-            stack.extend((child, depth + 1) for child in children if isinstance(child, (dict, list)))
-    return deepest

@@ -63,7 +63,10 @@ def quote(value: Any, limit: int = _QUOTE_CHARS) -> str:
     """`repr(value)` cut to about `limit` characters (a bad value may be huge)."""
     if isinstance(value, (list, dict, tuple)) and len(value) > limit:
         return f"a {type(value).__name__} of {len(value)} items"
-    text = repr(value)
+    try:
+        text = repr(value)
+    except RecursionError:
+        return f"a deeply nested {type(value).__name__}"
     return text if len(text) <= limit else text[:limit] + "..."
 
 

@@ -128,3 +128,46 @@ def test_provider_rejects_unknown_ids_naming_the_valid_ones(tmp_path):
     provider = SceneFileProvider(write(tmp_path, GOOD))
     with pytest.raises(ValueError, match=r"no object with id 7 .*valid ids: 1, 2, 3"):
         provider.point([2, 7], at=1.0)
+
+
+@pytest.mark.parametrize("text, message", [
+    ("[" * 100_000 + "]" * 100_000, "invalid JSON (nested too deeply)"),
+    ('{"objects": [{"id": ' + "9" * 5000 + ', "label": "cup", "bbox": [1, 2, 3, 4]}]}',
+     "invalid JSON (Exceeds the limit"),
+    ('{"objects": [{"id": ' + "9" * 50 + ', "label": "cup", "bbox": [1, 2, 3, 4]}]}',
+     "objects[0].id: expected a non-negative integer"),
+    ('{"objects": [{"id": 1, "label": "cup", "bbox": [1, 2, NaN, 4]}]}',
+     "objects[0].bbox: expected 4 numbers"),
+    ('{"objects": [{"id": 1, "label": "cup", "bbox": [1, 2, 3, 4], "score": Infinity}]}',
+     "objects[0].score: expected a number between 0 and 1"),
+    ('{"objects": [{"id": 1, "label": "cup", "bbox": [1, 2, 3, 4], '
+     '"attributes": {"colour": ' + "[" * 500 + "]" * 500 + '}}]}', "objects[0].attributes: expected"),
+    ('{"objects": [], "pointed": [' + ", ".join(["1"] * 5000) + ']}',
+     "pointed[0]: expected the id of an object (valid ids: none), got 1"),
+])
+def test_hostile_scene_files_are_one_bounded_line(tmp_path, text, message):
+    path = write(tmp_path, text)
+    with pytest.raises(SceneFileError) as error:
+        load_scene(path)
+    text = str(error.value)
+    assert message in text and str(path) in text
+    assert "\n" not in text and len(text) < len(str(path)) + 300
+
+
+def test_a_scene_that_is_not_utf8_is_one_line(tmp_path):
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(GOOD), encoding="utf-16")
+    with pytest.raises(SceneFileError, match="expected a UTF-8 text file.*UTF-16"):
+        load_scene(path)
+
+
+def test_a_large_scene_loads_in_linear_time(tmp_path):
+    import time
+
+    objects = [{"id": i, "label": "cup", "bbox": [i, 1, i + 5, 9]} for i in range(40_000)]
+    path = write(tmp_path, {"objects": objects, "pointed": list(range(0, 40_000, 2))}, image=False)
+    start = time.perf_counter()
+    scene = load_scene(path)
+    provider = SceneFileProvider(scene)
+    assert len(provider.poll(0.0).candidates) == 20_000
+    assert time.perf_counter() - start < 5.0  # quadratic loading took 30 s

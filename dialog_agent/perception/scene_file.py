@@ -10,28 +10,102 @@ The scene file is the contract between the demo scenes, the chat and the stories
 
 Why so strict: a typo in a hand-written scene ("lable", a 3-number box, a pointed id that
 does not exist) would otherwise show up much later as a puzzling dialog. Every error names
-the file, the field and what was expected, in one line.
+the file, the field and what was expected, in one line. The fields are declared once, as a
+pydantic schema (`SceneDoc`), whose descriptions are the messages; the file is read within
+limits (`bounded_io`: size, UTF-8, nesting depth) and loads in time linear in its size.
 """
 from __future__ import annotations
 
-import json
-import math
 from collections import deque
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from pathlib import Path
-from typing import Any, Iterable, Sequence
+from typing import Annotated, Any, ClassVar, Iterable, Sequence
 
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, ValidationError
+from pydantic_core import PydanticCustomError
+
+from dialog_agent.bounded_io import BoundedReadError, load_json, read_text
 from dialog_agent.cache import CacheEntry
 from dialog_agent.labels import COCO_LABELS
 from dialog_agent.perception.base import PointingUpdate
+from dialog_agent.schema_errors import SCHEMA_MESSAGE, first_problem, quote
 
-TOP_LEVEL_FIELDS = ("image", "objects", "pointing", "pointed", "name", "description",
-                    "width", "height")
-OBJECT_FIELDS = ("id", "label", "bbox", "attributes", "score")
+MAX_SCENE_BYTES = 32 << 20
+MAX_OBJECTS = 100_000
+MAX_ID = 2**31 - 1
+MAX_ATTRIBUTES = 32
+MAX_TEXT = 10_000
+
+_STRICT = ConfigDict(strict=True, extra="forbid", frozen=True)
+Scalar = str | bool | int | float
 
 
 class SceneFileError(ValueError):
     """A scene file that cannot be used; the message is one line: `FILE: FIELD: expected ...`."""
+
+
+def _coco_label(value: Any) -> str:
+    """A COCO label, lower case with single spaces ("Cup" is "cup")."""
+    if value in _LABELS:
+        return value
+    if isinstance(value, str) and len(value) <= 100:
+        label = " ".join(value.split()).lower()
+        if label in _LABELS:
+            return label
+    raise PydanticCustomError(SCHEMA_MESSAGE, "expected a COCO label (e.g. cup, bowl, apple), got {got}",
+                              {"got": quote(value)})
+
+
+_LABELS = frozenset(COCO_LABELS)
+
+
+def _ordered_box(box: list[float]) -> tuple[float, float, float, float]:
+    x1, y1, x2, y2 = box
+    if not (x1 < x2 and y1 < y2):
+        raise PydanticCustomError(SCHEMA_MESSAGE, "expected x1 < x2 and y1 < y2, got {got}",
+                                  {"got": quote(box)})
+    if x1 < 0 or y1 < 0:
+        raise PydanticCustomError(SCHEMA_MESSAGE, "expected pixel coordinates >= 0, got {got}",
+                                  {"got": quote(box)})
+    return x1, y1, x2, y2
+
+
+class ObjectDoc(BaseModel):
+    """One object on the table."""
+
+    EXPECTED: ClassVar[str] = 'an object {"id", "label", "bbox"}'
+    model_config = _STRICT
+    id: int = Field(ge=0, le=MAX_ID, description="a non-negative integer")
+    label: Annotated[str, BeforeValidator(_coco_label)] = Field(description="a COCO label such as \"cup\"")
+    bbox: Annotated[list[Annotated[float, Field(allow_inf_nan=False)]], AfterValidator(_ordered_box)] = Field(
+        min_length=4, max_length=4, description="4 numbers x1 y1 x2 y2")
+    attributes: dict[str, Scalar] = Field(
+        default_factory=dict, max_length=MAX_ATTRIBUTES,
+        description='an object such as {"colour": "red"} (at most 32 names with a string, '
+                    'number or true/false each)')
+    score: float = Field(1.0, ge=0.0, le=1.0, allow_inf_nan=False,
+                         description="a number between 0 and 1")
+
+
+class SceneDoc(BaseModel):
+    """A whole scene file."""
+
+    model_config = _STRICT
+    image: str | None = Field(None, min_length=1, max_length=1000, pattern=r"\S",
+                              description="an image file name")
+    objects: list[ObjectDoc] = Field(max_length=MAX_OBJECTS,
+                                     description=f"a list of objects (at most {MAX_OBJECTS})")
+    pointing: bool = Field(None, description="true or false")
+    pointed: list[Annotated[int, Field(ge=0, le=MAX_ID)]] = Field(
+        default_factory=list, max_length=MAX_OBJECTS, description="a list of object ids")
+    name: str = Field(None, max_length=1000, description="a string")
+    description: str = Field(None, max_length=MAX_TEXT, description="a string")
+    width: int = Field(None, gt=0, le=1_000_000, description="a positive integer")
+    height: int = Field(None, gt=0, le=1_000_000, description="a positive integer")
+
+
+SCENE_EXPECTED = 'a JSON object with "objects"'
 
 
 @dataclass(frozen=True)
@@ -46,75 +120,35 @@ class Scene:
     name: str = ""
     extra: dict[str, Any] = field(default_factory=dict)
 
-    def object(self, object_id: int) -> CacheEntry:
-        for entry in self.objects:
-            if entry.id == object_id:
-                return entry
-        raise KeyError(object_id)
+    @cached_property
+    def _by_id(self) -> dict[int, CacheEntry]:
+        return {entry.id: entry for entry in self.objects}
 
-    @property
+    def object(self, object_id: int) -> CacheEntry:
+        return self._by_id[object_id]
+
+    @cached_property
     def ids(self) -> tuple[int, ...]:
         return tuple(entry.id for entry in self.objects)
 
     def candidates(self, ids: Iterable[int]) -> tuple[CacheEntry, ...]:
         """The entries for `ids`, in that order; ValueError naming the unknown ids."""
         ids = list(ids)
-        unknown = [i for i in ids if i not in self.ids]
+        unknown = [i for i in ids if i not in self._by_id]
         if unknown:
-            valid = ", ".join(str(i) for i in self.ids) or "none"
+            valid = _id_list(self.ids)
             raise ValueError(
-                f"no object with id {', '.join(str(i) for i in unknown)} in scene "
+                f"no object with id {', '.join(str(i) for i in unknown[:10])} in scene "
                 f"{self.path.name} (valid ids: {valid})"
             )
-        return tuple(self.object(i) for i in ids)
+        return tuple(self._by_id[i] for i in ids)
 
 
-def _is_number(value: Any) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
-
-
-def _is_int(value: Any) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool)
-
-
-def _parse_object(where: str, raw: Any, image: str | None) -> CacheEntry:
-    def fail(field_name: str, expected: str) -> SceneFileError:
-        return SceneFileError(f"{where}.{field_name}: {expected}")
-
-    if not isinstance(raw, dict):
-        raise SceneFileError(f"{where}: expected an object {{\"id\", \"label\", \"bbox\"}}, "
-                             f"got {type(raw).__name__}")
-    for key in raw:
-        if key not in OBJECT_FIELDS:
-            raise fail(key, f"unknown field (expected one of {', '.join(OBJECT_FIELDS)})")
-    for key in ("id", "label", "bbox"):
-        if key not in raw:
-            raise fail(key, "missing (every object needs id, label and bbox)")
-    if not _is_int(raw["id"]) or raw["id"] < 0:
-        raise fail("id", f"expected a non-negative integer, got {raw['id']!r}")
-    label = raw["label"]
-    if not isinstance(label, str) or not label.strip():
-        raise fail("label", f"expected a COCO label such as \"cup\", got {label!r}")
-    label = " ".join(label.split()).lower()
-    if label not in COCO_LABELS:
-        raise fail("label", f"expected a COCO label (e.g. cup, bowl, apple), got {raw['label']!r}")
-    bbox = raw["bbox"]
-    if not isinstance(bbox, list) or len(bbox) != 4 or not all(_is_number(v) for v in bbox):
-        raise fail("bbox", f"expected 4 numbers x1 y1 x2 y2, got {bbox!r}")
-    x1, y1, x2, y2 = (float(v) for v in bbox)
-    if not (x1 < x2 and y1 < y2):
-        raise fail("bbox", f"expected x1 < x2 and y1 < y2, got {bbox!r}")
-    if x1 < 0 or y1 < 0:
-        raise fail("bbox", f"expected pixel coordinates >= 0, got {bbox!r}")
-    attributes = raw.get("attributes", {})
-    if not isinstance(attributes, dict):
-        raise fail("attributes", f"expected an object such as {{\"colour\": \"red\"}}, "
-                                 f"got {attributes!r}")
-    score = raw.get("score", 1.0)
-    if not _is_number(score) or not 0.0 <= score <= 1.0:
-        raise fail("score", f"expected a number between 0 and 1, got {score!r}")
-    return CacheEntry(id=raw["id"], label=label, bbox=(x1, y1, x2, y2), score=float(score),
-                      image=image, attributes=dict(attributes))
+def _id_list(ids: Iterable[int], limit: int = 20) -> str:
+    """`1, 2, 3`, or the first `limit` ids and the count (a scene may hold thousands)."""
+    ids = sorted(ids)
+    shown = ", ".join(str(i) for i in ids[:limit]) or "none"
+    return shown if len(ids) <= limit else f"{shown} ... ({len(ids)} ids)"
 
 
 def load_scene(path: str | Path) -> Scene:
@@ -124,71 +158,47 @@ def load_scene(path: str | Path) -> Scene:
     if not path.is_file():
         raise SceneFileError(f"{name}: no such scene file")
     try:
-        raw = json.loads(path.read_text(encoding="utf-8"))
-    except UnicodeDecodeError:
-        raise SceneFileError(f"{name}: expected a UTF-8 JSON text file") from None
-    except json.JSONDecodeError as error:
-        raise SceneFileError(
-            f"{name}: line {error.lineno} column {error.colno}: invalid JSON ({error.msg})"
-        ) from None
-    if not isinstance(raw, dict):
-        raise SceneFileError(f"{name}: expected a JSON object with \"objects\", "
-                             f"got {type(raw).__name__}")
-    for key in raw:
-        if key not in TOP_LEVEL_FIELDS:
-            raise SceneFileError(
-                f"{name}: {key}: unknown field (expected one of {', '.join(TOP_LEVEL_FIELDS)})"
-            )
+        raw = load_json(read_text(path, MAX_SCENE_BYTES, "scene file"))
+    except BoundedReadError as error:
+        raise SceneFileError(f"{name}: {error}") from None
+    try:
+        doc = SceneDoc.model_validate(raw)
+    except ValidationError as error:
+        problem = first_problem(error, SceneDoc, "", SCENE_EXPECTED)
+        place = f"{problem.field}: " if problem.field else ""
+        raise SceneFileError(f"{name}: {place}{problem.message}") from None
 
     image: Path | None = None
-    if raw.get("image") is not None:
-        if not isinstance(raw["image"], str) or not raw["image"].strip():
-            raise SceneFileError(f"{name}: image: expected an image file name, "
-                                 f"got {raw['image']!r}")
-        image = (path.parent / raw["image"]).resolve()
+    if doc.image is not None:
+        image = (path.parent / doc.image).resolve()
         if not image.is_file():
-            raise SceneFileError(f"{name}: image: file {raw['image']!r} does not exist "
+            raise SceneFileError(f"{name}: image: file {quote(doc.image)} does not exist "
                                  f"(looked in {path.parent})")
-
-    if "objects" not in raw:
-        raise SceneFileError(f"{name}: objects: missing (expected a list of objects)")
-    if not isinstance(raw["objects"], list):
-        raise SceneFileError(f"{name}: objects: expected a list of objects, "
-                             f"got {type(raw['objects']).__name__}")
     image_str = str(image) if image else None
-    objects = [
-        _parse_object(f"{name}: objects[{i}]", item, image_str)
-        for i, item in enumerate(raw["objects"])
-    ]
     seen: set[int] = set()
-    for i, entry in enumerate(objects):
-        if entry.id in seen:
+    for i, item in enumerate(doc.objects):
+        if item.id in seen:
             raise SceneFileError(f"{name}: objects[{i}].id: expected a unique id, "
-                                 f"{entry.id} is used twice")
-        seen.add(entry.id)
-
-    pointed_raw = raw.get("pointed", [])
-    if not isinstance(pointed_raw, list) or not all(_is_int(v) for v in pointed_raw):
-        raise SceneFileError(f"{name}: pointed: expected a list of object ids, got {pointed_raw!r}")
-    for i, object_id in enumerate(pointed_raw):
+                                 f"{item.id} is used twice")
+        seen.add(item.id)
+    objects = tuple(
+        CacheEntry(id=item.id, label=item.label, bbox=item.bbox, score=item.score,
+                   image=image_str, attributes=item.attributes)
+        for item in doc.objects
+    )
+    listed: set[int] = set()
+    for i, object_id in enumerate(doc.pointed):
         if object_id not in seen:
-            valid = ", ".join(str(v) for v in sorted(seen)) or "none"
             raise SceneFileError(f"{name}: pointed[{i}]: expected the id of an object "
-                                 f"(valid ids: {valid}), got {object_id}")
-        if object_id in pointed_raw[:i]:
+                                 f"(valid ids: {_id_list(seen)}), got {object_id}")
+        if object_id in listed:
             raise SceneFileError(f"{name}: pointed[{i}]: id {object_id} is listed twice")
-    pointing = raw.get("pointing", len(pointed_raw) > 0)
-    if not isinstance(pointing, bool):
-        raise SceneFileError(f"{name}: pointing: expected true or false, got {pointing!r}")
-    for key in ("name", "description"):
-        if key in raw and not isinstance(raw[key], str):
-            raise SceneFileError(f"{name}: {key}: expected a string, got {raw[key]!r}")
-    for key in ("width", "height"):
-        if key in raw and not (_is_int(raw[key]) and raw[key] > 0):
-            raise SceneFileError(f"{name}: {key}: expected a positive integer, got {raw[key]!r}")
-    extra = {k: raw[k] for k in ("description", "width", "height") if k in raw}
-    return Scene(path=path, image=image, objects=tuple(objects), pointing=pointing,
-                 pointed=tuple(pointed_raw), name=raw.get("name") or path.stem, extra=extra)
+        listed.add(object_id)
+    pointing = doc.pointing if doc.pointing is not None else len(doc.pointed) > 0
+    extra = {key: getattr(doc, key) for key in ("description", "width", "height")
+             if key in doc.model_fields_set}
+    return Scene(path=path, image=image, objects=objects, pointing=pointing,
+                 pointed=tuple(doc.pointed), name=doc.name or path.stem, extra=extra)
 
 
 class SceneFileProvider:
@@ -199,10 +209,6 @@ class SceneFileProvider:
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
         self._queue: deque[PointingUpdate] = deque()
         self._initial_sent = False
-
-    @classmethod
-    def from_file(cls, path: str | Path) -> "SceneFileProvider":
-        return cls(load_scene(path))
 
     def objects(self) -> Sequence[CacheEntry]:
         return self.scene.objects

@@ -7,7 +7,6 @@ The bounds are generous for hand-written stories and keep a hostile file cheap t
 """
 from __future__ import annotations
 
-import math
 from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
@@ -82,18 +81,12 @@ def _api_call(value: Any) -> str:
     return parsed.format()
 
 
-def _finite(value: Any) -> Any:
-    if isinstance(value, float) and not math.isfinite(value):
-        raise ValueError("not finite")
-    return value
-
-
 def _scene_shorthand(value: Any) -> Any:
     """`scene: kitchen_table` is `scene: {name: kitchen_table}` (a name or a path)."""
     return {"name": value} if isinstance(value, str) and value.strip() else value
 
 
-Seconds = Annotated[float, BeforeValidator(_finite), Field(allow_inf_nan=False)]
+Seconds = Annotated[float, Field(allow_inf_nan=False)]
 Text = Annotated[str, Field(max_length=MAX_TEXT)]
 
 
