@@ -81,3 +81,45 @@ def test_tokenizer_handles_words_and_symbols_it_never_saw(tmp_path):
         ids = tokenizer.encode([text])[0]
         assert 2 not in ids  # no <unk>: byte fallback covers it
         assert tokenizer.decode(ids) == text
+
+
+def _embedded_copy(tmp_path, config_change=None, card_change=None):
+    """The embedded checkpoint with its config or card changed (weights linked, not copied)."""
+    from dialog_agent.paths import EMBEDDED_NLU_DIR
+
+    directory = tmp_path / "model"
+    directory.mkdir()
+    for name in ("model.safetensors", "spiece.model"):
+        (directory / name).symlink_to(EMBEDDED_NLU_DIR / name)
+    config = json.loads((EMBEDDED_NLU_DIR / "config.json").read_text())
+    card = json.loads((EMBEDDED_NLU_DIR / "model_card.json").read_text())
+    config = config_change if isinstance(config_change, list) else {**config, **(config_change or {})}
+    (directory / "config.json").write_text(json.dumps(config))
+    (directory / "model_card.json").write_text(json.dumps({**card, **(card_change or {})}))
+    return directory
+
+
+@pytest.mark.parametrize("config, card, message", [
+    ([], None, "config.json: expected a JSON object, got list"),
+    ({"d_model": "abc"}, None, "config.json: d_model: expected a whole number from 1 to 8192, got 'abc'"),
+    ({"num_heads": 0}, None, "config.json: num_heads: expected a whole number"),
+    ({"d_model": 200000, "d_ff": 200000}, None, "config.json: d_model: expected a whole number"),
+    ({"d_model": 8192, "d_ff": 65536, "num_layers": 128}, None, "billion weights"),
+    ({"layer_norm_epsilon": float("nan")}, None, "layer_norm_epsilon: expected a number > 0"),
+    ({"dense_act_fn": "nonsense"}, None, "config.json: not a usable T5 config"),
+    ({"d_model": 128}, None, "model.safetensors: weights do not fit config.json (decoder.block.0"),
+    ({"vocab_size": 1000}, None, "weights do not fit config.json (shared.weight has shape [2000, 256]"),
+    (None, {"length_penalty": "abc"}, "model_card.json: length_penalty must be a number"),
+])
+def test_bad_model_configs_are_one_line_errors_before_building(tmp_path, config, card, message):
+    import time
+
+    from dialog_agent.nlu.t5 import load_nlu
+
+    directory = _embedded_copy(tmp_path, config, card)
+    start = time.perf_counter()
+    with pytest.raises(CheckpointError) as caught:
+        load_nlu(directory)
+    assert time.perf_counter() - start < 10  # never builds the model it describes
+    text = str(caught.value)
+    assert message in text and "\n" not in text, text
