@@ -91,22 +91,33 @@ _LimitedLoader.add_constructor("tag:yaml.org,2002:int", _construct_int)
 def load_yaml(text: str) -> tuple[yaml.Node | None, Any]:
     """(node tree for line numbers, data) of one YAML document; BoundedReadError naming
     the line on a syntax error, an alias, too deep a nesting, or a number out of range."""
-    loader = _LimitedLoader(text)
+    loader = None
     try:
+        loader = _LimitedLoader(text)  # the reader checks the characters here already
         root = loader.get_single_node()
         data = loader.construct_document(root) if root is not None else None
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         line = f"line {mark.line + 1}: " if mark is not None else ""
-        problem = getattr(error, "problem", None) or str(error).splitlines()[0]
+        if isinstance(error, yaml.reader.ReaderError) and isinstance(error.position, int):
+            line = f"line {text.count(chr(10), 0, error.position) + 1}: "
+        problem = getattr(error, "problem", None) or _reader_problem(error)
         raise BoundedReadError(f"{line}not valid YAML ({problem})") from None
     except (ValueError, OverflowError) as error:  # e.g. int() of a 5000-digit number
         raise BoundedReadError(f"not valid YAML (a value out of range: {str(error)[:80]})") from None
     except RecursionError:
         raise BoundedReadError(f"not valid YAML (nested more than {MAX_DEPTH} levels deep)") from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
     return root, data
+
+
+def _reader_problem(error: yaml.YAMLError) -> str:
+    """yaml's ReaderError (a character YAML does not allow) has no mark, only its text."""
+    if isinstance(error, yaml.reader.ReaderError):
+        return f"the character U+{error.character:04X} is not allowed"
+    return " ".join(str(error).split())[:120]
 
 
 def load_json(text: str) -> Any:

@@ -43,6 +43,8 @@ def first_problem(error: ValidationError, model: type[BaseModel], root_field: st
     if kind == "extra_forbidden":
         owner, field, _, _ = _walk(model, loc[:-1])
         key = loc[-1]
+        if not (isinstance(key, str) and key.isprintable() and len(key) <= 40):
+            key = quote(key, 40)  # a hostile key is shown, not echoed
         name = f"{field}.{key}" if field else str(key)
         allowed = ", ".join(f.alias or n for n, f in owner.model_fields.items()) if owner else ""
         return SchemaProblem(loc, name, f"unknown field; expected one of {allowed}")

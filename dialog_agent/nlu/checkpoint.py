@@ -138,12 +138,10 @@ def read_card(model_dir: Path) -> dict:
     return card
 
 
-def load_t5(model_dir: Path):
-    """Build the T5 model of `model_dir` with fp32 weights from its safetensors file."""
-    import torch
-    from safetensors import SafetensorError
-    from safetensors.torch import load_file
-    from transformers import T5Config, T5ForConditionalGeneration
+def read_config(model_dir: Path):
+    """The T5Config of `model_dir`, checked against its bounds and against the shapes of its
+    weights (on the meta device), so that building the model is known to be safe."""
+    from transformers import T5Config
 
     model_dir = Path(model_dir)
     config_path = model_dir / CONFIG_FILE
@@ -151,10 +149,21 @@ def load_t5(model_dir: Path):
     check_config(raw, config_path)
     try:
         config = T5Config.from_dict(raw)
-    except (ValueError, TypeError, KeyError) as error:
-        raise CheckpointError(f"{config_path}: not a usable T5 config ({str(error)[:120]})") from None
-    weights = model_dir / WEIGHTS_FILE
-    _check_shapes(config, weights)
+    except Exception as error:  # noqa: BLE001 (transformers' own checks raise several kinds)
+        raise CheckpointError(f"{config_path}: not a usable T5 config ({_one_line(error)})") from None
+    _check_shapes(config, model_dir / WEIGHTS_FILE)
+    return config
+
+
+def load_t5(model_dir: Path):
+    """Build the T5 model of `model_dir` with fp32 weights from its safetensors file."""
+    import torch
+    from safetensors import SafetensorError
+    from safetensors.torch import load_file
+    from transformers import T5ForConditionalGeneration
+
+    config = read_config(model_dir)
+    weights = Path(model_dir) / WEIGHTS_FILE
     try:
         state = load_file(str(weights))
     except (SafetensorError, OSError) as error:
@@ -168,6 +177,10 @@ def load_t5(model_dir: Path):
         raise CheckpointError(f"{weights}: weights do not fit config.json ({detail})")
     model.tie_weights()
     return model.eval()
+
+
+def _one_line(error: BaseException, limit: int = 160) -> str:
+    return " ".join(str(error).split())[:limit]
 
 
 def _check_shapes(config, weights: Path) -> None:
@@ -186,9 +199,9 @@ def _check_shapes(config, weights: Path) -> None:
         with torch.device("meta"):
             expected = {key: tuple(value.shape)
                         for key, value in T5ForConditionalGeneration(config).state_dict().items()}
-    except (KeyError, ValueError, TypeError, AttributeError, RuntimeError) as error:
+    except Exception as error:  # noqa: BLE001 (a config transformers cannot build a model of)
         raise CheckpointError(f"{weights.parent / CONFIG_FILE}: not a usable T5 config "
-                              f"({type(error).__name__}: {str(error)[:120]})") from None
+                              f"({type(error).__name__}: {_one_line(error)})") from None
     for key, shape in shapes.items():
         if key not in expected:
             raise CheckpointError(f"{weights}: weights do not fit config.json (unexpected {key[:80]!r})")

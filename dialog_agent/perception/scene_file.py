@@ -47,7 +47,7 @@ class SceneFileError(ValueError):
 
 def _coco_label(value: Any) -> str:
     """A COCO label, lower case with single spaces ("Cup" is "cup")."""
-    if value in _LABELS:
+    if isinstance(value, str) and value in _LABELS:
         return value
     if isinstance(value, str) and len(value) <= 100:
         label = " ".join(value.split()).lower()
