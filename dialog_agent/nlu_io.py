@@ -7,7 +7,7 @@ before anyone acts on it: a string that breaks the grammar raises `TargetGrammar
 The model itself is trained on the *meaning* of a target (`meaning` grammar below): the
 same as an API call, except that the slot grounded by pointing is written `#` (a generic
 reference: "this", "that fruit") or `#hint` (the noun the user said: "this apple" ->
-`#apple`).  `dialog_agent.decision.render` turns a meaning plus the candidates into the
+`#apple`).  `dialog_agent.decision.decide` turns a meaning plus the candidates into the
 exact target string, so the sentences come from `prompts/`, not from the network.
 
 Labels become API call arguments (`carry #cup`), so `parse_source` only accepts a label that

@@ -65,7 +65,9 @@ def _kind(value: Any) -> Any:
     return "none" if value is None else _lower_word(value)  # `expect_kind: ~` means no reply
 
 
-def _api_call(value: Any) -> str:
+def _api_call(value: Any) -> str | None:
+    if value is None:  # `expect_call: ~` checks nothing, like leaving it out
+        return None
     if not isinstance(value, str) or len(value) > MAX_TEXT:
         raise ValueError("not a string")
     try:
@@ -131,12 +133,12 @@ class TurnDoc(BaseModel):
                           "or none (no gesture)")
     after: Seconds = Field(0.0, ge=0, le=MAX_AFTER_S,
                            description=f"a number of seconds >= 0 (at most {MAX_AFTER_S:g})")
-    expect: Text = Field(None, description="the exact reply as a string")
-    expect_call: Annotated[str, BeforeValidator(_api_call)] = Field(
+    expect: Text | None = Field(None, description="the exact reply as a string")
+    expect_call: Annotated[str | None, BeforeValidator(_api_call)] = Field(
         None, description="an API call like 'carry #cup'")
     expect_grounded: Annotated[Any, BeforeValidator(_grounded)] = Field(
         None, description="an object id or none")
-    expect_state: Annotated[Literal[DIALOG_STATES], BeforeValidator(_lower_word)] = Field(
+    expect_state: Annotated[Literal[DIALOG_STATES] | None, BeforeValidator(_lower_word)] = Field(
         None, description=f"one of {', '.join(DIALOG_STATES)}")
     expect_kind: Annotated[Literal[TURN_KINDS], BeforeValidator(_kind)] = Field(
         None, description=f"one of {', '.join(TURN_KINDS)}")
