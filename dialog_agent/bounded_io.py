@@ -102,6 +102,9 @@ def load_yaml(text: str) -> tuple[yaml.Node | None, Any]:
         if isinstance(error, yaml.reader.ReaderError) and isinstance(error.position, int):
             line = f"line {text.count(chr(10), 0, error.position) + 1}: "
         problem = getattr(error, "problem", None) or _reader_problem(error)
+        problem = " ".join(problem.split())
+        if len(problem) > 120:  # yaml quotes the bad token, which may be huge
+            problem = problem[:120] + "..."
         raise BoundedReadError(f"{line}not valid YAML ({problem})") from None
     except (ValueError, OverflowError) as error:  # e.g. int() of a 5000-digit number
         raise BoundedReadError(f"not valid YAML (a value out of range: {str(error)[:80]})") from None

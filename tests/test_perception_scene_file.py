@@ -144,6 +144,7 @@ def test_provider_rejects_unknown_ids_naming_the_valid_ones(tmp_path):
      '"attributes": {"colour": ' + "[" * 500 + "]" * 500 + '}}]}', "objects[0].attributes: expected"),
     ('{"objects": [], "pointed": [' + ", ".join(["1"] * 5000) + ']}',
      "pointed[0]: expected the id of an object (valid ids: none), got 1"),
+    ('{"image": "\\u0000", "objects": []}', "image: unusable file name"),
 ])
 def test_hostile_scene_files_are_one_bounded_line(tmp_path, text, message):
     path = write(tmp_path, text)

@@ -338,6 +338,9 @@ ALIAS_BOMB = (
      "config.max_rounds: expected a whole number >= 1 (at most 100)"),
     ("scene: kitchen_table\nturns:\n  - user: " + "x" * 20000 + "\n", "turns[0].user: expected"),
     ("scene: kitchen_table\nturns:\n  - 5\n", ":3: turns[0]: expected a mapping with user:"),
+    ("scene: kitchen_table\nturns:\n  - user: !!" + "!" * 5000 + " hi\n", ":3: not valid YAML"),
+    ("scene: kitchen_table\nturns:\n  - user: h\x19i\n", ":3: not valid YAML (the character U+0019"),
+    ("scene: {file: \"a\\0b.json\"}\nturns: [{user: hi}]\n", "scene: "),
 ])
 def test_hostile_story_files_fail_fast_with_one_line(tmp_path, text, expected):
     import time

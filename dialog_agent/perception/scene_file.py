@@ -151,11 +151,19 @@ def _id_list(ids: Iterable[int], limit: int = 20) -> str:
     return shown if len(ids) <= limit else f"{shown} ... ({len(ids)} ids)"
 
 
+def _is_file(path: Path) -> bool:
+    """`Path.is_file`, False for a name the OS cannot even look up (a NUL byte)."""
+    try:
+        return path.is_file()
+    except (OSError, ValueError):
+        return False
+
+
 def load_scene(path: str | Path) -> Scene:
     """Read and validate a scene file; SceneFileError (one line) on any problem."""
     path = Path(path)
     name = str(path)
-    if not path.is_file():
+    if not _is_file(path):
         raise SceneFileError(f"{name}: no such scene file")
     try:
         raw = load_json(read_text(path, MAX_SCENE_BYTES, "scene file"))
@@ -170,8 +178,11 @@ def load_scene(path: str | Path) -> Scene:
 
     image: Path | None = None
     if doc.image is not None:
-        image = (path.parent / doc.image).resolve()
-        if not image.is_file():
+        try:
+            image = (path.parent / doc.image).resolve()
+        except (OSError, ValueError) as error:  # a NUL byte, a name too long
+            raise SceneFileError(f"{name}: image: unusable file name {quote(doc.image)} ({error})") from None
+        if not _is_file(image):
             raise SceneFileError(f"{name}: image: file {quote(doc.image)} does not exist "
                                  f"(looked in {path.parent})")
     image_str = str(image) if image else None
