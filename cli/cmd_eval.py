@@ -1,4 +1,6 @@
-"""`dialog-agent eval --model DIR --data DIR|FILE`: the paper's Table 4 metrics."""
+"""`dialog-agent eval --model DIR --data DIR|FILE|PREFIX` (or `--source F --target F`): the
+paper's Table 4 metrics on a generated split, a JSONL of source/target pairs, or the paper's
+parallel `.source`/`.target` files."""
 from __future__ import annotations
 
 import json
@@ -14,7 +16,11 @@ def register(subparsers) -> None:
         "pointing yes/no and API call/clarification, plus the number of malformed outputs.",
     )
     parser.add_argument("--model", default=None, help="checkpoint directory (default: the embedded model)")
-    parser.add_argument("--data", required=True, help="dataset directory (uses --split) or a JSONL file")
+    parser.add_argument("--data", default=None,
+                        help="dataset directory (uses --split), a JSONL file with source and target, "
+                        "or a PREFIX of the paper's parallel files PREFIX.source / PREFIX.target")
+    parser.add_argument("--source", default=None, help="parallel format: one source line per sample")
+    parser.add_argument("--target", default=None, help="parallel format: the reference target on the same line")
     parser.add_argument("--split", default="validation", help="split file name inside a dataset directory")
     parser.add_argument("--beams", type=int, default=4, help="beam size (1 = greedy)")
     parser.add_argument("--limit", type=int, default=None, help="evaluate the first N samples only")
@@ -37,20 +43,19 @@ def run(args) -> int:
 
     from dialog_agent.nlu.checkpoint import CheckpointError
     from dialog_agent.nlu.t5 import load_nlu
-    from dialog_agent.nlu_io import TargetGrammarError
     from training.data import DataError
+    from training.eval_data import load_eval_set
     from training.evaluate import evaluate, report_table
 
     torch.set_num_threads(args.threads)
     try:
         nlu = load_nlu(args.model)
+        data = load_eval_set(args.data, source=args.source, target=args.target, split=args.split, limit=args.limit)
         if args.no_fit_checks:
             nlu.fit_checks = False
-        report, info = evaluate(nlu, args.data, num_beams=args.beams, limit=args.limit, split=args.split)
+        report, info = evaluate(nlu, data, num_beams=args.beams)
     except (CheckpointError, DataError) as error:
         raise CliError(str(error)) from None
-    except TargetGrammarError as error:
-        raise CliError(f"{args.data}: a reference target breaks the grammar ({error})") from None
     info["fit_checks"] = nlu.fit_checks
     result = {**report.as_dict(), "run": info, "model": args.model or "embedded"}
     if args.json_out:
@@ -66,4 +71,7 @@ def run(args) -> int:
         f"malformed outputs: {report.malformed} of {report.total}; "
         f"{info['seconds']} s ({1000 * info['seconds'] / max(info['samples'], 1):.1f} ms/sample)"
     )
+    if report.off_grammar_references:
+        console.print(f"references outside the target grammar: {report.off_grammar_references} "
+                      "(scored as written: verb = first word, objects = the comma-separated rest)")
     return 0

@@ -1,23 +1,20 @@
-"""Evaluate an NLU checkpoint on a dataset split: Table 4 metrics + malformed outputs."""
+"""Evaluate an NLU checkpoint on a dataset split, a JSONL file or the paper's parallel files:
+Table 4 metrics + malformed outputs."""
 from __future__ import annotations
 
 import time
-from pathlib import Path
 
-from training.data import read_jsonl, split_file
+from training.eval_data import EvalSet
 from training.metrics import METRICS, SUBSETS, NluReport, score
 
 
-def evaluate(nlu, data: Path, *, num_beams: int = 4, limit: int | None = None, split: str = "validation",
-             batch_size: int = 32) -> tuple[NluReport, dict]:
-    """Run `nlu` over the split; returns the report and run info (file, seconds, beams)."""
-    path = split_file(Path(data), split)
-    samples = read_jsonl(path, limit=limit)
+def evaluate(nlu, data: EvalSet, *, num_beams: int = 4, batch_size: int = 32) -> tuple[NluReport, dict]:
+    """Run `nlu` over the pairs; returns the report and run info (file, seconds, beams)."""
     started = time.perf_counter()
-    predictions = nlu.predict_detailed([s.source for s in samples], num_beams=num_beams, batch_size=batch_size)
+    predictions = nlu.predict_detailed(list(data.sources), num_beams=num_beams, batch_size=batch_size)
     seconds = time.perf_counter() - started
-    report = score([s.source for s in samples], [s.target for s in samples], [p.text for p in predictions])
-    info = {"file": str(path), "samples": len(samples), "beams": num_beams, "seconds": round(seconds, 2),
+    report = score(data.sources, data.references, [p.text for p in predictions])
+    info = {"file": data.origin, "samples": len(data.sources), "beams": num_beams, "seconds": round(seconds, 2),
             "fallback_rank_used": sum(p.rank > 0 for p in predictions),
             "mended": sum(p.mended_from is not None for p in predictions)}
     return report, info

@@ -7,6 +7,9 @@
   response has a first or second group, not every call has a second argument);
 - subsets: all, pointing yes / no (from the source), API call / clarification (reference).
 A prediction that breaks the target grammar is wrong on every metric and counted as malformed.
+A *reference* that breaks it (the paper's annotations have a few: an unknown verb, three
+arguments) is scored as written, verb = first word, objects = the comma-separated rest, as
+the paper scored it; the model cannot match it completely, and the report counts such lines.
 """
 from __future__ import annotations
 
@@ -61,6 +64,19 @@ def target_parts(text: str) -> Parts:
     return Parts(action=parsed.key, objects=objects, is_call=False)
 
 
+def reference_parts(text: str) -> tuple[Parts, bool]:
+    """A reference reduced for the metrics, and whether it follows the target grammar.
+
+    An API call outside the grammar keeps its first word as the action and its
+    comma-separated rest as the objects, so action and object accuracy still mean something."""
+    try:
+        return target_parts(text), True
+    except TargetGrammarError:
+        verb, _, rest = " ".join(text.split()).partition(" ")
+        objects = tuple(arg.strip() for arg in rest.split(",")) if rest.strip() else ()
+        return Parts(action=verb, objects=objects, is_call=True), False
+
+
 @dataclass
 class Tally:
     n: int = 0
@@ -94,11 +110,13 @@ class NluReport:
     tallies: dict
     malformed: int
     total: int
+    off_grammar_references: int = 0
 
     def as_dict(self) -> dict:
         return {
             "total": self.total,
             "malformed": self.malformed,
+            "off_grammar_references": self.off_grammar_references,
             "subsets": {
                 name: {"n": tally.n, **{m: tally.accuracy(m) for m in METRICS}, "counted": dict(tally.counted)}
                 for name, tally in self.tallies.items()
@@ -111,9 +129,11 @@ def score(sources: Sequence[str], references: Sequence[str], predictions: Iterab
     tallies = {name: Tally() for name in SUBSETS}
     malformed = 0
     total = 0
+    off_grammar = 0
     for source, reference, prediction in zip(sources, references, predictions, strict=True):
         total += 1
-        gold = target_parts(reference)
+        gold, grammatical = reference_parts(reference)
+        off_grammar += not grammatical
         try:
             pred = target_parts(prediction) if prediction else None
         except TargetGrammarError:
@@ -122,7 +142,7 @@ def score(sources: Sequence[str], references: Sequence[str], predictions: Iterab
         pointing = source.strip().lower().startswith("yes")
         for name in ("all", "pointing yes" if pointing else "pointing no", "API call" if gold.is_call else "clarification"):
             tallies[name].add(gold, pred)
-    return NluReport(tallies=tallies, malformed=malformed, total=total)
+    return NluReport(tallies=tallies, malformed=malformed, total=total, off_grammar_references=off_grammar)
 
 
 def complete_match(references: Sequence[str], predictions: Sequence[str]) -> float:
