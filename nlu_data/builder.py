@@ -8,6 +8,7 @@ the wanted one is thrown away by the caller.
 from __future__ import annotations
 
 import random
+import re
 from typing import Callable
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -17,9 +18,10 @@ from dialog_agent.lexicon import resolve_hint, synonyms
 from dialog_agent.nlu_io import parse_meaning, verb_classes
 from nlu_data.language import Frame, carry_np_frames, category_words_for, clause_frames, language
 from nlu_data.narrations import Narration, NounClass
+from nlu_data.noise import random_capitals, typo
 from nlu_data.phrases import (
     PRONOUNS, VerbForm, one_entity_clause, preposition_between, render_noun, two_entity_clause,
-    verb_said, words_of,
+    verb_lexicon, verb_said, words_of,
 )
 
 CATEGORIES = ("api_one_nopoint", "api_one_point", "api_two_nopoint", "api_two_point", "clarification")
@@ -33,6 +35,10 @@ FOOD_LABELS = frozenset({"banana", "apple", "sandwich", "orange", "broccoli", "c
                          "pizza", "donut", "cake"})
 # EPIC categories of things that stay where they are (a destination, not a thing to bring).
 FIXED_CATEGORIES = frozenset({"furniture", "storage", "appliances"})
+# What a sample may use beyond the plain request (recorded in its `capabilities` field).
+CAPABILITIES = ("verb_lexicon", "adjunct", "reason", "instrument_frame", "partitive", "typo", "casing")
+# Words a request says once: an adjunct or reason that repeats them is not used.
+_SAID_ONCE = re.compile(r"\b(now|please|again|quickly)\b.*\b\1\b")
 
 
 @dataclass(frozen=True)
@@ -69,6 +75,7 @@ class Sample:
     pointed_slot: int | None
     hint: str | None
     labels: list[str] = field(default_factory=list)
+    capabilities: list[str] = field(default_factory=list)
 
     def as_dict(self) -> dict:
         return {
@@ -77,6 +84,7 @@ class Sample:
             "narration_line": self.narration_line, "verb": self.verb, "nouns": self.nouns,
             "frame": self.frame, "surface_verb": self.surface_verb,
             "pointed_slot": self.pointed_slot, "hint": self.hint,
+            "capabilities": self.capabilities,
         }
 
 
@@ -196,6 +204,14 @@ class Builder:
         self.synonyms = synonyms()
         self.categories = category_words_for()
         self.carry_forms = (VerbForm.parse("bring"),)
+        self.lexicon = verb_lexicon()
+        self.shares = lang["capability_shares"]
+        self.adjuncts = lang["adjuncts"]
+        self.reasons = lang["reasons"]
+        self.instrument_categories = frozenset(lang["instrument_categories"])
+        self.mass_categories = frozenset(lang["mass_categories"])
+        self.instruments = lang["instruments"]
+        self.instrument_tasks = [t for t in corpus.one if t.verb in self.instruments]
 
     # ---- objects and references -------------------------------------------------------
     def coco_for(self, thing: Thing, verb: str, rng: random.Random, second: bool = False) -> str:
@@ -254,8 +270,23 @@ class Builder:
         return "person" if label != "person" else "chair"
 
     # ---- wording ----------------------------------------------------------------------
-    def one_form(self, task: Task, rng: random.Random) -> VerbForm:
+    def lexicon_form(self, task: Task, rng: random.Random, used: list[str], two: bool = False) -> VerbForm | None:
+        """Now and then an everyday word for the verb class instead of the narration's verb
+        ("unplug", "shut it down", "get rid of it"); two-object requests take plain or
+        phrasal words only (a clause template has no slot for the second object)."""
+        thing = task.things[0]
+        entries = [e for e in self.lexicon.get(task.verb, ()) if e.fits(thing.category)
+                   and (not two or (e.form.template is None and e.form.preposition is None))]
+        if not entries or rng.random() >= self.shares["verb_lexicon_two" if two else "verb_lexicon"]:
+            return None
+        used.append("verb_lexicon")
+        return rng.choice(entries).form
+
+    def one_form(self, task: Task, rng: random.Random, used: list[str] | None = None) -> VerbForm:
         """A surface verb usable with one object (no dangling "into")."""
+        lexical = self.lexicon_form(task, rng, used) if used is not None else None
+        if lexical is not None:
+            return lexical
         forms = [f for f in task.forms if f.preposition is None]
         if not forms:
             forms = [VerbForm(task.verb, ())] if "-" not in task.verb else [VerbForm.parse(task.verb)]
@@ -263,9 +294,53 @@ class Builder:
             return forms[0]
         return rng.choice(forms)
 
-    def two_form(self, task: Task, rng: random.Random) -> tuple[VerbForm, str]:
+    def two_form(self, task: Task, rng: random.Random, used: list[str] | None = None) -> tuple[VerbForm, str]:
+        lexical = self.lexicon_form(task, rng, used, two=True) if used is not None else None
+        if lexical is not None:
+            return lexical, task.preposition
         form = task.forms[0] if rng.random() < 0.5 else rng.choice(task.forms)
         return form, form.preposition or task.preposition
+
+    def instrument_task(self, rng: random.Random) -> Task | None:
+        """A one-object task with the tool it is done with as the second object."""
+        base = rng.choice(self.instrument_tasks)
+        tool = rng.choice(self.instruments[base.verb])
+        if tool == base.things[0].phrase:
+            return None
+        thing = Thing(tool, self.lang["instrument_kinds"][tool], resolve_hint(tool))
+        return Task(base.verb, base.forms, (base.things[0], thing), "with", base.narration)
+
+    def adjunct(self, clause: str, verb: str, rng: random.Random, used: list[str], any_only: bool = False) -> str:
+        """A manner, result, purpose or time phrase after the clause; it is no argument
+        ("cut this into small pieces" is still `cut #`)."""
+        if rng.random() >= self.shares["adjunct"]:
+            return clause
+        pools = [(0.3, self.adjuncts["any"])]
+        if not any_only:
+            if verb in self.adjuncts["by_verb"]:
+                pools.append((0.5, self.adjuncts["by_verb"][verb]))
+            if verb in self.adjuncts["purpose_verbs"]:
+                pools.append((0.25, self.adjuncts["purpose"]))
+        used.append("adjunct")
+        return f"{clause} {rng.choice(_weighted(rng, pools))}"
+
+    def reason(self, text: str, verb: str, question: bool, rng: random.Random, used: list[str]) -> str:
+        """A reason said before or after the request ("I'm cold. Could you close that?",
+        "close it, I'm cold"); or, rarely, a time adjunct before it ("after that, ...")."""
+        r = rng.random()
+        if r < self.shares["front_adjunct"]:
+            used.append("adjunct")
+            return f"{rng.choice(self.adjuncts['front'])}, {text}"
+        if r >= self.shares["front_adjunct"] + self.shares["reason"]:
+            return text
+        own = self.reasons.get(verb, [])
+        reason = rng.choice(own if own and rng.random() < 0.75 else self.reasons["any"])
+        joins = self.lang["reason_joins"]
+        join = rng.choice(joins["before"] if question or rng.random() < 0.7 else joins["after"])
+        if join.startswith("{r}. "):
+            text = text[0].upper() + text[1:]
+        used.append("reason")
+        return join.format(r=reason, q=text)
 
     def carry_clause(self, x: str, rng: random.Random) -> str:
         clauses = self.lang["carry_clauses"]
@@ -275,7 +350,8 @@ class Builder:
             clauses = [c for c in clauses if "here" not in c and "over" not in c]
         return rng.choice(clauses).format(x=x)
 
-    def wrap(self, clause: str, rng: random.Random, np: str | None, kind: str | None) -> tuple[str, str, bool]:
+    def wrap(self, clause: str, rng: random.Random, np: str | None, kind: str | None,
+             verb: str | None = None, used: list[str] | None = None) -> tuple[str, str, bool]:
         """Put a clause into a request frame; returns (utterance, frame id, is_question)."""
         if np is not None and rng.random() < 0.2:
             frame = rng.choice(self.np_frames)
@@ -291,6 +367,8 @@ class Builder:
             prefix = rng.choice(self.lang["need_prefixes"][kind] + self.lang["need_prefixes"]["any"][:1])
             text = f"{prefix}, {text}"
             frame_id = f"need+{frame_id}"
+        elif verb is not None and used is not None:
+            text = self.reason(text, verb, frame.question, rng, used)
         return text, frame_id, frame.question
 
     def style(self, text: str, question: bool, rng: random.Random) -> str:
@@ -371,13 +449,31 @@ class Builder:
         return self.generic_reference(label, rng), "#", None, outcome, label
 
     # ---- samples ----------------------------------------------------------------------
+    def noise(self, utterance: str, meaning: str, hint: str | None, rng: random.Random, used: list[str]) -> str:
+        """Typing slips and random capitals on a small share of samples; the words of the
+        arguments (and the hint) are kept as they are."""
+        if rng.random() < self.shares["typo"]:
+            args = [a.lstrip("#") for a in parse_meaning(meaning).args] + [hint or ""]
+            slipped = typo(utterance, {w for a in args for w in a.lower().split()}, rng)
+            if slipped is not None:
+                utterance = slipped
+                used.append("typo")
+        if rng.random() < self.shares["casing"]:
+            utterance = random_capitals(utterance, rng)
+            used.append("casing")
+        return utterance
+
     def _finish(self, pointing, labels, utterance, question, meaning, task, frame, form, slot, hint,
-                rng) -> Sample | None:
+                rng, used: list[str] | None = None) -> Sample | None:
+        used = [] if used is None else used
         try:
             parse_meaning(meaning)
         except ValueError:
             return None
         utterance = self.style(utterance, question, rng)
+        if _SAID_ONCE.search(utterance.lower()):
+            return None  # "can you open it right now now", "now put it back now"
+        utterance = self.noise(utterance, meaning, hint, rng, used)
         source = self.format_source(pointing, labels, utterance, rng)
         decision = decide(pointing, labels, meaning, resolve_hint)
         if decision.response_key:
@@ -390,8 +486,8 @@ class Builder:
             template=decision.response_key, narration=task.narration.text,
             narration_line=task.narration.line, verb=meaning.split(" ")[0],
             nouns=list(task.narration.nouns), frame=frame,
-            surface_verb="-".join((form.base,) + form.particles) if form else "", pointed_slot=slot,
-            hint=hint, labels=labels,
+            surface_verb=form.name if form else "", pointed_slot=slot,
+            hint=hint, labels=labels, capabilities=[c for c in CAPABILITIES if c in used],
         )
 
     def one_entity(self, pointing: bool, outcome: str, rng: random.Random) -> Sample | None:
@@ -418,19 +514,20 @@ class Builder:
             labels = self.candidates(outcome, label, hint, rng)
             slot = 0
             kind = "drink" if label in DRINK_LABELS else ("food" if label in FOOD_LABELS else None)
+        used: list[str] = []
         if task.verb == "carry":
             form = self.carry_forms[0]
-            clause = self.carry_clause(np, rng)
-            text, frame, question = self.wrap(clause, rng, np, kind)
+            clause = self.adjunct(self.carry_clause(np, rng), "carry", rng, used, any_only=True)
+            text, frame, question = self.wrap(clause, rng, np, kind, "carry", used)
         else:
-            form = self.one_form(task, rng)
-            clause = one_entity_clause(form, np, rng, task.verb)
-            text, frame, question = self.wrap(clause, rng, None, None)
+            form = self.one_form(task, rng, used)
+            clause = self.adjunct(one_entity_clause(form, np, rng, task.verb), task.verb, rng, used)
+            text, frame, question = self.wrap(clause, rng, None, None, task.verb, used)
             delivery = form in (VerbForm("get", ()), VerbForm("grab", ())) and "for me" in text
             if task.verb == "take" and delivery:  # "get the cup for me" is "get me the cup"
                 task = Task("carry", task.forms, task.things, None, task.narration)
         meaning = f"{task.verb} {arg}"
-        return self._finish(pointing, labels, text, question, meaning, task, frame, form, slot, hint, rng)
+        return self._finish(pointing, labels, text, question, meaning, task, frame, form, slot, hint, rng, used)
 
     def destination(self, pointing: bool, outcome: str, rng: random.Random) -> Sample | None:
         """"bring this to the kitchen", "take the book to grandma": the destination is a room
@@ -460,10 +557,12 @@ class Builder:
             np = self.plain_np(thing.phrase, rng, allow_deictic=False)
             arg = thing.phrase
             labels = [] if rng.random() < 0.5 else [rng.choice(self.distractors) for _ in range(rng.choice([1, 2, 3]))]
-        clause = rng.choice(clauses).format(x=np, y=place_np)
-        text, frame, question = self.wrap(clause, rng, None, None)
+        used: list[str] = []
+        clause = self.adjunct(rng.choice(clauses).format(x=np, y=place_np), verb, rng, used, any_only=True)
+        text, frame, question = self.wrap(clause, rng, None, None, verb, used)
         meaning = f"{verb} {arg}, {place_arg}"
-        return self._finish(pointing, labels, text, question, meaning, task, frame, task.forms[0], slot, hint, rng)
+        return self._finish(pointing, labels, text, question, meaning, task, frame, task.forms[0], slot, hint, rng,
+                            used)
 
     def two_entity(self, pointing: bool, outcome: str, rng: random.Random) -> Sample | None:
         """Two-object requests; the pointed object may be either one."""
@@ -475,11 +574,17 @@ class Builder:
                         rng.choice(self.corpus.places)), "to", narr)
             if task.things[0].phrase == task.things[1].phrase:
                 return None
+        elif self.instrument_tasks and rng.random() < self.shares["instrument_task"]:
+            task = self.instrument_task(rng)
+            if task is None:
+                return None
         else:
             task = self.pick_two(rng)
         slot = None
         hint = None
+        used: list[str] = []
         nps, args, labels = [], [], []
+        partitive = task.things[0].category in self.mass_categories and rng.random() < self.shares["partitive"]
         if pointing:
             slot = 0 if rng.random() < 0.6 else 1
             thing = task.things[slot]
@@ -502,21 +607,40 @@ class Builder:
                     det = rng.choice(["the", "the", "the", "", "my", "a"])
                     if det == "a" and t.phrase[:1] in "aeiou":
                         det = "an"
+                    if i == 0 and partitive:  # "pour some milk into it"
+                        det = "some"
+                        used.append("partitive")
                     nps.append(f"{det} {t.phrase}".strip())
                     args.append(t.phrase)
         else:
-            for t in task.things:
-                nps.append(self.plain_np(t.phrase, rng, allow_deictic=False))
+            for i, t in enumerate(task.things):
+                if i == 0 and partitive:
+                    nps.append(f"some {t.phrase}")
+                    used.append("partitive")
+                else:
+                    nps.append(self.plain_np(t.phrase, rng, allow_deictic=False))
                 args.append(t.phrase)
             labels = [] if rng.random() < 0.5 else [rng.choice(self.distractors) for _ in range(rng.choice([1, 2, 3]))]
         if task.verb == "carry":
             form = task.forms[0]
             clause = rng.choice(self.lang["carry_two_clauses"]).format(x=nps[0], y=nps[1])
         else:
-            form, prep = self.two_form(task, rng)
+            form, prep = self.two_form(task, rng, used)
+            if task.preposition == "with":
+                prep = "with"  # an instrument: "cut the paper with the scissors"
             if task.verb == "put" and prep in ("on", "onto") and rng.random() < 0.15:
                 prep = rng.choice(self.lang["put_alternatives"])  # "put the remote next to the tv"
-            clause = two_entity_clause(form, nps[0], prep, nps[1], rng)
-        text, frame, question = self.wrap(clause, rng, None, None)
+            if prep == "with" and task.things[1].category in self.instrument_categories \
+                    and rng.random() < self.shares["instrument_frame"]:
+                # the instrument said first: "use that to wipe the pan" is `wash pan, #`
+                frames = self.lang["instrument_frames"]
+                if task.verb == "take":  # not "take the tongs and take the sausage"
+                    frames = [f for f in frames if not f.startswith(("take ", "grab "))]
+                clause = rng.choice(frames).format(y=nps[1], c=one_entity_clause(form, nps[0], rng, task.verb))
+                used.append("instrument_frame")
+            else:
+                clause = two_entity_clause(form, nps[0], prep, nps[1], rng)
+        clause = self.adjunct(clause, task.verb, rng, used, any_only=True)
+        text, frame, question = self.wrap(clause, rng, None, None, task.verb, used)
         meaning = f"{task.verb} {args[0]}, {args[1]}"
-        return self._finish(pointing, labels, text, question, meaning, task, frame, form, slot, hint, rng)
+        return self._finish(pointing, labels, text, question, meaning, task, frame, form, slot, hint, rng, used)

@@ -254,3 +254,178 @@ distractors: [bottle, wine glass, cup, fork, knife, spoon, bowl, banana, apple, 
 any_object_verbs: [take, put, carry, move, hold, lift, insert, remove, throw, drop, check,
   look, wash, dry, turn, flip, shake, search, hang, sort, wrap, pull, press, adjust, clean]
 # Verbs that talk to people when used with "me": the class is carry.
+
+# ---- breadth: how people outside EPIC's narrations word requests ----------------------
+# Everyday verbs a person may say to a robot, by the verb class (= API verb) they mean.
+# An entry is a surface verb ("unplug"), a phrasal verb whose particle may move after the
+# object ("shut-down": "shut down the tv" / "shut it down"), a verb with a fixed
+# preposition ("hunt-for"), or a clause with {x} for the object ("get rid of {x}").
+# `{v: ..., only: [...]}` restricts an entry to objects of these EPIC noun categories.
+verb_lexicon:
+  take: [pick-up, grab, snatch, retrieve, collect, "take hold of {x}"]
+  put: [set-down, lay-down, put-down, pop-down, "set {x} aside", put-aside]
+  wash: [clean, clean-up, sponge, sponge-down, rinse, rinse-off, rinse-out, wipe-down, wipe-off,
+    "give {x} a wash", "give {x} a rinse", "give {x} a good clean", "give {x} a quick wipe"]
+  open: [open-up, unzip, uncork, "pop {x} open", "crack {x} open", "get {x} open"]
+  close: [shut, seal, close-up, "shut {x} tight", "pull {x} shut", "push {x} closed"]
+  turn-on: [switch-on, start, start-up, power-on, power-up, fire-up, put-on, {v: boot-up, only: [appliances]},
+    "get {x} going", "get {x} started"]
+  turn-off: [switch-off, shut-off, shut-down, power-off, power-down, stop, {v: mute, only: [appliances]},
+    {v: kill, only: [appliances]}]
+  turn-down: [turn-down, {v: dim, only: [appliances]}, {v: quieten, only: [appliances]}, "make {x} quieter"]
+  increase: [turn-up, crank-up, boost, "make {x} louder"]
+  cut: [slice, slice-up, chop, chop-up, dice, mince, halve, carve, "cut {x} up"]
+  peel: [peel, skin, "take the skin off {x}"]
+  mix: [stir, stir-up, whisk, beat, blend, whip, "give {x} a stir", "give {x} a mix"]
+  shake: [shake-up, "give {x} a shake", "give {x} a good shake"]
+  pour: [pour-out, decant, "pour {x} out"]
+  remove: [{v: unplug, only: [appliances]}, {v: disconnect, only: [appliances]}, take-away, clear-away,
+    take-off, take-out, "get {x} out of there"]
+  attach: [{v: "plug {x} in", only: [appliances]}, {v: "plug in {x}", only: [appliances]}, connect, hook-up]
+  throw: [toss, toss-out, chuck, chuck-out, chuck-away, bin, trash, dump, "get rid of {x}", "throw {x} in the bin"]
+  move: [shift, slide-over, push-aside, scoot-over, "get {x} out of the way"]
+  dry: [dry-up, "dry {x} off", "give {x} a dry"]
+  fill: [refill, top-up, fill-up]
+  empty: [empty-out, clear-out, "tip {x} out"]
+  cook: [heat, heat-up, warm-up, reheat, microwave, boil, fry, grill, roast, toast, simmer, steam, "warm {x} up"]
+  prepare: [prepare, make, "get {x} ready", "fix up {x}"]
+  check: [inspect, examine, look-over, "tell me what is in {x}", "tell me what is inside {x}",
+    "let me know what is in {x}", "see what is inside {x}", "see if {x} is ready",
+    "let me know when {x} is ready", "find out if {x} is hot", "check whether {x} is done",
+    "tell me if {x} is clean"]
+  look: ["have a look at {x}", "take a look at {x}", look-at]
+  search: [look-for, search-for, hunt-for, track-down, "try to find {x}"]
+  hold: ["hold onto {x}", "keep hold of {x}", "hang on to {x}"]
+  lift: [raise, hoist, lift-up]
+  press: [push, hit, click]
+  squeeze: [squash, wring-out]
+  sort: [tidy, tidy-up, organise, organize, arrange, straighten-up]
+  crush: [smash, mash, mash-up, pound]
+  break: [crack, snap, break-up]
+  water: [water, "give {x} some water", "give {x} a drink of water"]
+  serve: [serve-up, dish-up, dish-out]
+  wrap: [wrap-up, cover, cover-up]
+  unwrap: [unwrap, unpack]
+  flip: [flip-over, turn-over, invert]
+  fold: [fold-up, fold-over]
+  hang: [hang-up]
+  scrape: ["scrape {x} off", scrape-out]
+  spray: [spritz]
+  lock: [lock-up]
+  drink: [drink, sip, drink-up]
+  eat: [eat, taste, eat-up]
+
+# Adjuncts: phrases of manner, result, purpose or time that are no argument of the call
+# ("cut this into small pieces" is `cut #`). `by_verb` fit one verb class; `purpose` fits the
+# verbs in `purpose_verbs`; `any` fits every request; `front` goes before the request.
+adjuncts:
+  by_verb:
+    cut: [into small pieces, into pieces, into slices, into thin slices, in half, in two,
+      into cubes, into chunks, finely, into quarters, lengthwise, into strips]
+    divide: [in half, into two parts, into portions, into equal parts]
+    flip: [upside down, onto its other side, the other way round]
+    turn: [upside down, around, the other way, a bit to the left, a bit to the right, clockwise]
+    mix: [well, thoroughly, for a minute, until smooth, gently, until it is smooth]
+    wash: [thoroughly, properly, really well, carefully]
+    scrub: [thoroughly, properly, really hard]
+    dry: [properly, completely, well]
+    cook: [for ten minutes, until golden, a bit longer, until it is done, for five minutes]
+    shake: [well, hard, a few times, really well]
+    pour: [slowly, carefully, gently]
+    fold: [in half, neatly, twice]
+    squeeze: [hard, gently, a bit]
+    open: [a bit, a little, all the way, halfway, wide]
+    close: [properly, tightly, all the way, quietly]
+    adjust: [a bit, a little, a little bit, slightly]
+    increase: [a bit, a little, a little bit, slightly]
+    turn-down: [a bit, a little, a little bit, slightly]
+    move: [out of the way, a bit, a little to the left, a little closer, over a bit]
+    hold: [for a second, steady, still, tight]
+    lift: [a bit, slightly, up high]
+    put: [carefully, gently, back where it was]
+    throw: [right away, straight away]
+    check: [again, quickly, once more]
+    sort: [neatly, properly]
+    wrap: [tightly, properly]
+  purpose: [for dinner, for lunch, for breakfast, for later, for tonight, for the salad, for the soup,
+    for the party, for tomorrow]
+  purpose_verbs: [cut, peel, cook, wash, prepare, mix, serve, divide, grate, season, bake, fill, pour, crush, squeeze]
+  any: [right now, now, quickly, carefully, as soon as possible, when you can, in a minute, straight away,
+    again, one more time, real quick, gently, at once, please]
+  front: [after that, when you're done, when you have a moment, in a minute, once you're done, right away,
+    before you go, while you're at it]
+
+# Reasons said with a request ("I'm cold. Could you close that?", "kind of hot in here, open
+# the window", "close it, I'm cold"). They name no object of the request. By verb class;
+# `any` fits every request.
+reasons:
+  close: ["I'm cold", "it's freezing in here", "there's a draft", "it's getting chilly", "the cat might get in"]
+  open: ["it's hot in here", "kind of hot in here", "it's stuffy in here", "I need some fresh air", "it smells in here"]
+  turn-on: ["it's dark in here", "I can barely see", "I want to listen to something", "it's too quiet"]
+  turn-off: ["it's too loud", "I'm trying to sleep", "that's too bright", "we're leaving", "I'm on a call"]
+  turn-down: ["it's too loud", "I'm on the phone", "the baby is sleeping", "that's too bright"]
+  increase: ["I can't hear anything", "it's too quiet", "it's too dark"]
+  wash: ["it's dirty", "that's filthy", "we have guests coming", "it's all sticky", "it's covered in crumbs"]
+  dry: ["it's wet", "it's still dripping", "it's soaking wet"]
+  throw: ["it's gone off", "that's old", "it's broken", "we don't need it any more", "it smells bad"]
+  cut: ["I'm making a salad", "I'm hungry", "dinner is in ten minutes", "the kids are hungry"]
+  cook: ["I'm starving", "I'm hungry", "dinner is soon", "it's cold"]
+  prepare: ["I'm starving", "guests are coming", "it's almost dinner time"]
+  fill: ["it's empty", "I'm thirsty", "it's almost empty"]
+  empty: ["it's full", "it's overflowing", "we need the space"]
+  check: ["I'm not sure it's ready", "I can't remember", "it's been a while", "I think it's done"]
+  search: ["I can't find it", "I lost it", "I need it right now"]
+  sort: ["it's a mess", "guests are coming", "it's so messy"]
+  move: ["it's in the way", "I need the space", "I keep bumping into it"]
+  any: ["I'm busy", "my hands are full", "I'm in a hurry", "I can't reach it", "I'm tired", "I'm running late",
+    "I'm cooking", "I'm on the phone"]
+# How a reason joins the request: before it ("{r}, {q}", "{r}. {q}", "{r}, so {q}") or after it.
+reason_joins:
+  before: ["{r}, {q}", "{r}. {q}", "{r}, so {q}", "{r} so {q}", "{r}. {q}"]
+  after: ["{q}, {r}", "{q} because {r}", "{q}, because {r}", "{q}. {r}"]
+
+# The instrument of a two-object call ("wipe the pan with the sponge"), said first:
+# "use that to wipe the pan", "take the sponge and wipe the pan". {y} the instrument, {c}
+# the one-object clause. Only for second objects of these EPIC noun categories.
+instrument_frames: ["use {y} to {c}", "use {y} to {c}", "take {y} and {c}", "{c} using {y}", "grab {y} and {c}"]
+instrument_categories: [utensils, cutlery, cleaning equipment and material, cookware]
+# Tools a task of a verb class may be done with, beyond the narrations that name one
+# ("cut the paper with the scissors", "use this to cut the paper"), and their EPIC category.
+instruments:
+  cut: [knife, scissors, bread knife]
+  peel: [peeler, knife]
+  wash: [sponge, cloth, brush, dish brush]
+  dry: [towel, tea towel, cloth, paper towel]
+  mix: [spoon, whisk, fork, spatula, wooden spoon]
+  scoop: [spoon, ladle]
+  apply: [knife, spatula]
+  flip: [spatula, fork]
+  crush: [fork, masher]
+  scrape: [spatula, knife, spoon]
+  grate: [grater]
+  pat: [paper towel, cloth]
+  scrub: [brush, sponge]
+  open: [knife, bottle opener]
+instrument_kinds: {knife: cutlery, bread knife: cutlery, scissors: utensils, peeler: utensils,
+  sponge: cleaning equipment and material, cloth: cleaning equipment and material,
+  brush: cleaning equipment and material, dish brush: cleaning equipment and material,
+  towel: cleaning equipment and material, tea towel: cleaning equipment and material,
+  paper towel: cleaning equipment and material, spoon: cutlery, wooden spoon: utensils,
+  whisk: utensils, fork: cutlery, spatula: utensils, ladle: utensils, masher: utensils,
+  grater: utensils, bottle opener: utensils}
+# Things said with a partitive "some" ("pour some milk into it").
+mass_categories: [drinks, dairy and eggs, spices and herbs and sauces, vegetables, fruits and nuts,
+  baked goods and grains, prepared food, meat and substitute]
+
+# Shares of the samples that use each capability (drawn per sample, seeded).
+capability_shares:
+  verb_lexicon: 0.3       # of one-object requests with a lexicon entry for their class
+  verb_lexicon_two: 0.15  # of two-object requests (plain or phrasal entries only)
+  adjunct: 0.14           # an adjunct after the clause
+  front_adjunct: 0.03     # an adjunct before the request
+  reason: 0.08            # a reason before or after the request
+  instrument_task: 0.12   # of two-object requests: a one-object task done with a tool
+  instrument_frame: 0.45  # of two-object calls whose second object is an instrument
+  partitive: 0.4          # of two-object requests whose first object is a mass noun
+  typo: 0.05              # one character swapped, dropped or doubled in a non-argument word
+  casing: 0.03            # random capitals (the model's input is lower-cased; other NLUs read it)

@@ -95,15 +95,26 @@ def preposition_between(narration: Narration, first: str, second: str) -> str | 
 
 @dataclass(frozen=True)
 class VerbForm:
-    """A surface verb split into its base and particles: "pick-up" -> ("pick", ("up",))."""
+    """A surface verb split into its base and particles: "pick-up" -> ("pick", ("up",)).
+
+    A multi-word verb that no particle rule can place ("get rid of", "give ... a rinse") is a
+    clause `template` with `{x}` for the object: "get rid of {x}"."""
 
     base: str
     particles: tuple[str, ...]
+    template: str | None = None
 
     @classmethod
     def parse(cls, verb: str) -> "VerbForm":
+        if "{x}" in verb:
+            return cls(verb.split()[0], (), verb)
         parts = verb.split("-")
         return cls(parts[0], tuple(parts[1:]))
+
+    @property
+    def name(self) -> str:
+        """How the dataset records it: "pick-up", "get rid of {x}"."""
+        return self.template or "-".join((self.base,) + self.particles)
 
     @property
     def preposition(self) -> str | None:
@@ -122,6 +133,8 @@ ON_OFF_VERBS = frozenset({"turn-on", "turn-off", "remove", "switch"})
 def one_entity_clause(form: VerbForm, x: str, rng: random.Random, verb: str = "") -> str:
     """"pick up the cup" / "pick the cup up" / "pick it up"; prepositional particles that
     need a second object ("put-into") are dropped; "look-at", "dispose-of" keep theirs."""
+    if form.template:
+        return form.template.format(x=x)
     sets = _sets()
     movable = [p for p in form.particles if p in sets["movable_particles"]
                and (p not in ("on", "off") or verb in ON_OFF_VERBS)]
@@ -154,3 +167,34 @@ def two_entity_clause(form: VerbForm, x: str, preposition: str, y: str, rng: ran
 def preposition_phrase(preposition: str) -> str:
     """"out" and "off" join two objects as "out of" / "off"."""
     return "out of" if preposition == "out" else preposition
+
+
+@dataclass(frozen=True)
+class LexiconEntry:
+    """A word of the broad verb lexicon; `only` limits it to objects of these EPIC categories."""
+
+    form: VerbForm
+    only: frozenset[str] | None = None
+
+    def fits(self, category: str) -> bool:
+        return self.only is None or category in self.only
+
+
+@lru_cache(maxsize=1)
+def verb_lexicon() -> dict[str, tuple[LexiconEntry, ...]]:
+    """`language.yaml` verb_lexicon: verb class -> the everyday words for it. A class that is
+    no API verb is a mistake in the file and raises ValueError."""
+    from dialog_agent.nlu_io import verb_classes
+
+    table: dict[str, tuple[LexiconEntry, ...]] = {}
+    for verb, entries in language()["verb_lexicon"].items():
+        if verb not in verb_classes():
+            raise ValueError(f"language.yaml verb_lexicon: {verb!r} is not a verb class")
+        parsed = []
+        for entry in entries:
+            if isinstance(entry, dict):
+                parsed.append(LexiconEntry(VerbForm.parse(entry["v"]), frozenset(entry["only"])))
+            else:
+                parsed.append(LexiconEntry(VerbForm.parse(entry)))
+        table[verb] = tuple(parsed)
+    return table
