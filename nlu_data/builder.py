@@ -282,9 +282,9 @@ class Builder:
         used.append("verb_lexicon")
         return rng.choice(entries).form
 
-    def one_form(self, task: Task, rng: random.Random, used: list[str] | None = None) -> VerbForm:
+    def one_form(self, task: Task, rng: random.Random, used: list[str]) -> VerbForm:
         """A surface verb usable with one object (no dangling "into")."""
-        lexical = self.lexicon_form(task, rng, used) if used is not None else None
+        lexical = self.lexicon_form(task, rng, used)
         if lexical is not None:
             return lexical
         forms = [f for f in task.forms if f.preposition is None]
@@ -294,8 +294,8 @@ class Builder:
             return forms[0]
         return rng.choice(forms)
 
-    def two_form(self, task: Task, rng: random.Random, used: list[str] | None = None) -> tuple[VerbForm, str]:
-        lexical = self.lexicon_form(task, rng, used, two=True) if used is not None else None
+    def two_form(self, task: Task, rng: random.Random, used: list[str]) -> tuple[VerbForm, str]:
+        lexical = self.lexicon_form(task, rng, used, two=True)
         if lexical is not None:
             return lexical, task.preposition
         form = task.forms[0] if rng.random() < 0.5 else rng.choice(task.forms)
@@ -351,8 +351,9 @@ class Builder:
         return rng.choice(clauses).format(x=x)
 
     def wrap(self, clause: str, rng: random.Random, np: str | None, kind: str | None,
-             verb: str | None = None, used: list[str] | None = None) -> tuple[str, str, bool]:
-        """Put a clause into a request frame; returns (utterance, frame id, is_question)."""
+             verb: str, used: list[str]) -> tuple[str, str, bool]:
+        """Put a clause into a request frame, maybe with a reason; returns (utterance, frame
+        id, is_question)."""
         if np is not None and rng.random() < 0.2:
             frame = rng.choice(self.np_frames)
             text = frame.template.format(np=np)
@@ -367,7 +368,7 @@ class Builder:
             prefix = rng.choice(self.lang["need_prefixes"][kind] + self.lang["need_prefixes"]["any"][:1])
             text = f"{prefix}, {text}"
             frame_id = f"need+{frame_id}"
-        elif verb is not None and used is not None:
+        else:
             text = self.reason(text, verb, frame.question, rng, used)
         return text, frame_id, frame.question
 
@@ -464,8 +465,7 @@ class Builder:
         return utterance
 
     def _finish(self, pointing, labels, utterance, question, meaning, task, frame, form, slot, hint,
-                rng, used: list[str] | None = None) -> Sample | None:
-        used = [] if used is None else used
+                rng, used: list[str]) -> Sample | None:
         try:
             parse_meaning(meaning)
         except ValueError:
