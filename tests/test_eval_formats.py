@@ -71,6 +71,7 @@ def test_parallel_prefix(tmp_path, fake, capsys):
     _write_parallel(tmp_path / "test.gold")
     _expect_table(_json_report(capsys, ["eval", "--data", str(tmp_path / "test.gold")]))
     assert fake.seen == [s for s, _, _ in ROWS]
+    _expect_table(_json_report(capsys, ["eval", "--data", str(tmp_path / "test.gold.source")]))
 
 
 def test_parallel_source_and_target_options(tmp_path, fake, capsys):
