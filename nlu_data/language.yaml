@@ -47,6 +47,14 @@ frames:
   first: {t: "first {c}"}
   can_you_now: {t: "can you {c} now", q: true}
   please_now: {t: "please {c} now"}
+  wondering: {t: "I was wondering if you could {c}"}
+  please_could_you: {t: "please could you {c}", q: true}
+  could_you_maybe: {t: "could you maybe {c}", q: true}
+  any_chance: {t: "any chance you could {c}", q: true}
+  do_you_think: {t: "do you think you could {c}", q: true}
+  can_you_go_ahead: {t: "can you go ahead and {c}", q: true}
+  you_can: {t: "you can {c}"}
+  ok_robot: {t: "ok robot, {c}"}
 
 # Frames that only fit a delivery (carry) of one object: {np} is the object phrase.
 carry_np_frames:
