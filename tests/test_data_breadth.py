@@ -130,8 +130,8 @@ def test_instrument_said_first_is_the_second_argument(samples):
     for s in framed:
         meaning = parse_meaning(s["meaning"])
         assert len(meaning.args) == 2, s
-        utterance = _utterance(s)
-        assert re.search(r"\b(use|take|grab|using)\b", utterance), s
+        if "typo" not in s["capabilities"]:
+            assert re.search(r"\b(use|take|grab|using)\b", _utterance(s)), s
     pointed = [s for s in framed if parse_meaning(s["meaning"]).args[1] == "#"]
     assert pointed, "no pointed pronoun instrument ('use that to cut the paper')"
     assert all(parse_meaning(s["meaning"]).grounded_index == 1 for s in pointed)
