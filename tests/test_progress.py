@@ -16,6 +16,7 @@ from cli.main import main  # noqa: E402
 from cli.progress import Progress, status, wanted  # noqa: E402
 from dialog_agent.nlu.t5 import NluPrediction  # noqa: E402
 from training.evaluate import evaluate  # noqa: E402
+from training.eval_data import load_eval_set
 
 
 class Terminal(io.StringIO):
@@ -43,7 +44,7 @@ class BatchedNLU:
     def predict_detailed(self, sources, num_beams=4, batch_size=32):
         for start in range(0, len(sources), batch_size):
             self.decoder.beam(list(sources[start:start + batch_size]))
-        return [NluPrediction(source=s, text="") for s in sources]
+        return [NluPrediction(source=s) for s in sources]
 
 
 @pytest.fixture(scope="module")
@@ -55,7 +56,7 @@ def test_evaluate_reports_each_decoded_batch_and_restores_the_decoder(data_dir):
     nlu = BatchedNLU()
     decoder = nlu.decoder
     seen = []
-    report, info = evaluate(nlu, data_dir, batch_size=5, progress=lambda d, t: seen.append((d, t)))
+    report, info = evaluate(nlu, load_eval_set(data_dir), batch_size=5, progress=lambda d, t: seen.append((d, t)))
     assert seen == [(0, 16), (5, 16), (10, 16), (15, 16), (16, 16)]
     assert nlu.decoder is decoder and decoder.rows == 16
     assert info["samples"] == 16
