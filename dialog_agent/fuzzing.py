@@ -13,6 +13,7 @@ from __future__ import annotations
 import copy
 import io
 import json
+import os
 import random
 import sys
 import tempfile
@@ -230,12 +231,16 @@ BUILT_IN_STORY = {
 }
 
 
-def story_seeds() -> list[Any]:
-    """The checkout's stories (a built-in one where the package runs without them)."""
-    from dialog_agent.paths import REPO_ROOT
+STORIES_DIR_ENV = "DIALOG_AGENT_FUZZ_STORIES"  # a folder of stories to mutate, e.g. the checkout's
 
+
+def story_seeds() -> list[Any]:
+    """The stories to mutate: those in $DIALOG_AGENT_FUZZ_STORIES (the fuzz script and test set
+    it to the checkout's stories/), else a built-in one, so an installed package needs no
+    checkout."""
+    folder = os.environ.get(STORIES_DIR_ENV)
     found = [yaml.safe_load(p.read_text(encoding="utf-8"))
-             for p in sorted((REPO_ROOT / "stories").glob("*.yaml"))]
+             for p in sorted(Path(folder).glob("*.yaml"))] if folder else []
     return found or [BUILT_IN_STORY]
 
 

@@ -11,10 +11,15 @@ bad message. Predict goes through `dialog-agent predict` in-process with `--thre
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
+from pathlib import Path
 
-from dialog_agent.fuzzing import READERS, table
+from dialog_agent.fuzzing import READERS, STORIES_DIR_ENV, table
+
+# mutate the checkout's stories unless told otherwise
+os.environ.setdefault(STORIES_DIR_ENV, str(Path(__file__).resolve().parents[1] / "stories"))
 
 
 def main(argv: list[str] | None = None) -> int:

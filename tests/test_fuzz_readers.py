@@ -1,9 +1,18 @@
 """Seeded fuzzing of every reader (a short run; scripts/fuzz_readers.py runs 10,000 each):
 no input gives a traceback or a multi-line/oversized error, predict keeps one output line
 per input line and writes only grammatical targets."""
+from pathlib import Path
+
 import pytest
 
 from dialog_agent import fuzzing
+
+STORIES = Path(__file__).resolve().parents[1] / "stories"
+
+
+@pytest.fixture(autouse=True)
+def _mutate_the_checkouts_stories(monkeypatch):
+    monkeypatch.setenv(fuzzing.STORIES_DIR_ENV, str(STORIES))
 
 
 @pytest.mark.parametrize("reader, count", [
