@@ -204,8 +204,15 @@ class T5NLU:
 
 
 def load_nlu(model_dir: str | Path | None = None) -> T5NLU:
-    """Load a checkpoint directory (None: the embedded default). Raises CheckpointError."""
+    """Load a checkpoint directory (None: the embedded default). Raises CheckpointError.
+
+    A directory whose card says `dialog-agent-minilm-nlu` loads as a `MiniLmNLU` (same
+    interface): the model kind is chosen by the directory, the default stays the T5 one."""
     directory = Path(model_dir) if model_dir is not None else EMBEDDED_NLU_DIR
+    from dialog_agent.nlu.minilm_nlu import is_minilm_dir, load_minilm_nlu
+
+    if is_minilm_dir(directory):  # a MiniLM encoder + pointer decoder directory
+        return load_minilm_nlu(directory)
     card = read_card(directory)
     model = load_t5(directory)
     try:
