@@ -43,6 +43,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--eval-beams", type=int, default=4)
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--cached-only", action="store_true",
+                   help="train on the training chunks already cached (do not encode the rest)")
     return p
 
 
@@ -52,14 +54,15 @@ def prepare(encoder, samples, cache, verbs: dict[str, int], fixed: int) -> tuple
     from dialog_agent.nlu_io import parse_meaning, parse_source
 
     keep, views, targets = [], [], []
-    sources = [parse_source(s.source) for s in samples]
-    for start in range(0, len(samples), 1024):
-        chunk = sources[start : start + 1024]
+    cached = sorted(i for i in range(len(samples)) if i in cache)
+    for start in range(0, len(cached), 1024):
+        index = cached[start : start + 1024]
+        chunk = [parse_source(samples[i].source) for i in index]
         encoded = encoder.tokenize([s.pointing for s in chunk], [s.utterance for s in chunk])
         for row, source in enumerate(chunk):
-            i = start + row
+            i = index[row]
             n = int(encoded.attention_mask[row].sum())
-            if n != int(cache.offsets[i + 1] - cache.offsets[i]):
+            if n != cache.rows(i).shape[0]:
                 raise ValueError(f"sample {i}: cache holds another tokenization; delete the cache")
             view = PieceView(source.utterance.lower(), encoded.utterance_spans[row][:n], encoded.word_starts[row][:n])
             tokens = meaning_tokens(parse_meaning(samples[i].meaning), view, verbs, fixed)
@@ -76,7 +79,7 @@ def batch_tensors(cache, keep, views, targets, rows: list[int]):
 
     length = max(len(views[r].spans) for r in rows)
     steps = max(len(targets[r]) for r in rows)
-    width = cache.features.shape[1]
+    width = cache.width
     features = torch.zeros((len(rows), length, width), dtype=torch.float32)
     mask = torch.zeros((len(rows), length), dtype=torch.bool)
     copyable = torch.zeros((len(rows), length), dtype=torch.bool)
@@ -105,7 +108,7 @@ class CachedNLU:
 
                 rows = [views_by_source[(f, u)] for f, u in zip(flags, utterances)]
                 length = max(cache.rows(i).shape[0] for i, _ in rows)
-                features = torch.zeros((len(rows), length, cache.features.shape[1]))
+                features = torch.zeros((len(rows), length, cache.width))
                 mask = torch.zeros((len(rows), length), dtype=torch.bool)
                 for b, (i, _) in enumerate(rows):
                     f = cache.rows(i)
@@ -159,18 +162,17 @@ def train(args: argparse.Namespace, encoder, encoder_weights: Path, command: str
     config = PointerConfig(feature_width=encoder.width, verbs=verbs, d_model=args.d_model, heads=args.heads,
                            d_ff=args.d_ff, adapter_layers=args.adapter_layers, decoder_layers=args.decoder_layers,
                            dropout=args.dropout)
-    tag = "l" + "-".join(str(i) for i in layers)
     caches = {}
     data = {}
     for split in ("train", "validation"):
         path = split_file(args.data, split)
         samples = read_jsonl(path)
-        cache_file = args.cache_dir / f"{split}.{tag}.safetensors"
-        if cache_file.is_file():
-            cache = load_cache(cache_file, path, len(samples), layers)
-        else:
-            print(f"caching {split} features -> {cache_file}", flush=True)
-            cache = build_cache(encoder, samples, path, cache_file)
+        if not (split == "train" and args.cached_only):
+            print(f"caching {split} features under {args.cache_dir}", flush=True)
+            build_cache(encoder, samples, path, args.cache_dir, split)
+        cache = load_cache(args.cache_dir, split, path, len(samples), layers)
+        if split == "validation" and len(cache) < len(samples):
+            raise ValueError(f"{args.cache_dir}: validation features incomplete")
         caches[split] = cache
         data[split] = (path, samples)
     train_path, train_samples = data["train"]
@@ -184,7 +186,7 @@ def train(args: argparse.Namespace, encoder, encoder_weights: Path, command: str
     val_sources = [parse_source(s.source) for s in val_samples]
     encoded = encoder.tokenize([s.pointing for s in val_sources], [s.utterance for s in val_sources])
     for i, source in enumerate(val_sources):
-        n = int(caches["validation"].offsets[i + 1] - caches["validation"].offsets[i])
+        n = caches["validation"].rows(i).shape[0]
         val_views[(source.pointing, source.utterance)] = (
             i, PieceView(source.utterance.lower(), encoded.utterance_spans[i][:n], encoded.word_starts[i][:n]))
 
@@ -219,6 +221,12 @@ def train(args: argparse.Namespace, encoder, encoder_weights: Path, command: str
     total = planned
     while step < planned and time.perf_counter() < deadline:
         if not order:
+            if args.cached_only and step and len(keep) < len(train_samples):
+                # chunks another process finished meanwhile join at the epoch boundary
+                caches["train"] = load_cache(args.cache_dir, "train", train_path, len(train_samples), layers)
+                keep, views, targets = prepare(encoder, train_samples, caches["train"], verb_ids, config.fixed)
+                steps_per_epoch = math.ceil(len(keep) / args.batch_size)
+                print(f"  epoch at step {step}: {len(keep)} training samples cached", flush=True)
             order = list(range(len(keep)))
             random.shuffle(order)
         rows, order = order[: args.batch_size], order[args.batch_size :]
