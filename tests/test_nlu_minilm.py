@@ -99,13 +99,14 @@ def test_constrained_beam_writes_only_verbs_and_spans_said(tiny_encoder):
     torch.manual_seed(1)
     decoder = PointerDecoder(PointerConfig(feature_width=tiny_encoder.width, verbs=verbs, d_model=32, heads=2,
                                            d_ff=64)).eval()
-    utterances = ["put the apple in the sink", "bring me this"]
-    encoded = tiny_encoder.tokenize([False, True], utterances)
+    # "open it" allows fewer continuations than there are beams: dead beams must not be extended
+    utterances = ["put the apple in the sink", "bring me this", "open it"]
+    encoded = tiny_encoder.tokenize([False, True, True], utterances)
     views = [PieceView(u, s, w) for u, s, w in zip(utterances, encoded.utterance_spans, encoded.word_starts)]
     fixed = decoder.config.fixed
     rules = [SpanRule(v, fixed, len(verbs)) for v in views]
     with torch.inference_mode():
-        hyps = beam_search(decoder, tiny_encoder.features(encoded), encoded.attention_mask.bool(), rules, num_beams=4)
+        hyps = beam_search(decoder, tiny_encoder.features(encoded), encoded.attention_mask.bool(), rules, num_beams=8)
     for utterance, view, row in zip(utterances, views, hyps):
         assert row
         for tokens in row:
@@ -147,3 +148,20 @@ def test_incomplete_model_directory_is_a_one_line_error(tmp_path, tiny_encoder):
     (tmp_path / "model_card.json").write_text('{"kind": "dialog-agent-minilm-nlu"}')
     with pytest.raises(CheckpointError, match="lacks config.json"):
         load_minilm_nlu(tmp_path, encoder=tiny_encoder)
+
+
+def test_beam_wider_than_the_allowed_outputs_returns_only_valid_ones(tiny_encoder):
+    """One verb and a two-word utterance allow fewer continuations than there are beams."""
+    torch.manual_seed(2)
+    decoder = PointerDecoder(PointerConfig(feature_width=tiny_encoder.width, verbs=["open"], d_model=32, heads=2,
+                                           d_ff=64)).eval()
+    utterances = ["open it", "open the fridge"]
+    encoded = tiny_encoder.tokenize([True, False], utterances)
+    views = [PieceView(u, s, w) for u, s, w in zip(utterances, encoded.utterance_spans, encoded.word_starts)]
+    rules = [SpanRule(v, decoder.config.fixed, 1) for v in views]
+    with torch.inference_mode():
+        hyps = beam_search(decoder, tiny_encoder.features(encoded), encoded.attention_mask.bool(), rules, num_beams=6)
+    for view, row in zip(views, hyps):
+        meanings = [render(tokens, view, ["open"], decoder.config.fixed) for tokens in row]
+        assert meanings and len(set(meanings)) == len(meanings)
+        assert all(parse_meaning(m).verb == "open" for m in meanings)

@@ -180,8 +180,9 @@ def beam_search(decoder: PointerDecoder, features: torch.Tensor, mask: torch.Ten
     for position in range(decoder.config.max_length):
         logp = decoder.step(tokens, position, state, caches)
         allowed = torch.full((batch * k, width), float("-inf"))
+        live = scores.view(-1).tolist()
         for row in range(batch * k):
-            if open_rows[row // k]:
+            if open_rows[row // k] and live[row] > float("-inf"):  # dead beams hold filler tokens
                 allowed[row, rules[row // k].allowed(histories[row])] = 0.0
         total = (scores.view(-1, 1) + logp + allowed).view(batch, k * width)
         top_scores, top_index = total.topk(2 * k, dim=1)
@@ -191,6 +192,8 @@ def beam_search(decoder: PointerDecoder, features: torch.Tensor, mask: torch.Ten
             chosen = 0
             for rank in range(2 * k):
                 score, index = top_scores[b][rank], top_index[b][rank]
+                if score == float("-inf"):  # fewer allowed continuations than beams
+                    break
                 row, token = b * k + index // width, index % width
                 if token == END:
                     if rank < k and open_rows[b] and score > float("-inf"):
