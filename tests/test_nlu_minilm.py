@@ -165,3 +165,22 @@ def test_beam_wider_than_the_allowed_outputs_returns_only_valid_ones(tiny_encode
         meanings = [render(tokens, view, ["open"], decoder.config.fixed) for tokens in row]
         assert meanings and len(set(meanings)) == len(meanings)
         assert all(parse_meaning(m).verb == "open" for m in meanings)
+
+
+def test_feature_cache_is_refused_for_another_dataset_and_keeps_chosen_chunks(tmp_path, tiny_encoder):
+    from training.data import DataError, read_jsonl
+    from training.minilm_cache import build_cache, load_cache, parse_chunks
+
+    data = write_tiny_dataset(tmp_path / "data")
+    path = data / "train.jsonl"
+    samples = read_jsonl(path)
+    build_cache(tiny_encoder, samples, path, tmp_path / "cache", "train", progress=False)
+    cache = load_cache(tmp_path / "cache", "train", path, len(samples), tiny_encoder.layers, chunks={0})
+    assert len(cache) == len(samples) and cache.rows(0).shape[1] == tiny_encoder.width
+    assert len(load_cache(tmp_path / "cache", "train", path, len(samples), tiny_encoder.layers, chunks={1})) == 0
+    path.write_text(path.read_text() + path.read_text().splitlines()[0] + "\n")
+    with pytest.raises(DataError, match="another version"):
+        load_cache(tmp_path / "cache", "train", path, len(samples) + 1, tiny_encoder.layers)
+    assert parse_chunks("0-2,5") == {0, 1, 2, 5}
+    with pytest.raises(ValueError, match="expected numbers"):
+        parse_chunks("a-b")

@@ -40,6 +40,17 @@ class FeatureCache:
         return len(self.by_sample)
 
 
+def parse_chunks(text: str) -> set[int]:
+    """`0-23,25` -> {0, ..., 23, 25} (ValueError on anything else)."""
+    out: set[int] = set()
+    for part in text.split(","):
+        first, _, last = part.strip().partition("-")
+        if not first.isdigit() or (last and not last.isdigit()):
+            raise ValueError(f"chunk list {text!r}: expected numbers and ranges like 0-23,25")
+        out.update(range(int(first), int(last or first) + 1))
+    return out
+
+
 def chunk_order(samples: int, seed: int = 0) -> list[list[int]]:
     """The sample indices of each chunk (a fixed shuffle, then cut into CHUNK-sized pieces)."""
     order = list(range(samples))
@@ -56,8 +67,9 @@ def chunk_file(cache_dir: Path, split: str, layers, chunk: int) -> Path:
 
 
 def build_cache(encoder, samples: list[Sample], split_path: Path, cache_dir: Path, split: str, *,
-                part: tuple[int, int] = (0, 1), batch_size: int = 64, progress: bool = True) -> None:
-    """Encode the chunks of `part` that are not on disk yet, writing each when done."""
+                part: tuple[int, int] = (0, 1), chunks: set[int] | None = None, batch_size: int = 64,
+                progress: bool = True) -> None:
+    """Encode the chunks of `part` (and of `chunks`, if given) not on disk yet, writing each when done."""
     import torch
     from safetensors.torch import save_file
 
@@ -67,7 +79,7 @@ def build_cache(encoder, samples: list[Sample], split_path: Path, cache_dir: Pat
     started = time.perf_counter()
     for number, chunk in enumerate(chunk_order(len(samples))):
         out_file = chunk_file(cache_dir, split, encoder.layers, number)
-        if number % part[1] != part[0] or out_file.is_file():
+        if number % part[1] != part[0] or (chunks is not None and number not in chunks) or out_file.is_file():
             continue
         sources = [parse_source(samples[i].source) for i in chunk]
         pairs = [("yes" if s.pointing else "no", s.utterance.lower()) for s in sources]
@@ -93,8 +105,10 @@ def build_cache(encoder, samples: list[Sample], split_path: Path, cache_dir: Pat
             print(f"  {split} chunk {number} written ({time.perf_counter() - started:.0f} s)", flush=True)
 
 
-def load_cache(cache_dir: Path, split: str, split_path: Path, samples: int, layers) -> FeatureCache:
-    """The chunks on disk for exactly this split file (DataError when one was made from another)."""
+def load_cache(cache_dir: Path, split: str, split_path: Path, samples: int, layers,
+               chunks: set[int] | None = None) -> FeatureCache:
+    """The chunks on disk (those of `chunks`, if given) for exactly this split file (DataError
+    when one was made from another)."""
     from safetensors import safe_open
 
     digest = file_sha256(split_path)
@@ -102,7 +116,7 @@ def load_cache(cache_dir: Path, split: str, split_path: Path, samples: int, laye
     width = 0
     for number in range(len(chunk_order(samples))):
         path = chunk_file(cache_dir, split, layers, number)
-        if not path.is_file():
+        if (chunks is not None and number not in chunks) or not path.is_file():
             continue
         with safe_open(str(path), framework="pt") as handle:
             meta = handle.metadata() or {}

@@ -44,7 +44,12 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--cached-only", action="store_true",
-                   help="train on the training chunks already cached (do not encode the rest)")
+                   help="train on the training chunks already cached (do not encode the rest); chunks "
+                        "finished meanwhile by another process join at each epoch")
+    p.add_argument("--train-chunks", default=None,
+                   help="train on these cache chunks only, e.g. 0-23,25 (each 2,048 samples of a fixed shuffle)")
+    p.add_argument("--cache-only", default=None, metavar="K/N",
+                   help="only encode training chunk K, K+N, K+2N, ... (run N such processes side by side) and exit")
     return p
 
 
@@ -154,7 +159,7 @@ def train(args: argparse.Namespace, encoder, encoder_weights: Path, command: str
     from dialog_agent.nlu_io import parse_source, verb_classes
     from training.data import read_jsonl, split_file
     from training.metrics import complete_match
-    from training.minilm_cache import build_cache, load_cache
+    from training.minilm_cache import build_cache, load_cache, parse_chunks
 
     layers = tuple(encoder.layers)
     verbs = sorted(verb_classes())
@@ -167,14 +172,24 @@ def train(args: argparse.Namespace, encoder, encoder_weights: Path, command: str
     for split in ("train", "validation"):
         path = split_file(args.data, split)
         samples = read_jsonl(path)
+        wanted = parse_chunks(args.train_chunks) if split == "train" and args.train_chunks else None
+        if args.cache_only:
+            k, _, n = args.cache_only.partition("/")
+            if split == "train":
+                build_cache(encoder, samples, path, args.cache_dir, split, part=(int(k), int(n)), chunks=wanted)
+            elif int(k) == 0:  # the first process also encodes the validation split
+                build_cache(encoder, samples, path, args.cache_dir, split)
+            continue
         if not (split == "train" and args.cached_only):
             print(f"caching {split} features under {args.cache_dir}", flush=True)
-            build_cache(encoder, samples, path, args.cache_dir, split)
-        cache = load_cache(args.cache_dir, split, path, len(samples), layers)
+            build_cache(encoder, samples, path, args.cache_dir, split, chunks=wanted)
+        cache = load_cache(args.cache_dir, split, path, len(samples), layers, chunks=wanted)
         if split == "validation" and len(cache) < len(samples):
             raise ValueError(f"{args.cache_dir}: validation features incomplete")
         caches[split] = cache
         data[split] = (path, samples)
+    if args.cache_only:
+        return {}
     train_path, train_samples = data["train"]
     keep, views, targets = prepare(encoder, train_samples, caches["train"], verb_ids, config.fixed)
     print(f"train: {len(keep)} of {len(train_samples)} samples usable", flush=True)
