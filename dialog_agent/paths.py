@@ -19,3 +19,5 @@ def epic_dir() -> Path:
 
 
 EMBEDDED_NLU_DIR = Path(__file__).resolve().parent / "embedded" / "nlu"
+# The MiniLM-encoder NLU (selectable by directory; needs the `encoder` extra).
+EMBEDDED_MINILM_NLU_DIR = Path(__file__).resolve().parent / "embedded" / "nlu_minilm"

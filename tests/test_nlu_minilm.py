@@ -184,3 +184,15 @@ def test_feature_cache_is_refused_for_another_dataset_and_keeps_chosen_chunks(tm
     assert parse_chunks("0-2,5") == {0, 1, 2, 5}
     with pytest.raises(ValueError, match="expected numbers"):
         parse_chunks("a-b")
+
+
+@pytest.mark.skipif(importlib.util.find_spec(minilm.PACKAGE) is None, reason="MiniLM wheel not installed")
+def test_shipped_minilm_model_reads_requests_through_load_nlu():
+    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.paths import EMBEDDED_MINILM_NLU_DIR
+
+    nlu = load_nlu(EMBEDDED_MINILM_NLU_DIR)
+    assert isinstance(nlu, MiniLmNLU)
+    out = nlu.predict(["no |  | please open the fridge", "yes | cup, plate | bring me that cup",
+                       "no |  | put the milk in the fridge"])
+    assert out == ["open fridge", "carry #cup", "insert milk, fridge"]
