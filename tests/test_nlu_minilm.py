@@ -196,3 +196,23 @@ def test_shipped_minilm_model_reads_requests_through_load_nlu():
     out = nlu.predict(["no |  | please open the fridge", "yes | cup, plate | bring me that cup",
                        "no |  | put the milk in the fridge"])
     assert out == ["open fridge", "carry #cup", "insert milk, fridge"]
+
+
+def test_fast_inference_step_matches_the_module_step():
+    torch.manual_seed(3)
+    decoder = PointerDecoder(PointerConfig(feature_width=16, verbs=["open", "take"], d_model=32, heads=2, d_ff=64,
+                                           dropout=0.0))
+    features, mask = torch.randn(2, 7, 16), torch.ones(2, 7, dtype=torch.bool)
+    mask[1, 5:] = False
+
+    def run(training: bool) -> torch.Tensor:
+        decoder.train(training)
+        with torch.no_grad():
+            state, caches = decoder.encode(features, mask), [[] for _ in decoder.blocks]
+            return torch.stack([decoder.step(torch.full((2,), t), position, state, caches)
+                                for position, t in enumerate([0, 4, decoder.config.fixed + 2, 2])])
+
+    slow, fast = run(True), run(False)
+    finite = torch.isfinite(slow)
+    assert torch.equal(finite, torch.isfinite(fast))
+    assert torch.allclose(slow[finite], fast[finite], atol=1e-5)

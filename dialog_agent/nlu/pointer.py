@@ -95,8 +95,46 @@ class _Block(nn.Module):
         return x + self.dropout(self.ff2(self.dropout(F.gelu(self.ff1(self.norm3(x))))))
 
 
+def _t(linear: nn.Linear) -> tuple[torch.Tensor, torch.Tensor]:
+    """A linear layer as a contiguous (in, out) matrix and its bias: at a few rows per step
+    `x @ W + b` reads the weights faster than `F.linear` (see fast_decode._transposed)."""
+    return linear.weight.detach().t().contiguous(), linear.bias.detach()
+
+
+def _fast_block_step(block: _Block, w: dict, x: torch.Tensor, memory_kv, memory_mask, cache: list) -> torch.Tensor:
+    """`_Block.forward` for one position in eval mode, on (N, d) rows, without module calls."""
+    n, d = x.shape
+    heads, dk = block.heads, d // block.heads
+    h = F.layer_norm(x, (d,), block.norm1.weight, block.norm1.bias, block.norm1.eps)
+    q, k, v = (torch.addmm(w["qkv"][1], h, w["qkv"][0]).view(n, 3, heads, 1, dk)).unbind(1)
+    if cache:
+        k = torch.cat([cache[0], k], dim=2)
+        v = torch.cat([cache[1], v], dim=2)
+    cache[:] = [k, v]
+    attn = F.scaled_dot_product_attention(q, k, v).reshape(n, d)
+    x = x + torch.addmm(w["out"][1], attn, w["out"][0])
+    h = F.layer_norm(x, (d,), block.norm2.weight, block.norm2.bias, block.norm2.eps)
+    q = torch.addmm(w["cross_q"][1], h, w["cross_q"][0]).view(n, heads, 1, dk)
+    attn = F.scaled_dot_product_attention(q, memory_kv[0], memory_kv[1], attn_mask=memory_mask).reshape(n, d)
+    x = x + torch.addmm(w["cross_out"][1], attn, w["cross_out"][0])
+    h = F.layer_norm(x, (d,), block.norm3.weight, block.norm3.bias, block.norm3.eps)
+    return x + torch.addmm(w["ff2"][1], F.gelu(torch.addmm(w["ff1"][1], h, w["ff1"][0])), w["ff2"][0])
+
+
 class PointerDecoder(nn.Module):
     """Adapter over the frozen features + causal decoder with a fixed head and a copy head."""
+
+    _fast: list | None = None
+
+    def train(self, mode: bool = True):
+        self._fast = None  # transposed weights are rebuilt from the (possibly changed) parameters
+        return super().train(mode)
+
+    def _fast_weights(self) -> list[dict]:
+        if self._fast is None:
+            names = ("qkv", "out", "cross_q", "cross_out", "ff1", "ff2")
+            self._fast = [{name: _t(getattr(block, name)) for name in names} for block in self.blocks]
+        return self._fast
 
     def __init__(self, config: PointerConfig) -> None:
         super().__init__()
@@ -181,6 +219,11 @@ class PointerDecoder(nn.Module):
     def step(self, tokens: torch.Tensor, position: int, state: dict, caches: list[list]) -> torch.Tensor:
         """Incremental decoding: log-probabilities (N, fixed + L) of the token after `tokens` (N,)."""
         x = self.embed(tokens[:, None], state, start=position)
-        for block, kv, cache in zip(self.blocks, state["kv"], caches):
-            x = block(x, None, kv, state["bias"], cache=cache)
-        return torch.log_softmax(self.logits(x, state)[:, 0], dim=-1)
+        if self.training:
+            for block, kv, cache in zip(self.blocks, state["kv"], caches):
+                x = block(x, None, kv, state["bias"], cache=cache)
+            return torch.log_softmax(self.logits(x, state)[:, 0], dim=-1)
+        x = x[:, 0]
+        for block, weights, kv, cache in zip(self.blocks, self._fast_weights(), state["kv"], caches):
+            x = _fast_block_step(block, weights, x, kv, state["bias"], cache)
+        return torch.log_softmax(self.logits(x[:, None], state)[:, 0], dim=-1)
