@@ -216,3 +216,14 @@ def test_fast_inference_step_matches_the_module_step():
     finite = torch.isfinite(slow)
     assert torch.equal(finite, torch.isfinite(fast))
     assert torch.allclose(slow[finite], fast[finite], atol=1e-5)
+
+
+def test_fast_bert_forward_matches_bert_model(tiny_encoder):
+    encoded = tiny_encoder.tokenize([True, False], ["bring me this cup", "open the fridge please"])
+    with torch.no_grad():
+        reference = tiny_encoder.model(input_ids=encoded.input_ids, attention_mask=encoded.attention_mask,
+                                       token_type_ids=encoded.token_type_ids, output_hidden_states=True)
+    expected = torch.cat([reference.hidden_states[i] for i in tiny_encoder.layers], dim=-1)
+    got = tiny_encoder.features(encoded)
+    mask = encoded.attention_mask.bool()
+    assert torch.allclose(got[mask], expected[mask], atol=1e-4)

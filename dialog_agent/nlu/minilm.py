@@ -136,6 +136,63 @@ class Encoded:
     word_starts: list[list[bool]]
 
 
+class _FastBert:
+    """BERT's forward pass (post-norm, exact GELU) in plain tensor ops on transposed weights.
+
+    At one short sentence per request HF's forward spends much of its time on bookkeeping
+    (mask building, module calls, output objects); this runs the same arithmetic only.
+    `tests/test_nlu_minilm.py` checks it against `BertModel`'s hidden states."""
+
+    def __init__(self, model) -> None:
+        import torch
+
+        def t(linear):
+            return linear.weight.detach().t().contiguous(), linear.bias.detach()
+
+        config = model.config
+        if config.hidden_act != "gelu" or getattr(config, "position_embedding_type", "absolute") != "absolute":
+            raise EncoderError(f"unsupported BERT variant (act {config.hidden_act!r})")
+        self.heads = config.num_attention_heads
+        self.eps = config.layer_norm_eps
+        e = model.embeddings
+        self.words, self.positions = e.word_embeddings.weight.detach(), e.position_embeddings.weight.detach()
+        self.types = e.token_type_embeddings.weight.detach()
+        self.embed_norm = (e.LayerNorm.weight.detach(), e.LayerNorm.bias.detach())
+        self.layers = []
+        for layer in model.encoder.layer:
+            a = layer.attention
+            q, k, v = t(a.self.query), t(a.self.key), t(a.self.value)
+            self.layers.append({
+                "qkv": (torch.cat([q[0], k[0], v[0]], dim=1), torch.cat([q[1], k[1], v[1]])),
+                "out": t(a.output.dense), "norm1": (a.output.LayerNorm.weight.detach(), a.output.LayerNorm.bias.detach()),
+                "ff1": t(layer.intermediate.dense), "ff2": t(layer.output.dense),
+                "norm2": (layer.output.LayerNorm.weight.detach(), layer.output.LayerNorm.bias.detach()),
+            })
+
+    def __call__(self, input_ids, attention_mask, token_type_ids) -> list:
+        """Hidden states [embeddings, layer 1, ..., layer n], each (N, L, d)."""
+        import torch
+        import torch.nn.functional as F
+
+        n, length = input_ids.shape
+        x = self.words[input_ids] + self.positions[:length][None] + self.types[token_type_ids]
+        d = x.shape[-1]
+        x = F.layer_norm(x, (d,), *self.embed_norm, self.eps)
+        bias = torch.zeros((n, 1, 1, length), dtype=x.dtype).masked_fill(attention_mask[:, None, None, :] == 0,
+                                                                           torch.finfo(x.dtype).min)
+        hidden = [x]
+        dk = d // self.heads
+        for w in self.layers:
+            qkv = torch.matmul(x, w["qkv"][0]) + w["qkv"][1]
+            q, k, v = qkv.view(n, length, 3, self.heads, dk).permute(2, 0, 3, 1, 4).unbind(0)
+            attn = F.scaled_dot_product_attention(q, k, v, attn_mask=bias).transpose(1, 2).reshape(n, length, d)
+            x = F.layer_norm(x + torch.matmul(attn, w["out"][0]) + w["out"][1], (d,), *w["norm1"], self.eps)
+            h = F.gelu(torch.matmul(x, w["ff1"][0]) + w["ff1"][1])
+            x = F.layer_norm(x + torch.matmul(h, w["ff2"][0]) + w["ff2"][1], (d,), *w["norm2"], self.eps)
+            hidden.append(x)
+        return hidden
+
+
 class MiniLmEncoder:
     """The frozen encoder: (pointing flag, utterance) pairs in, contextual piece vectors out.
 
@@ -146,6 +203,7 @@ class MiniLmEncoder:
         self.model = model.eval()
         self.tokenizer = tokenizer
         self.layers = layers
+        self._fast: _FastBert | None = None
 
     @classmethod
     def from_files(cls, files: EncoderFiles | None = None, layers: tuple[int, ...] = (-1,)) -> "MiniLmEncoder":
@@ -191,10 +249,8 @@ class MiniLmEncoder:
         """(rows, pieces, width) float32: the chosen hidden layers, concatenated."""
         import torch
 
+        if self._fast is None:
+            self._fast = _FastBert(self.model)
         with torch.inference_mode():
-            out = self.model(input_ids=encoded.input_ids, attention_mask=encoded.attention_mask,
-                             token_type_ids=encoded.token_type_ids, output_hidden_states=len(self.layers) > 1
-                             or self.layers != (-1,))
-            if self.layers == (-1,):
-                return out.last_hidden_state
-            return torch.cat([out.hidden_states[i] for i in self.layers], dim=-1)
+            hidden = self._fast(encoded.input_ids, encoded.attention_mask, encoded.token_type_ids)
+            return torch.cat([hidden[i] for i in self.layers], dim=-1) if len(self.layers) > 1 else hidden[self.layers[0]]
