@@ -5,6 +5,8 @@ from pathlib import Path
 
 PACKAGE_DIR = Path(__file__).resolve().parent
 EMBEDDED_NLU_DIR = PACKAGE_DIR / "embedded" / "nlu"
+# The MiniLM-encoder NLU (a frozen pretrained encoder + our decoder; needs the `encoder` extra).
+EMBEDDED_MINILM_NLU_DIR = PACKAGE_DIR / "embedded" / "nlu_minilm"
 
 
 def epic_dir() -> Path:
