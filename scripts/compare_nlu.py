@@ -51,7 +51,7 @@ def _paper_scores(sources: list[str], targets: list[str], preds: list[str]) -> d
 def _latency(models: dict, sources: list[str], repeats: int) -> dict:
     """p50/p95 per single request, greedy and beam 4; the models take turns request by
     request, so a busy machine slows them alike."""
-    from scripts.bench_nlu import _percentile
+    from dialog_agent.bench.nlu import _percentile
 
     out: dict = {name: {} for name in models}
     for beams in (1, 4):
@@ -84,7 +84,7 @@ def main(argv: list[str] | None = None) -> int:
     import torch
 
     from dialog_agent.nlu.t5 import load_nlu
-    from scripts.bench_nlu import SOURCES
+    from dialog_agent.bench.nlu import SOURCES
     from training.evaluate import evaluate
 
     torch.set_num_threads(args.threads)
