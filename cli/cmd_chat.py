@@ -15,6 +15,7 @@ from cli.errors import CliError
 from dialog_agent.chat.options import DEFAULT_SCENE, ChatOptions
 from dialog_agent.clarifiers import CLARIFIER_KINDS, ClarifierKind
 from dialog_agent.state import DialogSettings
+from dialog_agent.paths import MODEL_HELP
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -30,8 +31,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("--scene", metavar="FILE|NAME", default=DEFAULT_SCENE,
                         help="scene JSON file or demo scene name (default: %(default)s)")
-    parser.add_argument("--model", metavar="DIR",
-                        help="NLU model directory (default: the embedded model)")
+    parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
     parser.add_argument("--clarifier", choices=CLARIFIER_KINDS, default=ClarifierKind.ATTRIBUTE.value,
                         help="how clarifications are matched to objects (default: %(default)s)")
     parser.add_argument("--clip-model", metavar="NAME",
@@ -69,16 +69,14 @@ def resolve_scene(value: str) -> Path:
 
 def check_model_dir(model_dir: str | None) -> str:
     """Fail fast (before loading anything) when the model directory is missing."""
-    from dialog_agent.paths import EMBEDDED_NLU_DIR
+    from dialog_agent.paths import model_name, nlu_model_dir
 
-    if model_dir is None:
-        if not (EMBEDDED_NLU_DIR / "model.safetensors").is_file():
-            raise CliError(f"the embedded NLU model is not built yet ({EMBEDDED_NLU_DIR}); "
-                           "pass --model DIR")
-        return "embedded model"
-    if not Path(model_dir).is_dir():
-        raise CliError(f"--model {model_dir}: no such directory")
-    return model_dir
+    directory = nlu_model_dir(model_dir)
+    if not directory.is_dir():
+        raise CliError(f"--model {model_dir}: no such directory or embedded model "
+                       "(embedded: minilm, scratch)" if model_dir is not None else
+                       f"the embedded NLU model is missing ({directory}); pass --model DIR")
+    return model_name(model_dir)
 
 
 def run(args: argparse.Namespace) -> int:

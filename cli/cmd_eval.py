@@ -7,6 +7,7 @@ import json
 
 from cli.errors import CliError
 from cli.progress import Progress, add_progress_option, status, wanted
+from dialog_agent.paths import MODEL_HELP, model_name
 
 
 def register(subparsers) -> None:
@@ -16,7 +17,7 @@ def register(subparsers) -> None:
         description="Complete match, action, first and second object accuracy for all samples, "
         "pointing yes/no and API call/clarification, plus the number of malformed outputs.",
     )
-    parser.add_argument("--model", default=None, help="checkpoint directory (default: the embedded model)")
+    parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
     parser.add_argument("--data", default=None,
                         help="dataset directory (uses --split), a JSONL file with source and target, "
                         "or a PREFIX of the paper's parallel files PREFIX.source / PREFIX.target")
@@ -60,7 +61,7 @@ def run(args) -> int:
         bar.advance(done - bar.done)
 
     try:
-        with status(f"loading the NLU model ({args.model or 'embedded'})...", show):
+        with status(f"loading the NLU model ({model_name(args.model)})...", show):
             nlu = load_nlu(args.model)
         data = load_eval_set(args.data, source=args.source, target=args.target, split=args.split,
                              limit=args.limit)
@@ -75,7 +76,7 @@ def run(args) -> int:
     except (CheckpointError, DataError) as error:
         raise CliError(str(error)) from None
     info["fit_checks"] = nlu.fit_checks
-    result = {**report.as_dict(), "run": info, "model": args.model or "embedded"}
+    result = {**report.as_dict(), "run": info, "model": model_name(args.model)}
     if args.json_out:
         with open(args.json_out, "w", encoding="utf-8") as handle:
             json.dump(result, handle, indent=2)
@@ -84,7 +85,7 @@ def run(args) -> int:
         return 0
     console = Console()
     ranking = "" if nlu.fit_checks else ", no fit checks"
-    console.print(report_table(report, f"NLU {args.model or 'embedded'} on {info['file']} (beam {args.beams}{ranking})"))
+    console.print(report_table(report, f"NLU {model_name(args.model)} on {info['file']} (beam {args.beams}{ranking})"))
     console.print(
         f"malformed outputs: {report.malformed} of {report.total}; "
         f"{info['seconds']} s ({1000 * info['seconds'] / max(info['samples'], 1):.1f} ms/sample)"

@@ -11,6 +11,7 @@ import sys
 
 from cli.errors import CliError
 from dialog_agent.nlu_io import MAX_SOURCE_CHARS, excerpt
+from dialog_agent.paths import MODEL_HELP
 
 CHUNK = 64
 
@@ -20,7 +21,7 @@ def register(subparsers) -> None:
         "predict",
         help="read 'p | objects | utterance' lines on stdin, write one target line each",
     )
-    parser.add_argument("--model", default=None, help="checkpoint directory (default: the embedded model)")
+    parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
     parser.add_argument("--beams", type=int, default=4, help="beam size (1 = greedy)")
     parser.add_argument("--threads", type=int, default=2, help="torch CPU threads")
     parser.set_defaults(func=run)

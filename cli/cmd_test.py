@@ -13,6 +13,7 @@ from typing import Any
 from cli.errors import CliError
 from cli.progress import Progress, add_progress_option, status, wanted
 from dialog_agent.clarifiers import CLARIFIER_KINDS
+from dialog_agent.paths import MODEL_HELP, model_name
 
 DEFAULT_STORIES = Path(__file__).resolve().parents[1] / "stories"
 
@@ -26,8 +27,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("paths", nargs="*", metavar="PATH",
                         help="story files or directories (default: the shipped stories/)")
-    parser.add_argument("--model", metavar="DIR",
-                        help="NLU model directory (default: the embedded model)")
+    parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
     parser.add_argument("--junit", metavar="FILE", help="also write the results as JUnit XML")
     parser.add_argument("--clarifier", choices=CLARIFIER_KINDS,
                         help="use this clarifier for every story (default: each story's config)")
@@ -48,9 +48,9 @@ def load_nlu_for(model_dir: str | None, threads: int = 1) -> Any:
 
     torch.set_num_threads(max(1, threads))
     try:
-        return load_nlu(model_dir) if model_dir else load_nlu()
+        return load_nlu(model_dir)
     except (OSError, ValueError) as error:
-        where = model_dir or "the embedded model"
+        where = model_name(model_dir)
         raise CliError(f"cannot load the NLU model ({where}): {error}") from None
 
 
@@ -79,7 +79,7 @@ def run(args: argparse.Namespace) -> int:
     show_progress = wanted(args.progress)
     nlu = None
     if stories:
-        with status(f"loading the NLU model ({args.model or 'embedded'})...", show_progress):
+        with status(f"loading the NLU model ({model_name(args.model)})...", show_progress):
             nlu = load_nlu_for(args.model, args.threads)
     factory = default_clarifier_factory()
     if args.clarifier:

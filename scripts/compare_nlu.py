@@ -3,7 +3,7 @@
     python scripts/compare_nlu.py --model DIR [--model DIR ...] [--paper PREFIX ...]
         [--data DATASET_DIR] [--threads 1] [--repeats 5] [--json OUT]
 
-`--model embedded` is the embedded default. `--paper PREFIX` scores PREFIX.source /
+`--model minilm` / `--model scratch` name the embedded models (see dialog_agent/paths.py). `--paper PREFIX` scores PREFIX.source /
 PREFIX.target (the paper's parallel format) with the Table-4 metrics of
 `training.metrics`; `--data` scores the dataset's validation split. Latency is per single
 request through the whole pipeline (`predict_detailed`), greedy and beam 4, on the
@@ -88,7 +88,7 @@ def main(argv: list[str] | None = None) -> int:
     from training.evaluate import evaluate
 
     torch.set_num_threads(args.threads)
-    models = {name: load_nlu(None if name == "embedded" else name) for name in args.model}
+    models = {name: load_nlu(name) for name in args.model}
     results: dict = {name: {} for name in models}
     for name, nlu in models.items():
         row = results[name]

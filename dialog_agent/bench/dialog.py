@@ -28,6 +28,7 @@ from typing import Any, Sequence
 from dialog_agent.bench.support import BenchError, script_main
 from dialog_agent.clarifiers import CLARIFIER_KINDS
 from dialog_agent.nlu.base import MeaningNLU
+from dialog_agent.paths import MODEL_HELP
 
 TARGET_P95_MS = 50.0
 QUERIES = ("bring me that cup", "wash this cup", "give me that cup please",
@@ -111,8 +112,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="demo scene name or scene JSON file (default kitchen_table)")
     parser.add_argument("--point", default="3,4",
                         help="ids pointed at, comma-separated (default 3,4: the two cups)")
-    parser.add_argument("--model", default=None, help="NLU checkpoint directory "
-                        "(default: the embedded model)")
+    parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
     parser.add_argument("--nlu", choices=("model", "keyword"), default="model",
                         help="'keyword' times the manager and clarifier without a model")
     parser.add_argument("--clarifier", choices=CLARIFIER_KINDS, default=CLARIFIER_KINDS[0])
@@ -129,12 +129,12 @@ def _load_nlu(args: argparse.Namespace) -> tuple[Any, str]:
     import torch
 
     from dialog_agent.nlu.t5 import load_nlu
-    from dialog_agent.paths import EMBEDDED_NLU_DIR
+    from dialog_agent.paths import nlu_model_dir
 
     torch.set_num_threads(args.threads)
-    where = args.model or str(EMBEDDED_NLU_DIR)
+    where = str(nlu_model_dir(args.model))
     try:
-        return (load_nlu(args.model) if args.model else load_nlu()), where
+        return load_nlu(args.model), where
     except (ValueError, OSError) as error:
         missing = "embedded NLU model" if not args.model else "NLU model"
         raise BenchError(

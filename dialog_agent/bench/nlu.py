@@ -21,6 +21,7 @@ import time
 from pathlib import Path
 
 from dialog_agent.bench.support import BenchError, script_main
+from dialog_agent.paths import MODEL_HELP
 
 SOURCES = [
     "yes | apple | could you bring me that?",
@@ -124,7 +125,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--model", default=None, help="checkpoint directory (default: the embedded model)")
+    parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
     parser.add_argument("--quick", action="store_true", help="fewer repetitions (t5-large: 2 utterances)")
     parser.add_argument("--threads", type=int, default=2, help="torch CPU threads")
     parser.add_argument("--no-large", action="store_true", help="skip the t5-large architecture")

@@ -20,7 +20,7 @@ class ChatOptions:
     """Options of one chat; the defaults are the command line's defaults."""
 
     scene: str = DEFAULT_SCENE  # a scene JSON file or a demo scene name
-    model: str | None = None  # NLU model directory; None: the embedded model
+    model: str | None = None  # NLU model directory or embedded model name; None: the default
     clarifier: str = ClarifierKind.ATTRIBUTE.value  # a ClarifierKind value
     clip_model: str | None = None
     clip_pretrained: str | None = None  # an open_clip tag or a local weights file

@@ -34,7 +34,7 @@ from dialog_agent.nlu_io import (
     parse_target,
 )
 
-from dialog_agent.paths import EMBEDDED_NLU_DIR
+from dialog_agent.paths import nlu_model_dir
 
 __all__ = ["NluPrediction", "T5NLU", "load_nlu"]
 
@@ -195,11 +195,12 @@ class T5NLU:
 
 
 def load_nlu(model_dir: str | Path | None = None) -> T5NLU:
-    """Load a checkpoint directory (None: the embedded default). Raises CheckpointError.
+    """Load a checkpoint directory, or an embedded model by name (None: the default, see
+    `paths.DEFAULT_MODEL`). Raises CheckpointError.
 
     A directory whose card says `dialog-agent-minilm-nlu` loads as a `MiniLmNLU` (same
-    interface): the model kind is chosen by the directory, the default stays the T5 one."""
-    directory = Path(model_dir) if model_dir is not None else EMBEDDED_NLU_DIR
+    interface): the model kind is chosen by the directory's card."""
+    directory = nlu_model_dir(model_dir)
     from dialog_agent.nlu.minilm_nlu import is_minilm_dir, load_minilm_nlu
 
     if is_minilm_dir(directory):  # a MiniLM encoder + pointer decoder directory

@@ -1,1 +1,1 @@
-"""The embedded default NLU checkpoint (see model_card.json); `load_nlu()` reads it."""
+"""The compact T5 trained from scratch (see model_card.json): `--model scratch`, the baseline and the model that needs no pretrained weights; `load_nlu("scratch")` reads it."""
