@@ -1,15 +1,21 @@
-"""Benchmark: NLU latency per utterance and batch throughput, embedded model vs T5 baselines.
+"""Benchmark: NLU latency per utterance and batch throughput, our NLU model vs T5 baselines.
 
     dialog-agent bench nlu [--quick] [--model DIR] [--threads N]
     python scripts/bench_nlu.py [same options]
 
-The embedded model runs the whole pipeline a caller gets (`T5NLU.predict_detailed`: source
-parsing, tokenization, encoder, fast decoder, grammar check, rendering). The t5-small and
-t5-large *architectures* (random weights, built from their configs: no download) run the
-standard `model.generate` on the same inputs: same batch, same input lengths, and as many
-generated tokens per utterance as the embedded model wrote for it (forced with min/max new
-tokens) -- a random model would otherwise stop at a random length. That is conservative for
-the baselines: a model trained on full targets writes longer outputs than our meanings.
+Our model (`--model DIR`: a T5 directory or a MiniLM-encoder one, whatever `load_nlu`
+reads) runs the whole pipeline a caller gets (`predict_detailed`: source parsing,
+tokenization, encoder, decoder, grammar check, rendering). The t5-small and t5-large
+*architectures* (random weights, built from their configs: no download) run the standard
+`model.generate` on inputs as long as a T5 model needs for the same sentences, and write as
+many tokens as a T5 model needs for the meaning ours chose (forced with min/max new tokens;
+a random model would otherwise stop at a random length). Those lengths are counted with the
+SentencePiece vocabulary of our scratch T5 model (`T5_VOCABULARY`; the pretrained T5 one
+cannot be downloaded here), on the label-free input `p | utterance` (the shorter one:
+conservative for the baselines), so the baselines get the same work whichever of our models
+is benched (only a different chosen meaning changes it). A model trained on full targets
+writes longer outputs than our meanings ('t5-large full' counts those). Our model's own
+token counts (`lengths()`: WordPiece pieces / pointer steps for MiniLM) are printed too.
 t5-large is slow on 2 cores, so it gets few repetitions (fewer still with --quick).
 """
 from __future__ import annotations
@@ -21,6 +27,14 @@ import time
 from pathlib import Path
 
 from dialog_agent.bench.support import BenchError, script_main
+from dialog_agent.nlu.base import NluPrediction
+from dialog_agent.nlu.encoding import SPIECE_FILE, Tokenizer, normalize_source, output_to_model_text
+from dialog_agent.paths import PACKAGE_DIR
+
+# The scratch T5 model's SentencePiece vocabulary: counts the baselines' tokens, whichever
+# model is benched (and whichever model is the default).
+T5_VOCABULARY = PACKAGE_DIR / "embedded" / "nlu" / SPIECE_FILE
+BASELINE_INPUT = "no-labels"
 
 SOURCES = [
     "yes | apple | could you bring me that?",
@@ -58,10 +72,9 @@ def _time(fn) -> float:
     return time.perf_counter() - started
 
 
-def bench_embedded(nlu, sources: list[str], repeats: int) -> tuple[dict, list[int], list[int]]:
-    """Latency per utterance (greedy, beam 4) and batch throughput of the real pipeline."""
-    from dialog_agent.nlu.encoding import normalize_source
-
+def bench_embedded(nlu, sources: list[str], repeats: int) -> tuple[dict, list[NluPrediction]]:
+    """Latency per utterance (greedy, beam 4) and batch throughput of the real pipeline,
+    and its beam-4 predictions."""
     result = {}
     for beams in (1, 4):
         nlu.predict_detailed(sources[:2], num_beams=beams)  # warm-up
@@ -69,19 +82,22 @@ def bench_embedded(nlu, sources: list[str], repeats: int) -> tuple[dict, list[in
         result[beams] = {"p50": _percentile(times, 0.5), "p95": _percentile(times, 0.95)}
         batch_time = min(_time(lambda: nlu.predict_detailed(sources * 4, num_beams=beams)) for _ in range(2))
         result[beams]["throughput"] = len(sources) * 4 / batch_time
-    input_lengths = [len(row) for row in nlu.tokenizer.encode([normalize_source(s, nlu.model_input) for s in sources])]
-    # What a model trained on full targets (Constantin et al.'s) must write: the final target text.
-    targets = [p.text for p in nlu.predict_detailed(sources, num_beams=4)]
-    target_lengths = [len(row) for row in nlu.tokenizer.encode([t.lower() for t in targets])]  # no byte pieces for capitals
-    output_lengths = []
-    for source in sources:
-        normalized = normalize_source(source, nlu.model_input)
-        ids = nlu.tokenizer.encode([normalized])
-        import torch
+    return result, nlu.predict_detailed(sources, num_beams=4)
 
-        hyp = nlu.decoder.beam(torch.tensor(ids), torch.ones(1, len(ids[0]), dtype=torch.long), num_beams=4)[0][0]
-        output_lengths.append(len(hyp.tokens) + 1)  # + eos
-    return result, input_lengths, output_lengths, target_lengths
+
+def t5_lengths(sources: list[str], predictions: list[NluPrediction],
+               vocabulary: Path = T5_VOCABULARY) -> tuple[list[int], list[int], list[int]]:
+    """What a T5 model needs for each source, in `vocabulary`'s tokens (eos included): the
+    input `p | utterance`, the chosen meaning as the T5 decoder writes it (`carry # apple`),
+    and the final target text (what a model trained on full targets, Constantin et al.'s,
+    writes). Independent of the kind of model that made `predictions`."""
+    tokenizer = Tokenizer(vocabulary)
+    inputs = tokenizer.encode([normalize_source(s, BASELINE_INPUT) for s in sources])
+    meanings = [output_to_model_text(p.meaning.format() if p.meaning is not None else p.raw) for p in predictions]
+    # lower-cased: the scratch vocabulary has no capitals and would spell them as bytes
+    targets = [p.text.lower() for p in predictions]
+    return ([len(row) for row in inputs], [len(row) for row in tokenizer.encode(meanings)],
+            [len(row) for row in tokenizer.encode(targets)])
 
 
 def bench_baseline(arch: dict, input_lengths: list[int], output_lengths: list[int], count: int,
@@ -147,11 +163,15 @@ def run(args) -> int:
         nlu = load_nlu(args.model)
     except CheckpointError as error:
         raise BenchError(str(error)) from None
-    params = sum(p.numel() for p in nlu.model.parameters())
+    params = nlu.parameter_count()
     console.print(f"threads {torch.get_num_threads()}, {len(SOURCES)} utterances, torch {torch.__version__}")
-    ours, in_lengths, out_lengths, target_lengths = bench_embedded(nlu, SOURCES, repeats=2 if args.quick else 5)
-    console.print(f"embedded done: input tokens mean {statistics.mean(in_lengths):.1f}, "
-                  f"output tokens mean {statistics.mean(out_lengths):.1f}")
+    ours, predictions = bench_embedded(nlu, SOURCES, repeats=2 if args.quick else 5)
+    own_in, own_out = nlu.lengths(SOURCES, num_beams=4)
+    in_lengths, out_lengths, target_lengths = t5_lengths(SOURCES, predictions)
+    console.print(f"{type(nlu).__name__} done: its own input tokens mean {statistics.mean(own_in):.1f}, "
+                  f"output tokens mean {statistics.mean(own_out):.1f}; T5 baselines: input "
+                  f"{statistics.mean(in_lengths):.1f}, output {statistics.mean(out_lengths):.1f}, "
+                  f"full target {statistics.mean(target_lengths):.1f}")
     rows = [("ours" if args.model is None else Path(args.model).name, params, ours)]
     small = bench_baseline(T5_SMALL, in_lengths, out_lengths, 6 if args.quick else len(SOURCES), 16)
     rows.append(("t5-small", small["params"], small))
@@ -177,9 +197,9 @@ def run(args) -> int:
             f"{numbers[4]['p95'] / base:.1f}x",
         )
     console.print(table)
-    console.print("ours: T5NLU.predict_detailed (fast decoder, full pipeline); t5-small / t5-large: "
-                  "random-weight architectures, HF generate, same input lengths and as many output tokens as "
-                  "ours wrote; 't5-large full': as many output tokens as the final target text has (what the "
+    console.print(f"ours: {type(nlu).__name__}.predict_detailed (full pipeline); t5-small / t5-large: "
+                  "random-weight architectures, HF generate, the T5 tokens of the same inputs and of the meaning "
+                  "ours chose; 't5-large full': as many output tokens as the final target text has (what the "
                   "model of Constantin et al., trained on full targets, writes); ratio = model / ours")
     target_ok = ours[4]["p95"] <= 0.030
     verdict = f"beam-4 p95 {ours[4]['p95'] * 1e3:.1f} ms ({'meets' if target_ok else 'misses'} <= 30 ms)"

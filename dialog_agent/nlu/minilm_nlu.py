@@ -249,24 +249,43 @@ class MiniLmNLU(T5NLU):
         return self.encoder.features(encoded), encoded.attention_mask.bool(), views
 
     @torch.inference_mode()
-    def _hypotheses(self, normalized: Sequence[str], num_beams: int, batch_size: int,
-                    utterances: Sequence[str] | None = None) -> list[list[str]]:
+    def _search(self, normalized: Sequence[str], num_beams: int, batch_size: int,
+                utterances: Sequence[str] | None = None) -> tuple[list[int], list[list[list[int]]], list[PieceView]]:
+        """Per source: the WordPiece pieces the encoder read ([CLS] flag [SEP] utterance [SEP]),
+        the output ids of its beam hypotheses (best first, each ending with END) and its pieces."""
         config = self.decoder.config
-        verbs = config.verbs
         flags = [text.startswith("yes") for text in normalized]
         if utterances is None:
             utterances = [text.split("|", 1)[1].strip() for text in normalized]
         order = sorted(range(len(flags)), key=lambda i: len(utterances[i]))
-        results: list[list[str]] = [[] for _ in flags]
+        lengths = [0] * len(flags)
+        beams: list[list[list[int]]] = [[] for _ in flags]
+        views: list[PieceView | None] = [None] * len(flags)
         for start in range(0, len(order), batch_size):
             chunk = order[start : start + batch_size]
-            features, mask, views = self.encode([flags[i] for i in chunk], [utterances[i] for i in chunk])
-            rules = [SpanRule(view, config.fixed, len(verbs)) for view in views]
+            features, mask, chunk_views = self.encode([flags[i] for i in chunk], [utterances[i] for i in chunk])
+            rules = [SpanRule(view, config.fixed, len(config.verbs)) for view in chunk_views]
             hyps = beam_search(self.decoder, features, mask, rules, num_beams=num_beams,
                                length_penalty=self.length_penalty)
             for row, i in enumerate(chunk):
-                results[i] = [render(h, views[row], verbs, config.fixed) for h in hyps[row]]
-        return results
+                lengths[i], beams[i], views[i] = int(mask[row].sum()), hyps[row], chunk_views[row]
+        return lengths, beams, views
+
+    def _beams(self, normalized: Sequence[str], num_beams: int, batch_size: int,
+               utterances: Sequence[str] | None = None) -> tuple[list[int], list[list[list[int]]]]:
+        lengths, beams, _ = self._search(normalized, num_beams, batch_size, utterances)
+        return lengths, beams
+
+    def _hypotheses(self, normalized: Sequence[str], num_beams: int, batch_size: int,
+                    utterances: Sequence[str] | None = None) -> list[list[str]]:
+        config = self.decoder.config
+        _, beams, views = self._search(normalized, num_beams, batch_size, utterances)
+        return [[render(h, view, config.verbs, config.fixed) for h in row] for row, view in zip(beams, views)]
+
+    def parameter_count(self) -> int:
+        """Weights run per request: the frozen encoder's and the decoder's."""
+        return sum(p.numel() for p in self.encoder.model.parameters()) + \
+            sum(p.numel() for p in self.decoder.parameters())
 
 
 def save_model(decoder: PointerDecoder, card: dict, out_dir: Path) -> None:

@@ -66,15 +66,18 @@ class T5NLU:
         self.fit_checks = self.target_field == "meaning" if fit_checks is None else fit_checks
 
     # -- raw model output --------------------------------------------------------------
-    def _hypotheses(self, normalized: Sequence[str], num_beams: int, batch_size: int,
-                    utterances: Sequence[str] | None = None) -> list[list[str]]:
+    def _beams(self, normalized: Sequence[str], num_beams: int, batch_size: int,
+               utterances: Sequence[str] | None = None) -> tuple[list[int], list[list[list[int]]]]:
+        """Per source: how many tokens the encoder read, and the output ids of its beam
+        hypotheses, best first, each ending with eos (the decoder steps it took)."""
         import torch
 
         from dialog_agent.nlu.constraints import SpanConstraint
+        from dialog_agent.nlu.encoding import EOS_ID
 
         ids = self.tokenizer.encode(normalized, max_length=self.max_source_tokens)
         order = sorted(range(len(ids)), key=lambda i: len(ids[i]))
-        results: list[list[str]] = [[] for _ in ids]
+        results: list[list[list[int]]] = [[] for _ in ids]
         for start in range(0, len(order), batch_size):
             chunk = order[start : start + batch_size]
             width = max(len(ids[i]) for i in chunk)
@@ -89,8 +92,26 @@ class T5NLU:
             hyps = self.decoder.beam(input_ids, mask, num_beams=num_beams, constraints=constraints,
                                      length_penalty=self.length_penalty)
             for row, i in enumerate(chunk):
-                results[i] = [model_text_to_output(self.tokenizer.decode(h.tokens)) for h in hyps[row]]
-        return results
+                results[i] = [list(h.tokens) + [EOS_ID] for h in hyps[row]]
+        return [len(row) for row in ids], results
+
+    def _hypotheses(self, normalized: Sequence[str], num_beams: int, batch_size: int,
+                    utterances: Sequence[str] | None = None) -> list[list[str]]:
+        _, beams = self._beams(normalized, num_beams, batch_size, utterances)
+        return [[model_text_to_output(self.tokenizer.decode(tokens)) for tokens in row] for row in beams]
+
+    def lengths(self, sources: Sequence[str], num_beams: int = 4) -> tuple[list[int], list[int]]:
+        """Per source, the tokens the encoder reads and the tokens the decoder writes for its
+        best beam hypothesis (end token included), in this model's own vocabulary: what one
+        request costs this model, whatever its kind. Raises SourceFormatError for a bad source."""
+        parsed = [parse_source(text) for text in sources]
+        normalized = [encode_source(source, self.model_input) for source in parsed]
+        inputs, beams = self._beams(normalized, num_beams, 32, [source.utterance for source in parsed])
+        return inputs, [len(row[0]) if row else 0 for row in beams]
+
+    def parameter_count(self) -> int:
+        """Weights this NLU runs on per request (all of them, encoder and decoder)."""
+        return sum(p.numel() for p in self.model.parameters())
 
     # -- public API ---------------------------------------------------------------------
     def predict_detailed(self, sources: Sequence[str], num_beams: int = 4, batch_size: int = 32) -> list[NluPrediction]:

@@ -1,0 +1,107 @@
+"""`bench nlu` runs for both kinds of NLU model directory (T5, MiniLM encoder + pointer
+decoder), and each model reports its own input/output token counts. Tiny random models and
+tiny T5 baseline architectures keep it quick; the real numbers come from the shipped models."""
+import json
+
+import pytest
+
+from dialog_agent.bench import nlu as bench
+from dialog_agent.nlu import minilm
+from dialog_agent.nlu.encoding import Tokenizer, normalize_source
+from dialog_agent.nlu.minilm_nlu import MiniLmNLU, meaning_tokens
+from dialog_agent.nlu.pointer import SPECIAL
+from dialog_agent.nlu.t5 import T5NLU, load_nlu
+from dialog_agent.nlu_io import parse_meaning, parse_source
+from tests.minilm_tiny import write_tiny_encoder
+
+TINY_T5 = dict(d_model=16, d_ff=32, d_kv=8, num_heads=2, num_layers=1, num_decoder_layers=1, vocab_size=64)
+SOURCES = ["yes | cup | bring me this cup", "no |  | open the fridge", "yes | apple, bowl | wash that apple"]
+
+
+@pytest.fixture(scope="module")
+def tiny_t5_dir(tmp_path_factory):
+    from transformers import T5Config, T5ForConditionalGeneration
+
+    from dialog_agent.nlu.checkpoint import save_checkpoint
+
+    import torch
+
+    torch.manual_seed(0)
+    tokenizer = Tokenizer(bench.T5_VOCABULARY)
+    config = T5Config(vocab_size=tokenizer.vocab_size, d_model=32, d_ff=64, d_kv=16, num_heads=2, num_layers=1,
+                      num_decoder_layers=1, decoder_start_token_id=0, pad_token_id=0, eos_token_id=1)
+    out = tmp_path_factory.mktemp("t5")
+    save_checkpoint(T5ForConditionalGeneration(config), bench.T5_VOCABULARY,
+                    {"target_field": "meaning", "model_input": "no-labels"}, out)
+    return out
+
+
+@pytest.fixture(scope="module")
+def tiny_minilm_files(tmp_path_factory):
+    directory = write_tiny_encoder(tmp_path_factory.mktemp("encoder"))
+    return minilm.EncoderFiles(directory, minilm.file_sha256(directory / "model.safetensors"))
+
+
+@pytest.fixture
+def tiny_minilm_dir(tmp_path, tiny_minilm_files, monkeypatch):
+    import torch
+
+    from dialog_agent.nlu.minilm_nlu import save_model
+    from dialog_agent.nlu.pointer import PointerConfig, PointerDecoder
+
+    monkeypatch.setattr(minilm, "package_files", lambda: tiny_minilm_files)  # load_nlu's encoder: the tiny one
+    torch.manual_seed(0)
+    decoder = PointerDecoder(PointerConfig(feature_width=32, verbs=["carry", "open", "wash"], d_model=32, heads=2,
+                                           d_ff=64, decoder_layers=1, max_length=8))
+    save_model(decoder, {"encoder_layers": [-1]}, tmp_path / "minilm")
+    return tmp_path / "minilm"
+
+
+@pytest.fixture(params=["t5", "minilm"])
+def model_dir(request):
+    return request.getfixturevalue("tiny_t5_dir" if request.param == "t5" else "tiny_minilm_dir")
+
+
+def test_bench_prints_the_table_for_either_kind_of_model(model_dir, monkeypatch, tmp_path, capsys):
+    import argparse
+
+    monkeypatch.setattr(bench, "T5_SMALL", TINY_T5)
+    monkeypatch.setattr(bench, "T5_LARGE", {**TINY_T5, "num_layers": 2})
+    monkeypatch.setattr(bench, "SOURCES", SOURCES)
+    monkeypatch.setenv("COLUMNS", "240")  # rich wraps to the terminal width
+    parser = argparse.ArgumentParser()
+    bench.add_arguments(parser)
+    out = tmp_path / "bench.json"
+    assert bench.run(parser.parse_args(["--model", str(model_dir), "--quick", "--threads", "1",
+                                        "--json", str(out)])) == 0
+    printed = capsys.readouterr().out
+    assert "beam4 p95 ratio" in printed and "x faster than t5-large at beam-4 p95" in printed
+    result = json.loads(out.read_text())
+    assert list(result) == [model_dir.name, "t5-small", "t5-large", "t5-large full"]
+    for numbers in result.values():
+        assert 0 < numbers["4"]["p50"] <= numbers["4"]["p95"] and numbers["4"]["throughput"] > 0
+    assert result["t5-small"]["params"] < result["t5-large"]["params"]
+
+
+def test_t5_lengths_count_its_sentencepiece_tokens(tiny_t5_dir):
+    nlu = load_nlu(tiny_t5_dir)
+    assert type(nlu) is T5NLU
+    inputs, outputs = nlu.lengths(SOURCES, num_beams=2)
+    expected = [len(row) for row in nlu.tokenizer.encode([normalize_source(s, "no-labels") for s in SOURCES])]
+    assert inputs == expected
+    assert all(1 <= n <= nlu.decoder.max_length + 1 for n in outputs)
+
+
+def test_minilm_lengths_count_wordpieces_and_pointer_steps(tiny_minilm_dir):
+    nlu = load_nlu(tiny_minilm_dir)
+    assert isinstance(nlu, MiniLmNLU)
+    inputs, outputs = nlu.lengths(SOURCES, num_beams=1)
+    parsed = [parse_source(s) for s in SOURCES]
+    pairs = [("yes" if p.pointing else "no", p.utterance.lower()) for p in parsed]
+    assert inputs == [len(row.ids) for row in nlu.tokenizer.encode_batch(pairs)]  # [CLS] flag [SEP] words [SEP]
+    config = nlu.decoder.config
+    verbs = {verb: SPECIAL + i for i, verb in enumerate(config.verbs)}
+    for source, prediction, steps in zip(parsed, nlu.predict_detailed(SOURCES, num_beams=1), outputs):
+        _, _, views = nlu.encode([source.pointing], [source.utterance])
+        written = meaning_tokens(parse_meaning(prediction.raw), views[0], verbs, config.fixed)
+        assert steps == len(written) - 1  # every token after START, END included
