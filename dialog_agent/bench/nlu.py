@@ -29,11 +29,11 @@ from pathlib import Path
 from dialog_agent.bench.support import BenchError, script_main
 from dialog_agent.nlu.base import NluPrediction
 from dialog_agent.nlu.encoding import SPIECE_FILE, Tokenizer, normalize_source, output_to_model_text
-from dialog_agent.paths import PACKAGE_DIR
+from dialog_agent.paths import EMBEDDED_NLU_DIR
 
-# The scratch T5 model's SentencePiece vocabulary: counts the baselines' tokens, whichever
-# model is benched (and whichever model is the default).
-T5_VOCABULARY = PACKAGE_DIR / "embedded" / "nlu" / SPIECE_FILE
+# The scratch T5 model's SentencePiece vocabulary counts the baselines' tokens, whichever
+# model is benched; they read the shorter, label-free input.
+T5_VOCABULARY = EMBEDDED_NLU_DIR / SPIECE_FILE
 BASELINE_INPUT = "no-labels"
 
 SOURCES = [
