@@ -102,7 +102,7 @@ def test_eval_json_is_clean_piped_and_progress_goes_to_stderr_when_forced(data_d
     piped = _eval(data_dir, monkeypatch, capsys)
     assert piped.err == ""
     forced = _eval(data_dir, monkeypatch, capsys, "--progress")
-    assert "loading the NLU model (embedded)..." in forced.err
+    assert "loading the NLU model (embedded minilm model)..." in forced.err
     assert "eval: 16/16 samples (100%)" in forced.err
     quiet, loud = json.loads(piped.out), json.loads(forced.out)
     quiet["run"].pop("seconds"), loud["run"].pop("seconds")

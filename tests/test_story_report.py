@@ -153,5 +153,5 @@ def test_progress_flag_goes_to_stderr_and_leaves_stdout_alone(suite, capsys, mon
     strip = [line for line in loud.out.splitlines() if " ms" not in line and " s" not in line]
     assert strip == [line for line in quiet.out.splitlines()
                      if " ms" not in line and " s" not in line]  # timings differ run to run
-    assert "loading the NLU model (embedded)..." in loud.err
+    assert "loading the NLU model (embedded minilm model)..." in loud.err
     assert "stories: 1/1 (100%)" in loud.err
