@@ -6,10 +6,12 @@ narration. Bad lines are reported with file and line number, never as a tracebac
 """
 from __future__ import annotations
 
-import hashlib
 import json
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Iterable, Iterator, Sequence
+
+from dialog_agent.checksums import file_sha256  # noqa: F401 (model cards name their data by it)
 
 REQUIRED_FIELDS = ("source", "meaning", "target", "category")
 CATEGORIES = ("api_one_nopoint", "api_one_point", "api_two_nopoint", "api_two_point", "clarification")
@@ -37,24 +39,31 @@ class Sample:
         return self.template is not None or self.category == "clarification"
 
 
+def jsonl_records(path: Path, lines: Iterable[str], fields: Sequence[str]) -> Iterator[tuple[int, dict]]:
+    """(line number, object) for each non-empty JSONL line whose `fields` are non-empty
+    strings; any other line is a DataError naming path:line."""
+    for number, line in enumerate(lines, start=1):
+        if not line.strip():
+            continue
+        try:
+            record = json.loads(line)
+        except json.JSONDecodeError as error:
+            raise DataError(f"{path}:{number}: not valid JSON ({error.msg})") from None
+        if not isinstance(record, dict):
+            raise DataError(f"{path}:{number}: expected a JSON object")
+        for name in fields:
+            if not isinstance(record.get(name), str) or not record[name].strip():
+                raise DataError(f"{path}:{number}: field {name!r} missing or not a non-empty string")
+        yield number, record
+
+
 def read_jsonl(path: Path, limit: int | None = None) -> list[Sample]:
     path = Path(path)
     if not path.is_file():
         raise DataError(f"{path}: no such file")
     samples: list[Sample] = []
     with path.open(encoding="utf-8") as handle:
-        for number, line in enumerate(handle, start=1):
-            if not line.strip():
-                continue
-            try:
-                record = json.loads(line)
-            except json.JSONDecodeError as error:
-                raise DataError(f"{path}:{number}: not valid JSON ({error.msg})") from None
-            if not isinstance(record, dict):
-                raise DataError(f"{path}:{number}: expected a JSON object")
-            for name in REQUIRED_FIELDS:
-                if not isinstance(record.get(name), str) or not record[name].strip():
-                    raise DataError(f"{path}:{number}: field {name!r} missing or not a non-empty string")
+        for _, record in jsonl_records(path, handle, REQUIRED_FIELDS):
             template = record.get("template")
             samples.append(
                 Sample(
@@ -83,14 +92,6 @@ def split_file(data: Path, split: str) -> Path:
     if not path.is_file():
         raise DataError(f"{data} holds no {split}.jsonl: not a dataset directory (see `dialog-agent data generate`)")
     return path
-
-
-def file_sha256(path: Path) -> str:
-    digest = hashlib.sha256()
-    with Path(path).open("rb") as handle:
-        for block in iter(lambda: handle.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()
 
 
 def dataset_metadata(data_dir: Path) -> dict:

@@ -12,12 +12,11 @@ lengths, an empty line inside the data, a source that is not `p | objects | utte
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
 from dialog_agent.nlu_io import SourceFormatError, parse_source
-from training.data import DataError
+from training.data import DataError, jsonl_records
 
 
 @dataclass(frozen=True)
@@ -74,18 +73,7 @@ def read_pairs_jsonl(path: Path, limit: int | None = None) -> EvalSet:
     path = Path(path)
     sources: list[str] = []
     references: list[str] = []
-    for number, line in enumerate(_read_lines(path), start=1):
-        if not line.strip():
-            continue
-        try:
-            record = json.loads(line)
-        except json.JSONDecodeError as error:
-            raise DataError(f"{path}:{number}: not valid JSON ({error.msg})") from None
-        if not isinstance(record, dict):
-            raise DataError(f"{path}:{number}: expected a JSON object")
-        for name in ("source", "target"):
-            if not isinstance(record.get(name), str) or not record[name].strip():
-                raise DataError(f"{path}:{number}: field {name!r} missing or not a non-empty string")
+    for number, record in jsonl_records(path, _read_lines(path), ("source", "target")):
         _check_source(record["source"], f"{path}:{number}")
         sources.append(record["source"])
         references.append(record["target"])
