@@ -16,7 +16,7 @@ import sys
 import time
 from pathlib import Path
 
-from dialog_agent.fuzzing import READERS, STORIES_DIR_ENV, table
+from cli.fuzzing import READERS, STORIES_DIR_ENV, table
 
 # mutate the checkout's stories unless told otherwise
 os.environ.setdefault(STORIES_DIR_ENV, str(Path(__file__).resolve().parents[1] / "stories"))

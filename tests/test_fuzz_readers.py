@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from dialog_agent import fuzzing
+from cli import fuzzing
 
 STORIES = Path(__file__).resolve().parents[1] / "stories"
 
