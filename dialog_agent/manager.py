@@ -139,7 +139,7 @@ class DialogManager:
         from dialog_agent.clarifiers import make_clarifier
         from dialog_agent.nlu.t5 import load_nlu
 
-        nlu = load_nlu(model_dir) if model_dir else load_nlu()
+        nlu = load_nlu(model_dir or None)
         return cls(nlu, make_clarifier(kind=clarifier_kind), perception, **options)
 
     # ----------------------------------------------------------------- conversations

@@ -16,21 +16,25 @@ MODEL_HELP = (f"NLU model directory, or an embedded model: {', '.join(EMBEDDED_M
               f"(default: {DEFAULT_MODEL})")
 
 
+def _embedded_name(value: str | Path | None) -> str | None:
+    """The embedded model `--model VALUE` names (None: the default), or None for a path:
+    a name counts only when no directory of that name exists here."""
+    if value is None:
+        return DEFAULT_MODEL
+    return str(value) if str(value) in EMBEDDED_MODELS and not Path(value).exists() else None
+
+
 def nlu_model_dir(value: str | Path | None = None) -> Path:
     """The model directory `--model VALUE` means: None is the default embedded model, an
     embedded model's name (when no such directory exists here) is that model, else a path."""
-    if value is None:
-        return EMBEDDED_MODELS[DEFAULT_MODEL]
-    if str(value) in EMBEDDED_MODELS and not Path(value).exists():
-        return EMBEDDED_MODELS[str(value)]
-    return Path(value)
+    name = _embedded_name(value)
+    return EMBEDDED_MODELS[name] if name is not None else Path(value)
 
 
 def model_name(value: str | Path | None = None) -> str:
     """How to name the model in messages: 'embedded minilm model' or the path given."""
-    if value is None or (str(value) in EMBEDDED_MODELS and not Path(value).exists()):
-        return f"embedded {value or DEFAULT_MODEL} model"
-    return str(value)
+    name = _embedded_name(value)
+    return f"embedded {name} model" if name is not None else str(value)
 
 
 def epic_dir() -> Path:

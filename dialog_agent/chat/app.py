@@ -31,7 +31,7 @@ def _load_nlu(model_dir: str | None, threads: int = 1):
     from dialog_agent.nlu.t5 import load_nlu
 
     torch.set_num_threads(max(1, threads))
-    return load_nlu(model_dir) if model_dir else load_nlu()
+    return load_nlu(model_dir or None)
 
 
 def build_clarifier(console: Console, options: ChatOptions):
