@@ -147,3 +147,46 @@ def test_the_nlu_mends_a_cut_short_hypothesis_before_taking_a_worse_one(tmp_path
     assert (unmendable.text, unmendable.rank, unmendable.mended_from) == ("carry pot, slow cooker", 1, None)
     nlu.fit_checks = False
     assert nlu._render(source, ["carry lid, hallway"]).text == "carry lid, hallway"
+
+
+def test_a_fit_margin_lets_the_checks_overrule_only_an_unsure_model_and_mending_can_be_off(tmp_path):
+    """With `fit_margin`, a lower hypothesis that fits replaces a misfitting best one only
+    while its beam score is close; with `mend_phrases` off a cut-short argument stays as the
+    model wrote it (the pointer decoder's ranking, see minilm_nlu.POINTER_RANKING)."""
+    from test_nlu_end_to_end import TINY  # noqa: F401  (same tiny recipe)
+    from nlu_tiny_data import write_tiny_dataset
+
+    from cli.main import main
+    from dialog_agent.nlu.beam import ScoredText
+    from dialog_agent.nlu.t5 import load_nlu
+
+    data = write_tiny_dataset(tmp_path / "data")
+    out = tmp_path / "model"
+    assert main(["train", "--data", str(data), "--out", str(out), "--max-steps", "2", *TINY]) == 0
+    nlu = load_nlu(out)
+    assert (nlu.fit_margin, nlu.mend_phrases) == (None, True)  # a T5 card names neither: any hypothesis
+    source = "yes | bottle | put that bottle in the fridge"
+    close = [ScoredText("insert bottle, #", -0.2), ScoredText("insert #bottle, fridge", -0.9)]
+    far = [ScoredText("insert bottle, #", -0.2), ScoredText("insert #bottle, fridge", -1.5)]
+    assert nlu._render(source, far).rank == 1  # no margin: the checks pick
+    nlu.fit_margin = 1.0
+    assert (nlu._render(source, close).text, nlu._render(source, close).rank) == ("insert #bottle, fridge", 1)
+    kept = nlu._render(source, far)
+    assert kept.rank == 0 and kept.misfit is not None  # the model was sure: its best one stands, flagged
+    nlu.mend_phrases = False
+    lid = nlu._render("no | cup | carry the pot lid to the hallway please", ["carry lid, hallway", "carry pot lid"])
+    assert (lid.text, lid.mended_from) == ("carry lid, hallway", None)
+
+
+def test_a_card_with_a_bad_ranking_option_is_a_one_line_error():
+    import pytest
+
+    from dialog_agent.nlu.checkpoint import CheckpointError
+    from dialog_agent.nlu.t5 import ranking_options
+
+    assert ranking_options({"fit_margin": 2, "mend_phrases": False}) == (2.0, False)
+    assert ranking_options({}, 1.0, False) == (1.0, False)
+    for card, word in [({"fit_margin": -1}, "fit_margin"), ({"fit_margin": "1"}, "fit_margin"),
+                       ({"fit_margin": True}, "fit_margin"), ({"mend_phrases": "no"}, "mend_phrases")]:
+        with pytest.raises(CheckpointError, match=word):
+            ranking_options(card)

@@ -109,7 +109,7 @@ def test_constrained_beam_writes_only_verbs_and_spans_said(tiny_encoder):
         hyps = beam_search(decoder, tiny_encoder.features(encoded), encoded.attention_mask.bool(), rules, num_beams=8)
     for utterance, view, row in zip(utterances, views, hyps):
         assert row
-        for tokens in row:
+        for tokens in (h.tokens for h in row):
             call = parse_meaning(render(tokens, view, verbs, fixed))  # always in the meaning grammar
             assert len(call.args) <= 2 and sum(a.startswith("#") for a in call.args) <= 1
             for arg in call.args:
@@ -162,7 +162,7 @@ def test_beam_wider_than_the_allowed_outputs_returns_only_valid_ones(tiny_encode
     with torch.inference_mode():
         hyps = beam_search(decoder, tiny_encoder.features(encoded), encoded.attention_mask.bool(), rules, num_beams=6)
     for view, row in zip(views, hyps):
-        meanings = [render(tokens, view, ["open"], decoder.config.fixed) for tokens in row]
+        meanings = [render(tokens, view, ["open"], decoder.config.fixed) for tokens in (h.tokens for h in row)]
         assert meanings and len(set(meanings)) == len(meanings)
         assert all(parse_meaning(m).verb == "open" for m in meanings)
 

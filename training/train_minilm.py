@@ -154,7 +154,7 @@ def train(args: argparse.Namespace, encoder, encoder_weights: Path, command: str
     random.seed(args.seed)
 
     from dialog_agent.nlu.minilm import file_sha256
-    from dialog_agent.nlu.minilm_nlu import PieceView, save_model
+    from dialog_agent.nlu.minilm_nlu import POINTER_RANKING, PieceView, save_model
     from dialog_agent.nlu.pointer import SPECIAL, PointerConfig, PointerDecoder
     from dialog_agent.nlu_io import parse_source, verb_classes
     from training.data import read_jsonl, split_file
@@ -286,6 +286,8 @@ def train(args: argparse.Namespace, encoder, encoder_weights: Path, command: str
         "model_input": "no-labels",
         "decoding": "span-constrained pointer beam search",
         "length_penalty": 1.0,
+        "fit_margin": POINTER_RANKING[0],
+        "mend_phrases": POINTER_RANKING[1],
         "decoder_parameters": params,
         "data": {"path": str(args.data), "train_sha256": file_sha256(train_path), "train_samples": len(train_samples),
                  "train_used": len(keep), "validation_sha256": file_sha256(val_path)},

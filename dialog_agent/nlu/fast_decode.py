@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import torch
 import torch.nn.functional as F
 
+from dialog_agent.nlu.beam import Hypothesis, next_beams
 from dialog_agent.nlu.constraints import masks_for
 from dialog_agent.nlu.encoding import EOS_ID, PAD_ID
 
@@ -72,12 +73,6 @@ def _layer(block) -> _Layer:
         layer.cross_q, layer.cross_k, layer.cross_v = w(cross.q), w(cross.k), w(cross.v)
         layer.cross_out = w(cross.o)
     return layer
-
-
-@dataclass
-class Hypothesis:
-    tokens: list[int]
-    score: float
 
 
 class FastT5Decoder:
@@ -267,35 +262,14 @@ class FastT5Decoder:
                     logp = logp + mask.to(logp.device)
             total = (beam_scores.view(-1, 1) + logp).view(batch, k * vocab)
             top_scores, top_index = total.topk(2 * k, dim=1)
-            top_beam = (top_index // vocab).tolist()
-            top_token = (top_index % vocab).tolist()
-            top_scores_list = top_scores.tolist()
-            history_list = None
-            next_rows, next_tokens, next_scores = [], [], []
+            step = next_beams(top_scores.tolist(), top_index.tolist(), vocab, k, EOS_ID, PAD_ID, open_rows)
+            if step.ended:
+                history_list = history.tolist()
+                length = position + 1
+                for b, row, score in step.ended:
+                    finished[b].append(Hypothesis(tokens=history_list[row], score=score / length**length_penalty))
+            next_rows, next_tokens, next_scores = step.rows, step.tokens, step.scores
             for b in range(batch):
-                chosen = 0
-                for rank in range(2 * k):
-                    beam_id, token, score = top_beam[b][rank], top_token[b][rank], top_scores_list[b][rank]
-                    row = b * k + beam_id
-                    if token == EOS_ID:
-                        if rank < k and open_rows[b] and score > float("-inf"):
-                            if history_list is None:
-                                history_list = history.tolist()
-                            length = position + 1
-                            finished[b].append(
-                                Hypothesis(tokens=history_list[row], score=score / length**length_penalty)
-                            )
-                        continue
-                    if chosen < k:
-                        next_rows.append(row)
-                        next_tokens.append(token)
-                        next_scores.append(score if open_rows[b] else float("-inf"))
-                        chosen += 1
-                while chosen < k:  # a closed row's -inf candidates may be eos: fill with pads
-                    next_rows.append(b * k)
-                    next_tokens.append(PAD_ID)
-                    next_scores.append(float("-inf"))
-                    chosen += 1
                 if len(finished[b]) >= k:
                     open_rows[b] = False
             if not any(open_rows):

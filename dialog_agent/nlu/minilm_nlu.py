@@ -21,13 +21,20 @@ from typing import Sequence
 
 import torch
 
+from dialog_agent.nlu.beam import NEG_INF, Hypothesis, ScoredText, next_beams
 from dialog_agent.nlu.checkpoint import CheckpointError
 from dialog_agent.nlu.minilm import MiniLmEncoder
 from dialog_agent.nlu.pointer import COMMA, END, HASH, SPECIAL, START, PointerConfig, PointerDecoder
-from dialog_agent.nlu.t5 import T5NLU
+from dialog_agent.nlu.t5 import T5NLU, ranking_options
 from dialog_agent.nlu_io import ApiCall
 
 CARD_KIND = "dialog-agent-minilm-nlu"
+# How far the fit checks may overrule the pointer decoder (`fit_margin`, `mend_phrases` of a
+# card; see `T5NLU._render`). It copies whole spans of what was said, so growing an argument
+# to the "whole phrase" only adds adjunct words ("the tray real" of "the tray real quick"),
+# and a lower hypothesis should win only where the model is unsure: picked on generated
+# validation and benchmarks/human_requests.jsonl (docs/nlu.md).
+POINTER_RANKING = (1.0, False)
 CARD_FILE = "model_card.json"
 CONFIG_FILE = "config.json"
 WEIGHTS_FILE = "decoder.safetensors"
@@ -153,15 +160,10 @@ class SpanRule:
         return ids
 
 
-@dataclass
-class _Hyp:
-    tokens: list[int]
-    score: float
-
-
 def beam_search(decoder: PointerDecoder, features: torch.Tensor, mask: torch.Tensor, rules: list[SpanRule],
-                num_beams: int = 4, length_penalty: float = 1.0) -> list[list[list[int]]]:
-    """Per row, up to `num_beams` finished output-id lists (after START), best first."""
+                num_beams: int = 4, length_penalty: float = 1.0) -> list[list[Hypothesis]]:
+    """Per row, up to `num_beams` finished hypotheses (output ids after START, ending with
+    END), best first."""
     k = max(1, num_beams)
     batch = features.shape[0]
     copyable = torch.zeros(mask.shape, dtype=torch.bool)
@@ -172,59 +174,35 @@ def beam_search(decoder: PointerDecoder, features: torch.Tensor, mask: torch.Ten
     width = decoder.config.fixed + features.shape[1]
     caches = [[] for _ in decoder.blocks]
     tokens = torch.full((batch * k,), START, dtype=torch.long)
-    scores = torch.full((batch, k), float("-inf"))
+    scores = torch.full((batch, k), NEG_INF)
     scores[:, 0] = 0.0
     histories: list[list[int]] = [[] for _ in range(batch * k)]
-    finished: list[list[_Hyp]] = [[] for _ in range(batch)]
+    finished: list[list[Hypothesis]] = [[] for _ in range(batch)]
     open_rows = [True] * batch
     for position in range(decoder.config.max_length):
         logp = decoder.step(tokens, position, state, caches)
-        allowed = torch.full((batch * k, width), float("-inf"))
+        allowed = torch.full((batch * k, width), NEG_INF)
         live = scores.view(-1).tolist()
         for row in range(batch * k):
-            if open_rows[row // k] and live[row] > float("-inf"):  # dead beams hold filler tokens
+            if open_rows[row // k] and live[row] > NEG_INF:  # dead beams hold filler tokens
                 allowed[row, rules[row // k].allowed(histories[row])] = 0.0
         total = (scores.view(-1, 1) + logp + allowed).view(batch, k * width)
         top_scores, top_index = total.topk(2 * k, dim=1)
-        top_scores, top_index = top_scores.tolist(), top_index.tolist()
-        next_rows, next_tokens, next_scores = [], [], []
+        step = next_beams(top_scores.tolist(), top_index.tolist(), width, k, END, END, open_rows)
+        for b, row, score in step.ended:
+            finished[b].append(Hypothesis(histories[row] + [END], score / (position + 1) ** length_penalty))
         for b in range(batch):
-            chosen = 0
-            for rank in range(2 * k):
-                score, index = top_scores[b][rank], top_index[b][rank]
-                if score == float("-inf"):  # fewer allowed continuations than beams
-                    break
-                row, token = b * k + index // width, index % width
-                if token == END:
-                    if rank < k and open_rows[b] and score > float("-inf"):
-                        length = position + 1
-                        finished[b].append(_Hyp(histories[row] + [END], score / length**length_penalty))
-                    continue
-                if chosen < k:
-                    next_rows.append(row)
-                    next_tokens.append(token)
-                    next_scores.append(score if open_rows[b] and score > float("-inf") else float("-inf"))
-                    chosen += 1
-            while chosen < k:
-                next_rows.append(b * k)
-                next_tokens.append(END)
-                next_scores.append(float("-inf"))
-                chosen += 1
             if len(finished[b]) >= k:
                 open_rows[b] = False
         if not any(open_rows):
             break
-        index = torch.tensor(next_rows)
-        tokens = torch.tensor(next_tokens)
-        scores = torch.tensor(next_scores).view(batch, k)
-        histories = [histories[r] + [t] for r, t in zip(next_rows, next_tokens)]
+        index = torch.tensor(step.rows)
+        tokens = torch.tensor(step.tokens)
+        scores = torch.tensor(step.scores).view(batch, k)
+        histories = [histories[r] + [t] for r, t in zip(step.rows, step.tokens)]
         for cache in caches:
             cache[:] = [c.index_select(0, index) for c in cache]
-    out = []
-    for b in range(batch):
-        hyps = sorted(finished[b], key=lambda h: h.score, reverse=True)[:k]
-        out.append([h.tokens for h in hyps])
-    return out
+    return [sorted(row, key=lambda h: h.score, reverse=True)[:k] for row in finished]
 
 
 class MiniLmNLU(T5NLU):
@@ -239,6 +217,7 @@ class MiniLmNLU(T5NLU):
         self.model_input = "no-labels"
         self.length_penalty = float(card.get("length_penalty", 1.0) if length_penalty is None else length_penalty)
         self.fit_checks = True if fit_checks is None else fit_checks
+        self.fit_margin, self.mend_phrases = ranking_options(card, *POINTER_RANKING)
         self.tokenizer = encoder.tokenizer
         self.span_vocabulary = None
 
@@ -250,16 +229,16 @@ class MiniLmNLU(T5NLU):
 
     @torch.inference_mode()
     def _search(self, normalized: Sequence[str], num_beams: int, batch_size: int,
-                utterances: Sequence[str] | None = None) -> tuple[list[int], list[list[list[int]]], list[PieceView]]:
+                utterances: Sequence[str] | None = None) -> tuple[list[int], list[list[Hypothesis]], list[PieceView]]:
         """Per source: the WordPiece pieces the encoder read ([CLS] flag [SEP] utterance [SEP]),
-        the output ids of its beam hypotheses (best first, each ending with END) and its pieces."""
+        its beam hypotheses (best first, their output ids each ending with END) and its pieces."""
         config = self.decoder.config
         flags = [text.startswith("yes") for text in normalized]
         if utterances is None:
             utterances = [text.split("|", 1)[1].strip() for text in normalized]
         order = sorted(range(len(flags)), key=lambda i: len(utterances[i]))
         lengths = [0] * len(flags)
-        beams: list[list[list[int]]] = [[] for _ in flags]
+        beams: list[list[Hypothesis]] = [[] for _ in flags]
         views: list[PieceView | None] = [None] * len(flags)
         for start in range(0, len(order), batch_size):
             chunk = order[start : start + batch_size]
@@ -272,15 +251,16 @@ class MiniLmNLU(T5NLU):
         return lengths, beams, views
 
     def _beams(self, normalized: Sequence[str], num_beams: int, batch_size: int,
-               utterances: Sequence[str] | None = None) -> tuple[list[int], list[list[list[int]]]]:
+               utterances: Sequence[str] | None = None) -> tuple[list[int], list[list[Hypothesis]]]:
         lengths, beams, _ = self._search(normalized, num_beams, batch_size, utterances)
         return lengths, beams
 
     def _hypotheses(self, normalized: Sequence[str], num_beams: int, batch_size: int,
-                    utterances: Sequence[str] | None = None) -> list[list[str]]:
+                    utterances: Sequence[str] | None = None) -> list[list[ScoredText]]:
         config = self.decoder.config
         _, beams, views = self._search(normalized, num_beams, batch_size, utterances)
-        return [[render(h, view, config.verbs, config.fixed) for h in row] for row, view in zip(beams, views)]
+        return [[ScoredText(render(h.tokens, view, config.verbs, config.fixed), h.score) for h in row]
+                for row, view in zip(beams, views)]
 
     def parameter_count(self) -> int:
         """Weights run per request: the frozen encoder's and the decoder's."""

@@ -16,6 +16,7 @@ from typing import Sequence
 from dialog_agent.decision import Decision, decide
 from dialog_agent.lexicon import resolve_hint
 from dialog_agent.nlu.base import NluPrediction
+from dialog_agent.nlu.beam import Hypothesis, ScoredText
 from dialog_agent.nlu.checkpoint import CheckpointError, load_t5, read_card
 from dialog_agent.nlu.consistency import MENDABLE, misfit, whole_phrases
 from dialog_agent.nlu.encoding import (
@@ -64,12 +65,13 @@ class T5NLU:
         self.decoder = FastT5Decoder(model, max_length=max_output_tokens or default_out)
         # Re-rank beam hypotheses by how they fit the utterance (meaning models only).
         self.fit_checks = self.target_field == "meaning" if fit_checks is None else fit_checks
+        self.fit_margin, self.mend_phrases = ranking_options(card)
 
     # -- raw model output --------------------------------------------------------------
     def _beams(self, normalized: Sequence[str], num_beams: int, batch_size: int,
-               utterances: Sequence[str] | None = None) -> tuple[list[int], list[list[list[int]]]]:
-        """Per source: how many tokens the encoder read, and the output ids of its beam
-        hypotheses, best first, each ending with eos (the decoder steps it took)."""
+               utterances: Sequence[str] | None = None) -> tuple[list[int], list[list[Hypothesis]]]:
+        """Per source: how many tokens the encoder read, and its beam hypotheses, best first,
+        their output ids each ending with eos (the decoder steps it took)."""
         import torch
 
         from dialog_agent.nlu.constraints import SpanConstraint
@@ -77,7 +79,7 @@ class T5NLU:
 
         ids = self.tokenizer.encode(normalized, max_length=self.max_source_tokens)
         order = sorted(range(len(ids)), key=lambda i: len(ids[i]))
-        results: list[list[list[int]]] = [[] for _ in ids]
+        results: list[list[Hypothesis]] = [[] for _ in ids]
         for start in range(0, len(order), batch_size):
             chunk = order[start : start + batch_size]
             width = max(len(ids[i]) for i in chunk)
@@ -92,13 +94,14 @@ class T5NLU:
             hyps = self.decoder.beam(input_ids, mask, num_beams=num_beams, constraints=constraints,
                                      length_penalty=self.length_penalty)
             for row, i in enumerate(chunk):
-                results[i] = [list(h.tokens) + [EOS_ID] for h in hyps[row]]
+                results[i] = [Hypothesis(list(h.tokens) + [EOS_ID], h.score) for h in hyps[row]]
         return [len(row) for row in ids], results
 
     def _hypotheses(self, normalized: Sequence[str], num_beams: int, batch_size: int,
-                    utterances: Sequence[str] | None = None) -> list[list[str]]:
+                    utterances: Sequence[str] | None = None) -> list[list[ScoredText]]:
         _, beams = self._beams(normalized, num_beams, batch_size, utterances)
-        return [[model_text_to_output(self.tokenizer.decode(tokens)) for tokens in row] for row in beams]
+        return [[ScoredText(model_text_to_output(self.tokenizer.decode(h.tokens)), h.score) for h in row]
+                for row in beams]
 
     def lengths(self, sources: Sequence[str], num_beams: int = 4) -> tuple[list[int], list[int]]:
         """Per source, the tokens the encoder reads and the tokens the decoder writes for its
@@ -107,7 +110,7 @@ class T5NLU:
         parsed = [parse_source(text) for text in sources]
         normalized = [encode_source(source, self.model_input) for source in parsed]
         inputs, beams = self._beams(normalized, num_beams, 32, [source.utterance for source in parsed])
-        return inputs, [len(row[0]) if row else 0 for row in beams]
+        return inputs, [len(row[0].tokens) if row else 0 for row in beams]
 
     def parameter_count(self) -> int:
         """Weights this NLU runs on per request (all of them, encoder and decoder)."""
@@ -144,15 +147,19 @@ class T5NLU:
         return [p.text for p in self.predict_detailed(sources, num_beams=num_beams)]
 
     # -- rendering ------------------------------------------------------------------------
-    def _render(self, text: str, hypotheses: list[str], source: Source | None = None) -> NluPrediction:
+    def _render(self, text: str, hypotheses: Sequence[str | ScoredText], source: Source | None = None) -> NluPrediction:
         """In beam order, the first hypothesis that parses and fits the utterance
-        (`consistency.misfit`) or fits once its cut-short arguments are grown to the whole
-        phrase; else the best one that parses; else a malformed prediction. `source` is
-        `text` parsed, when the caller has it already."""
+        (`consistency.misfit`) or, with `mend_phrases`, fits once its cut-short arguments are
+        grown to the whole phrase; else the best one that parses; else a malformed
+        prediction. With a `fit_margin`, a later hypothesis replaces the best parsing one
+        only while its beam score is within that margin of it (plain strings are unscored:
+        no margin applies). `source` is `text` parsed, when the caller has it already."""
         source = source if source is not None else parse_source(text)
         first_error = None
         parsed: list[NluPrediction] = []
-        for rank, hyp in enumerate(hypotheses):
+        best_score: float | None = None
+        for rank, hypothesis in enumerate(hypotheses):
+            hyp, score = (hypothesis.text, hypothesis.score) if isinstance(hypothesis, ScoredText) else (hypothesis, None)
             try:
                 meaning, decision = self._decide(source, hyp)
             except TargetGrammarError as error:
@@ -162,19 +169,24 @@ class T5NLU:
                                        rank=rank)
             if not self.fit_checks:
                 return prediction
+            if parsed and None not in (self.fit_margin, score, best_score) and score < best_score - self.fit_margin:
+                break  # the model is sure enough of the best one: the checks do not overrule it
             rule = self._misfit(meaning, decision, source.utterance)
             if rule is None:
                 return prediction
-            mended = self._mended(source, meaning) if rule in MENDABLE else None
+            mended = self._mended(source, meaning) if self.mend_phrases and rule in MENDABLE else None
             if mended is not None:
                 grown, decision = mended
                 return NluPrediction(source=text, decision=decision, meaning=grown, raw=hyp,
                                      rank=rank, mended_from=hyp)
+            if not parsed:
+                best_score = score
             parsed.append(NluPrediction(source=text, decision=decision, meaning=meaning,
                                         raw=hyp, rank=rank, misfit=rule))
         if parsed:
             return parsed[0]
         top = hypotheses[0] if hypotheses else ""
+        top = top.text if isinstance(top, ScoredText) else top
         return NluPrediction(source=text, raw=top, malformed=first_error or "no output")
 
     def _mended(self, source: Source, meaning: ApiCall) -> tuple[ApiCall, Decision] | None:
@@ -213,6 +225,18 @@ class T5NLU:
             raise TargetGrammarError(f"'#{label}' names no pointing candidate of this source")
         return target, Decision(text=target.format(), grounded=source.labels.index(label),
                                 read_as=target, call=target)
+
+
+def ranking_options(card: dict, margin: float | None = None, mend: bool = True) -> tuple[float | None, bool]:
+    """A model card's `fit_margin` (None: the fit checks may pick any beam hypothesis) and
+    `mend_phrases`, else the given defaults: how far the fit checks may overrule the model,
+    which depends on the errors that kind of model makes (docs/nlu.md). Raises CheckpointError."""
+    margin, mend = card.get("fit_margin", margin), card.get("mend_phrases", mend)
+    if margin is not None and (isinstance(margin, bool) or not isinstance(margin, (int, float)) or not margin >= 0):
+        raise CheckpointError(f"model card: fit_margin must be a number >= 0 or absent, not {margin!r}")
+    if not isinstance(mend, bool):
+        raise CheckpointError(f"model card: mend_phrases must be true or false, not {mend!r}")
+    return (None if margin is None else float(margin)), mend
 
 
 def load_nlu(model_dir: str | Path | None = None) -> T5NLU:
