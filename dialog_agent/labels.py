@@ -95,17 +95,18 @@ def with_article(phrase: str) -> str:
 
 
 def join_words(items: list[str]) -> str:
-    """["a", "b", "c"] -> "a, b and c" (no Oxford comma, as DESIGN §3 writes lists)."""
+    """["a", "b"] -> "a and b", ["a", "b", "c"] -> "a, b, and c": a serial comma from three
+    items on, as the reference targets of Constantin et al. (2022) write lists (DESIGN §3)."""
     if not items:
         return ""
-    if len(items) == 1:
-        return items[0]
-    return ", ".join(items[:-1]) + " and " + items[-1]
+    if len(items) <= 2:
+        return " and ".join(items)
+    return ", ".join(items[:-1]) + ", and " + items[-1]
 
 
 def counted_list(labels: Iterable[str]) -> str:
     """The `<list>` of DESIGN §3: each label once, in first-seen order, singular with an
-    article when seen once, plural when seen more often ("a frisbee, a cup and wine glasses")."""
+    article when seen once, plural when seen more often ("a frisbee, a cup, and wine glasses")."""
     counts = Counter(labels)
     parts = [with_article(label) if n == 1 else pluralize(label) for label, n in counts.items()]
     return join_words(parts)

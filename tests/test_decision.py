@@ -31,7 +31,7 @@ def test_one_candidate_other_than_hint_uses_article():
 
 def test_several_candidates_hint_not_among_them_lists_counted():
     d = decide(True, ["frisbee", "cup", "wine glass", "wine glass"], "take #apple")
-    assert d.text == "I only see a frisbee, a cup and wine glasses. Please point exactly to the apple."
+    assert d.text == "I only see a frisbee, a cup, and wine glasses. Please point exactly to the apple."
 
 
 def test_hint_seen_more_than_once():
@@ -81,7 +81,7 @@ def test_invalid_meaning_raises():
         (["cup", "bowl"], "a cup and a bowl"),
         (["cell phone", "cell phone"], "cell phones"),
         (["scissors", "umbrella"], "scissors and an umbrella"),
-        (["frisbee", "cup", "wine glass", "wine glass"], "a frisbee, a cup and wine glasses"),
+        (["frisbee", "cup", "wine glass", "wine glass"], "a frisbee, a cup, and wine glasses"),
         (["knife", "knife", "person", "person"], "knives and people"),
     ],
 )

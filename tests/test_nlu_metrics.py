@@ -43,3 +43,12 @@ def test_malformed_predictions_are_wrong_everywhere_and_counted():
 def test_a_response_is_not_an_api_call_with_the_same_action_name():
     report = score(["yes | cup, cup | take it"], ["Which cup do you mean?"], ["take #cup"])
     assert report.as_dict()["subsets"]["all"]["action"] == 0.0
+
+
+def test_a_list_with_the_serial_comma_has_the_same_items():
+    """The paper's references write lists of three or more as "a, b, and c"; ours as "a, b
+    and c". Both are the same multiset of candidates ("and" is no part of an item)."""
+    serial = "I only see a cup, a bowl, and forks. Please point exactly to the apple."
+    assert target_parts(serial) == target_parts(LIST)
+    assert target_parts(serial).objects[0] == ("a bowl", "a cup", "forks")
+    assert complete_match([serial], [LIST_REORDERED]) == 100.0

@@ -39,7 +39,8 @@ def _slot_names() -> dict[str, tuple[str, ...]]:
 
 
 def _list_items(text: str) -> tuple[str, ...]:
-    return tuple(sorted(part.strip() for part in re.split(r",\s*|\s+and\s+", text) if part.strip()))
+    """The items of a counted list, whether it is written "a, b and c" or "a, b, and c"."""
+    return tuple(sorted(part.strip() for part in re.split(r",\s*(?:and\s+)?|\s+and\s+", text) if part.strip()))
 
 
 @dataclass(frozen=True)
