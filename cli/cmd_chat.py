@@ -10,7 +10,7 @@ import argparse
 from dataclasses import fields
 from pathlib import Path
 
-from cli.chat_options import add_picture_and_video_options, open_live, picture_view
+from cli.chat_options import add_picture_and_video_options
 from cli.errors import CliError
 from dialog_agent.chat.options import DEFAULT_SCENE, ChatOptions
 from dialog_agent.clarifiers import CLARIFIER_KINDS, ClarifierKind
@@ -99,18 +99,23 @@ def run(args: argparse.Namespace) -> int:
         raise CliError(clean(error, limit=300)) from None
     where = check_model_dir(args.model)
 
+    options = ChatOptions(**{f.name: getattr(args, f.name) for f in fields(ChatOptions)})
+    from dialog_agent.chat.errors import ChatError
+    from dialog_agent.chat.media import open_live, picture_view
+
     console = ChatConsole()
-    provider = open_live(console, args)  # --video / --camera: one-line errors before loading
+    try:
+        provider = open_live(console, options)  # --video / --camera: one line, before loading
+    except ChatError as error:
+        raise CliError(str(error), error.exit_code) from None
     if provider is None:  # first the scene: the user reads it while the model loads
         console.print(render.scene_table(scene.name, scene.objects, scene.pointing,
                                          scene.pointed, scene.image.name if scene.image else None))
     from dialog_agent.chat.app import build_session, chat_loop
-    from dialog_agent.chat.errors import ChatError
 
-    options = ChatOptions(**{f.name: getattr(args, f.name) for f in fields(ChatOptions)})
     try:
         session = build_session(console, options, scene_path, where)
+        picture_view(console, options, session, provider)
     except ChatError as error:
         raise CliError(str(error), error.exit_code) from None
-    picture_view(console, args, session, provider)
     return chat_loop(session)

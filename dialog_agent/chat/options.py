@@ -30,3 +30,10 @@ class ChatOptions:
     max_rounds: int = _DIALOG.max_rounds
     pointing_window: float = _DIALOG.pointing_window_s  # seconds
     threads: int = 1  # torch CPU threads for the NLU
+    # the scene picture and video perception (dialog_agent/chat/media.py)
+    image_protocol: str = "auto"  # a terminal_image.CHOICES value; auto guesses from TERM
+    picture_dir: str | None = None  # where the picture PNG goes; None: a new temporary folder
+    video: str | None = None  # perceive pointing in this video file (not with camera)
+    camera: int | None = None  # perceive pointing live from this camera index
+    detections: str | None = None  # per-frame detections JSON for the video
+    weights: str | None = None  # YOLO weights (.onnx) for the object detector
