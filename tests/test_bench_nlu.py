@@ -78,6 +78,9 @@ def test_bench_prints_the_table_for_either_kind_of_model(model_dir, monkeypatch,
     assert "beam4 p95 ratio" in printed and "x faster than t5-large at beam-4 p95" in printed
     result = json.loads(out.read_text())
     assert list(result) == [model_dir.name, "t5-small", "t5-large", "t5-large full"]
+    # each baseline's ratio is against ours timed between that baseline's beam-4 runs
+    for name in ("t5-small", "t5-large", "t5-large full"):
+        assert result[name]["ours_beam4_p95_beside"] > 0
     for numbers in result.values():
         assert 0 < numbers["4"]["p50"] <= numbers["4"]["p95"] and numbers["4"]["throughput"] > 0
     assert result["t5-small"]["params"] < result["t5-large"]["params"]
@@ -105,3 +108,9 @@ def test_minilm_lengths_count_wordpieces_and_pointer_steps(tiny_minilm_dir):
         _, _, views = nlu.encode([source.pointing], [source.utterance])
         written = meaning_tokens(parse_meaning(prediction.raw), views[0], verbs, config.fixed)
         assert steps == len(written) - 1  # every token after START, END included
+
+
+def test_ours_is_timed_after_each_beam4_run_of_a_baseline():
+    calls = []
+    bench.bench_baseline(TINY_T5, [5, 6, 7], [3, 2, 4], count=3, batch_rows=2, between=lambda: calls.append(1))
+    assert len(calls) == 3  # once per timed beam-4 utterance, not for greedy or the batch

@@ -25,6 +25,7 @@ import statistics
 import sys
 import time
 from pathlib import Path
+from typing import Callable
 
 from dialog_agent.bench.support import BenchError, script_main
 from dialog_agent.nlu.base import NluPrediction
@@ -101,8 +102,10 @@ def t5_lengths(sources: list[str], predictions: list[NluPrediction],
 
 
 def bench_baseline(arch: dict, input_lengths: list[int], output_lengths: list[int], count: int,
-                   batch_rows: int) -> dict:
-    """HF generate on a random-weight T5 of this architecture, same lengths as the embedded run."""
+                   batch_rows: int, between: Callable[[], None] | None = None) -> dict:
+    """HF generate on a random-weight T5 of this architecture, same lengths as the embedded run.
+    `between` runs after each timed beam-4 utterance: it times ours there, so the ratio
+    compares two models that saw the same load of the machine."""
     import torch
     from transformers import T5Config, T5ForConditionalGeneration
 
@@ -126,7 +129,11 @@ def bench_baseline(arch: dict, input_lengths: list[int], output_lengths: list[in
 
     for beams in (1, 4):
         run(cases[:1], beams)  # warm-up
-        times = [_time(lambda c=c: run([c], beams)) for c in cases]
+        times = []
+        for case in cases:
+            times.append(_time(lambda c=case: run([c], beams)))
+            if between is not None and beams == 4:
+                between()
         batch = (cases * ((batch_rows // len(cases)) + 1))[:batch_rows]
         batch_time = _time(lambda: run(batch, beams))
         result[beams] = {"p50": _percentile(times, 0.5), "p95": _percentile(times, 0.95),
@@ -173,22 +180,33 @@ def run(args) -> int:
                   f"{statistics.mean(in_lengths):.1f}, output {statistics.mean(out_lengths):.1f}, "
                   f"full target {statistics.mean(target_lengths):.1f}")
     rows = [("ours" if args.model is None else Path(args.model).name, params, ours)]
-    small = bench_baseline(T5_SMALL, in_lengths, out_lengths, 6 if args.quick else len(SOURCES), 16)
+    beside: dict[str, list[float]] = {}  # ours' beam-4 times taken between a baseline's runs
+
+    def timer(name: str) -> Callable[[], None]:
+        beside[name] = []
+        return lambda: beside[name].extend(_time(lambda s=s: nlu.predict_detailed([s], num_beams=4))
+                                           for s in SOURCES)
+
+    small = bench_baseline(T5_SMALL, in_lengths, out_lengths, 6 if args.quick else len(SOURCES), 16,
+                           between=timer("t5-small"))
     rows.append(("t5-small", small["params"], small))
     console.print("t5-small done")
     if not args.no_large:
-        large = bench_baseline(T5_LARGE, in_lengths, out_lengths, 2 if args.quick else 4, 4 if args.quick else 8)
+        large = bench_baseline(T5_LARGE, in_lengths, out_lengths, 2 if args.quick else 4, 4 if args.quick else 8,
+                               between=timer("t5-large"))
         rows.append(("t5-large", large["params"], large))
-        full = bench_baseline(T5_LARGE, in_lengths, target_lengths, 2 if args.quick else 4, 4 if args.quick else 8)
+        full = bench_baseline(T5_LARGE, in_lengths, target_lengths, 2 if args.quick else 4, 4 if args.quick else 8,
+                              between=timer("t5-large full"))
         rows.append(("t5-large full", full["params"], full))
         console.print("t5-large done")
+    ours_beside = {name: _percentile(times, 0.95) for name, times in beside.items()}
 
     table = Table(title="NLU latency per utterance (ms) and batch throughput (utterances/s)")
     for column in ("model", "params", "greedy p50", "greedy p95", "beam4 p50", "beam4 p95",
                    "batch greedy/s", "batch beam4/s", "beam4 p95 ratio"):
         table.add_column(column, justify="right" if column != "model" else "left")
-    base = ours[4]["p95"]
     for name, count, numbers in rows:
+        base = ours_beside.get(name, ours[4]["p95"])
         table.add_row(
             name, f"{count / 1e6:.1f}M",
             f"{numbers[1]['p50'] * 1e3:.1f}", f"{numbers[1]['p95'] * 1e3:.1f}",
@@ -200,18 +218,23 @@ def run(args) -> int:
     console.print(f"ours: {type(nlu).__name__}.predict_detailed (full pipeline); t5-small / t5-large: "
                   "random-weight architectures, HF generate, the T5 tokens of the same inputs and of the meaning "
                   "ours chose; 't5-large full': as many output tokens as the final target text has (what the "
-                  "model of Constantin et al., trained on full targets, writes); ratio = model / ours")
+                  "model of Constantin et al., trained on full targets, writes); ratio = model / ours, both "
+                  "at beam-4 p95, ours timed on all utterances after each of that model's beam-4 runs (the "
+                  "same load of the machine for both)")
     target_ok = ours[4]["p95"] <= 0.030
     verdict = f"beam-4 p95 {ours[4]['p95'] * 1e3:.1f} ms ({'meets' if target_ok else 'misses'} <= 30 ms)"
     if not args.no_large:
         for name, _, numbers in rows[-2:]:
-            ratio = numbers[4]["p95"] / ours[4]["p95"]
-            verdict += f"; {ratio:.0f}x faster than {name} at beam-4 p95 ({'meets' if ratio >= 50 else 'misses'} >= 50x)"
+            ratio = numbers[4]["p95"] / ours_beside[name]
+            verdict += (f"; {ratio:.0f}x faster than {name} at beam-4 p95 (ours {ours_beside[name] * 1e3:.1f} ms "
+                        f"beside it; {'meets' if ratio >= 50 else 'misses'} >= 50x)")
     console.print(verdict)
     if args.json:
-        Path(args.json).write_text(json.dumps({name: {"params": count, **{str(k): v for k, v in numbers.items()
-                                                                          if k != "params"}}
-                                               for name, count, numbers in rows}, indent=2))
+        report = {name: {"params": count, **{str(k): v for k, v in numbers.items() if k != "params"}}
+                  for name, count, numbers in rows}
+        for name, p95 in ours_beside.items():
+            report[name]["ours_beam4_p95_beside"] = p95
+        Path(args.json).write_text(json.dumps(report, indent=2))
     return 0
 
 
