@@ -227,3 +227,20 @@ def test_fast_bert_forward_matches_bert_model(tiny_encoder):
     got = tiny_encoder.features(encoded)
     mask = encoded.attention_mask.bool()
     assert torch.allclose(got[mask], expected[mask], atol=1e-4)
+
+
+def test_an_encoder_that_reads_lower_layers_stops_there_with_the_same_values(tiny_files):
+    """A model trained on lower layers does not pay for the upper ones, and reads the same
+    numbers as the full forward pass gives for its layers."""
+    reference_encoder = MiniLmEncoder.from_files(tiny_files, layers=(-1,))
+    encoded = reference_encoder.tokenize([True], ["bring me this cup"])
+    with torch.no_grad():
+        reference = reference_encoder.model(input_ids=encoded.input_ids, attention_mask=encoded.attention_mask,
+                                            token_type_ids=encoded.token_type_ids, output_hidden_states=True)
+    depth = len(reference.hidden_states) - 1
+    for layers in [(1,), (0, 1), (-1,), (1, depth)]:
+        encoder = MiniLmEncoder.from_files(tiny_files, layers=layers)
+        expected = torch.cat([reference.hidden_states[i] for i in layers], dim=-1)
+        assert torch.allclose(encoder.features(encoded), expected, atol=1e-4)
+    computed = encoder._fast(encoded.input_ids, encoded.attention_mask, encoded.token_type_ids, depth=1)
+    assert len(computed) == 2  # the embeddings and layer 1 only

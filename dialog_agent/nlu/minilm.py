@@ -162,8 +162,9 @@ class _FastBert:
                 "norm2": (layer.output.LayerNorm.weight.detach(), layer.output.LayerNorm.bias.detach()),
             })
 
-    def __call__(self, input_ids, attention_mask, token_type_ids) -> list:
-        """Hidden states [embeddings, layer 1, ..., layer n], each (N, L, d)."""
+    def __call__(self, input_ids, attention_mask, token_type_ids, depth: int | None = None) -> list:
+        """Hidden states [embeddings, layer 1, ..., layer `depth`] (default: all layers), each
+        (N, L, d): a model that reads only lower layers does not pay for the upper ones."""
         import torch
         import torch.nn.functional as F
 
@@ -175,7 +176,7 @@ class _FastBert:
                                                                            torch.finfo(x.dtype).min)
         hidden = [x]
         dk = d // self.heads
-        for w in self.layers:
+        for w in self.layers[:depth]:
             qkv = torch.matmul(x, w["qkv"][0]) + w["qkv"][1]
             q, k, v = qkv.view(n, length, 3, self.heads, dk).permute(2, 0, 3, 1, 4).unbind(0)
             attn = F.scaled_dot_product_attention(q, k, v, attn_mask=bias).transpose(1, 2).reshape(n, length, d)
@@ -245,5 +246,6 @@ class MiniLmEncoder:
         if self._fast is None:
             self._fast = _FastBert(self.model)
         with torch.inference_mode():
-            hidden = self._fast(encoded.input_ids, encoded.attention_mask, encoded.token_type_ids)
+            top = max(i % (len(self._fast.layers) + 1) for i in self.layers)  # -1: the last layer
+            hidden = self._fast(encoded.input_ids, encoded.attention_mask, encoded.token_type_ids, depth=top)
             return torch.cat([hidden[i] for i in self.layers], dim=-1) if len(self.layers) > 1 else hidden[self.layers[0]]
