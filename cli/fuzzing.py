@@ -234,6 +234,17 @@ BUILT_IN_STORY = {
 STORIES_DIR_ENV = "DIALOG_AGENT_FUZZ_STORIES"  # a folder of stories to mutate, e.g. the checkout's
 
 
+def _judge_file(rng: random.Random, tally: FuzzTally, path: Path, text: str,
+                load: Callable[[Path], Any], expected: type[Exception]) -> None:
+    """Write `text` to `path` (its bytes mangled one time in ten: the readers get raw
+    bytes) and judge what `load(path)` does with it."""
+    data = text.encode("utf-8", errors="surrogatepass")
+    if rng.random() < 0.1:
+        data = mutate_bytes(rng, data)
+    path.write_bytes(data)
+    _judge(tally, lambda: load(path), expected, text[:300], len(str(path)))
+
+
 def story_seeds() -> list[Any]:
     """The stories to mutate: those in $DIALOG_AGENT_FUZZ_STORIES (the fuzz script and test set
     it to the checkout's stories/), else a built-in one, so an installed package needs no
@@ -260,11 +271,7 @@ def fuzz_stories(count: int, seed: int = 0) -> FuzzTally:
                 text = _dump_yaml(rng, mutate_data(rng, rng.choice(seeds)))
             else:
                 text = mutate_text(rng, _dump_yaml(rng, rng.choice(seeds)), 200_000)
-            data = text.encode("utf-8", errors="surrogatepass")
-            if rng.random() < 0.1:
-                data = mutate_bytes(rng, data)
-            path.write_bytes(data)
-            _judge(tally, lambda: load_story(path), StoryError, text[:300], len(str(path)))
+            _judge_file(rng, tally, path, text, load_story, StoryError)
     return tally
 
 
@@ -289,11 +296,7 @@ def fuzz_scenes(count: int, seed: int = 0) -> FuzzTally:
                 text = _dump_json(mutate_data(rng, rng.choice(seeds)))
             else:
                 text = mutate_text(rng, _dump_json(rng.choice(seeds)), 200_000)
-            data = text.encode("utf-8", errors="surrogatepass")
-            if rng.random() < 0.1:
-                data = mutate_bytes(rng, data)
-            path.write_bytes(data)
-            _judge(tally, lambda: load_scene(path), SceneFileError, text[:300], len(str(path)))
+            _judge_file(rng, tally, path, text, load_scene, SceneFileError)
     return tally
 
 
