@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import builtins
 import re
-import json
 import threading
 
 import pytest
@@ -19,7 +18,7 @@ cv2 = pytest.importorskip("cv2")
 np = pytest.importorskip("numpy")
 
 from PIL import Image  # noqa: E402
-from pointing_support import clean_pointing  # noqa: E402
+from pointing_support import clean_pointing, write_pointing_video  # noqa: E402
 from test_chat import make_session  # noqa: E402
 from test_pointing_video import Scripted  # noqa: E402
 
@@ -33,21 +32,7 @@ SEQ = clean_pointing(1, seed=21)[0]
 
 @pytest.fixture(scope="module")
 def video(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("chat_video")
-    path = folder / "pointing.mp4"
-    writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"mp4v"), 30.0, (640, 480))
-    for _ in SEQ.frames:
-        frame = np.full((480, 640, 3), 50, np.uint8)
-        for obj in SEQ.objects:
-            x1, y1, x2, y2 = map(int, obj.bbox)
-            cv2.rectangle(frame, (x1, y1), (x2, y2), (0, 0, 200), -1)
-        writer.write(frame)
-    writer.release()
-    dets = folder / "dets.json"
-    dets.write_text(json.dumps({"width": 640, "height": 480, "frames": [
-        [{"label": d.label, "bbox": list(d.bbox), "id": d.id} for d in frame]
-        for frame in SEQ.detections]}))
-    return path, dets
+    return write_pointing_video(tmp_path_factory.mktemp("chat_video"), SEQ)
 
 
 def live_session(video, tmp_path):

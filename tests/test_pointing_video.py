@@ -12,7 +12,7 @@ import pytest
 cv2 = pytest.importorskip("cv2")
 np = pytest.importorskip("numpy")
 
-from pointing_support import clean_pointing  # noqa: E402
+from pointing_support import clean_pointing, write_pointing_video  # noqa: E402
 
 from cli.main import main  # noqa: E402
 from dialog_agent.perception.video.detectors import DetectionsError, FileDetections  # noqa: E402
@@ -41,21 +41,7 @@ class Scripted:
 
 @pytest.fixture(scope="module")
 def video(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("video")
-    path = folder / "pointing.mp4"
-    writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"mp4v"), 30.0, (640, 480))
-    assert writer.isOpened()
-    for _ in SEQ.frames:
-        frame = np.full((480, 640, 3), 50, np.uint8)
-        for obj in SEQ.objects:
-            x1, y1, x2, y2 = map(int, obj.bbox)
-            cv2.rectangle(frame, (x1, y1), (x2, y2), (0, 0, 200), -1)
-        writer.write(frame)
-    writer.release()
-    dets = folder / "dets.json"
-    dets.write_text(json.dumps({"width": 640, "height": 480, "frames": [
-        [{"label": d.label, "bbox": list(d.bbox), "id": d.id} for d in frame] for frame in SEQ.detections]}))
-    return path, dets
+    return write_pointing_video(tmp_path_factory.mktemp("video"), SEQ)
 
 
 def test_poll_replays_the_file_at_its_own_speed_and_reports_the_gesture(video, tmp_path):
