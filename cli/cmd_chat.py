@@ -14,7 +14,7 @@ from cli.chat_options import add_picture_and_video_options
 from cli.errors import CliError
 from dialog_agent.chat.options import DEFAULT_SCENE, ChatOptions
 from dialog_agent.clarifiers import CLARIFIER_KINDS, ClarifierKind
-from dialog_agent.state import DialogSettings
+from dialog_agent.dialog.state import DialogSettings
 from dialog_agent.paths import MODEL_HELP
 
 

@@ -40,7 +40,7 @@ def _stamp(seconds: float) -> str:
 def transcript(conversation) -> list[str]:
     """The conversation as lines to read: who said what, and the pointing."""
     from dialog_agent.chat.safe_text import clean
-    from dialog_agent.state import PERCEPTION, RESET, SYSTEM_SAID, USER_SAID
+    from dialog_agent.dialog.state import PERCEPTION, RESET, SYSTEM_SAID, USER_SAID
 
     lines = []
     for event in conversation.events:
@@ -64,7 +64,7 @@ def transcript(conversation) -> list[str]:
 
 def run(args: argparse.Namespace) -> int:
     from dialog_agent.chat.safe_text import clean
-    from dialog_agent.store import ConversationStore, StoreError
+    from dialog_agent.dialog.store import ConversationStore, StoreError
 
     try:
         with ConversationStore(args.store, create=False) as store:

@@ -21,7 +21,7 @@ dialog:
   # The words (first word of the answer, or the whole answer) that mean yes or no.
   yes_words: ["yes", "yeah", "yep", "yup", "y", "correct", "right", "exactly", "sure", "ok", "okay", "affirmative", "that one", "yes please"]
   no_words: ["no", "nope", "nah", "n", "wrong", "not that one", "no way", "negative", "incorrect"]
-  # Out of scope (dialog_agent/scope.py): no request in the utterance, so no API call.
+  # Out of scope (dialog_agent/dialog/scope.py): no request in the utterance, so no API call.
   out_of_scope: "I can only do things with the objects around us. Tell me what to do, for example \"bring me that cup\", and point at the object."
   out_of_scope_question: "I cannot answer questions, but I can handle the objects around us. Tell me what to do, for example \"bring me that cup\", and point at the object."
   # A bare statement of a need: a suggestion. Keys are words of the statement.

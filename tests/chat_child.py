@@ -15,7 +15,7 @@ from dialog_fakes import FakeNLU  # noqa: E402
 
 from cli.main import main  # noqa: E402
 from dialog_agent.chat import app  # noqa: E402
-from dialog_agent.store import ConversationStore  # noqa: E402
+from dialog_agent.dialog.store import ConversationStore  # noqa: E402
 
 if __name__ == "__main__":
     ConversationStore.__init__.__kwdefaults__["busy_timeout_s"] = float(sys.argv[1])

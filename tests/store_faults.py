@@ -35,7 +35,7 @@ def _env() -> dict[str, str]:
 
 
 def stored_turns(store: Path, cid: str) -> int:
-    from dialog_agent.store import ConversationStore
+    from dialog_agent.dialog.store import ConversationStore
 
     with ConversationStore(store, create=False) as reader:
         conversation = reader.load(cid)

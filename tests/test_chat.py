@@ -233,7 +233,7 @@ def test_chat_scene_file_error_names_the_field(tmp_path, capsys):
 
 
 def test_a_stored_conversation_continues_in_a_new_chat(tmp_path):
-    from dialog_agent.store import ConversationStore
+    from dialog_agent.dialog.store import ConversationStore
 
     store_path = tmp_path / "chats.db"
     first, console, _ = make_session(store=ConversationStore(store_path), conversation_id="c1")

@@ -6,10 +6,10 @@ import json
 import pytest
 
 import prompts
-from dialog_agent.manager import DialogManager, DialogState
+from dialog_agent.dialog.manager import DialogManager, DialogState
 from dialog_agent.perception.base import PointingUpdate
 from dialog_agent.perception.timeline import TimelineProvider
-from dialog_agent.state import CLARIFIER_KEPT, MALFORMED_NLU, PERCEPTION, USER_SAID, ConversationState
+from dialog_agent.dialog.state import CLARIFIER_KEPT, MALFORMED_NLU, PERCEPTION, USER_SAID, ConversationState
 from dialog_fakes import BrokenNLU, FakeClock, FakeNLU, WordClarifier, entry
 
 RED_CUP = entry(1, "cup", "red", x=0)

@@ -1,7 +1,7 @@
 """Confirmation mode (pick-and-place literature): "Do you mean the red cup?" before a
 grounded call; "yes" executes it, "no" moves to the next most likely candidate."""
 import prompts
-from dialog_agent.manager import DialogManager, DialogState
+from dialog_agent.dialog.manager import DialogManager, DialogState
 from dialog_agent.perception.base import PointingUpdate
 from dialog_agent.perception.timeline import TimelineProvider
 from dialog_fakes import FakeClock, FakeNLU, WordClarifier, entry

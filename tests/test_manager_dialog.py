@@ -6,10 +6,10 @@ import pytest
 
 import prompts
 from dialog_agent.clarifiers.attribute import AttributeClarifier
-from dialog_agent.manager import DialogManager, DialogState, narrowed_question
+from dialog_agent.dialog.manager import DialogManager, DialogState, narrowed_question
 from dialog_agent.nlu.base import MeaningNLU
 from dialog_agent.perception.timeline import TimelineProvider
-from dialog_agent.state import ConversationState, DialogSettings, EventKind, TurnKind
+from dialog_agent.dialog.state import ConversationState, DialogSettings, EventKind, TurnKind
 from dialog_fakes import FakeClock, entry
 
 RED_CUP = entry(1, "cup", "red", x=0)
@@ -285,7 +285,7 @@ def test_a_better_gesture_that_keeps_several_is_acknowledged_too():
 
 
 def test_a_no_followed_by_a_new_request_is_that_request():
-    from dialog_agent.utterances import is_correction
+    from dialog_agent.dialog.utterances import is_correction
 
     assert is_correction("no, the green one") and is_correction("bring me the other one")
     assert not is_correction("no, bring me the banana")

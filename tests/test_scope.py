@@ -1,7 +1,7 @@
-"""Request evidence (dialog_agent/scope.py): what reaches the NLU and what does not."""
+"""Request evidence (dialog_agent/dialog/scope.py): what reaches the NLU and what does not."""
 import pytest
 
-from dialog_agent.scope import Scope, classify
+from dialog_agent.dialog.scope import Scope, classify
 
 REQUESTS = ["bring me that", "could you hand me the cup?", "please wash this bowl",
             "I need the knife", "can I have that one", "that one please", "okay now discard the peel",

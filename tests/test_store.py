@@ -3,10 +3,10 @@ import json
 
 import pytest
 
-from dialog_agent.manager import DialogManager, DialogState
+from dialog_agent.dialog.manager import DialogManager, DialogState
 from dialog_agent.perception.timeline import TimelineProvider
-from dialog_agent.state import ConversationState
-from dialog_agent.store import ConversationStore, StoreError
+from dialog_agent.dialog.state import ConversationState
+from dialog_agent.dialog.store import ConversationStore, StoreError
 from dialog_fakes import FakeClock, FakeNLU, WordClarifier, entry
 
 OBJECTS = (entry(1, "cup", "red", x=0), entry(2, "cup", "green", x=100))

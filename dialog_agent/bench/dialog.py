@@ -145,7 +145,7 @@ def _load_nlu(args: argparse.Namespace) -> tuple[Any, str]:
 
 def run(args: argparse.Namespace) -> int:
     from dialog_agent.clarifiers import make_clarifier
-    from dialog_agent.manager import DialogManager, DialogState
+    from dialog_agent.dialog.manager import DialogManager, DialogState
     from dialog_agent.perception.scene_file import SceneFileError, SceneFileProvider, load_scene
     from dialog_agent.scenes import resolve_scene
 

@@ -61,7 +61,7 @@ def open_store(options: ChatOptions):
     cannot be used."""
     if not options.store:
         return None
-    from dialog_agent.store import ConversationStore, StoreError
+    from dialog_agent.dialog.store import ConversationStore, StoreError
 
     try:
         return ConversationStore(options.store)
@@ -73,7 +73,7 @@ def build_session(console: Console, options: ChatOptions, scene_path: Path,
                   model_description: str) -> ChatSession:
     """The session, with the model loading in the background. ChatError when the store
     cannot be used (locked, broken, another schema, an unreadable stored conversation)."""
-    from dialog_agent.store import StoreError
+    from dialog_agent.dialog.store import StoreError
 
     nlu = LazyNLU(lambda: _load_nlu(options.model, options.threads), model_description).start()
     clarifier = build_clarifier(console, options)

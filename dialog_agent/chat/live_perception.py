@@ -91,7 +91,7 @@ def use_provider(session: Any, provider: Any) -> None:
     """Make `provider` the session's perception: a new dialog manager over it, with the
     session's NLU, clarifier, clock and options, continuing the session's conversation id
     (so a stored conversation keeps the id the chat printed)."""
-    from dialog_agent.manager import DialogManager
+    from dialog_agent.dialog.manager import DialogManager
 
     manager = DialogManager(session.nlu, session.clarifier, provider, clock=session.clock,
                             **session.options)

@@ -8,7 +8,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from dialog_agent.clarifiers import ClarifierKind
-from dialog_agent.state import DialogSettings
+from dialog_agent.dialog.state import DialogSettings
 
 _DIALOG = DialogSettings()
 

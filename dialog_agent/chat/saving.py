@@ -15,8 +15,8 @@ import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from dialog_agent.state import ConversationState
-from dialog_agent.store import ConversationStore, StoreError
+from dialog_agent.dialog.state import ConversationState
+from dialog_agent.dialog.store import ConversationStore, StoreError
 
 
 @dataclass

@@ -23,7 +23,7 @@ from dialog_agent.chat import render
 from dialog_agent.chat.commands import Command, CommandError, is_command, parse_command
 from dialog_agent.chat.safe_text import clean, has_undecodable, plain, quote
 from dialog_agent.chat.saving import SaveGuard
-from dialog_agent.state import DialogSettings
+from dialog_agent.dialog.state import DialogSettings
 
 _DEFAULTS = DialogSettings()
 
@@ -125,7 +125,7 @@ class ChatSession:
     def load_scene(self, scene_path: str | Path) -> None:
         """Switch to a scene: a new provider and manager, a new conversation.
         Raises SceneFileError (one line) for a bad file; the old scene stays then."""
-        from dialog_agent.manager import DialogManager
+        from dialog_agent.dialog.manager import DialogManager
         from dialog_agent.perception.scene_file import SceneFileProvider, load_scene
 
         scene = load_scene(scene_path)
@@ -274,7 +274,7 @@ class ChatSession:
         for cid in news.recovered:
             self.tell("saved_again", "green", cid=cid, store=self.saver.path)
         if news.failure is not None:
-            from dialog_agent.store import CONFLICT
+            from dialog_agent.dialog.store import CONFLICT
 
             key = "not_saved_conflict" if news.failure.kind == CONFLICT else "not_saved"
             for cid in self.saver.unsaved:

@@ -1,4 +1,4 @@
-# What counts as evidence that an utterance asks the robot to do something (dialog_agent/scope.py).
+# What counts as evidence that an utterance asks the robot to do something (dialog_agent/dialog/scope.py).
 # The API verb classes (verb_classes.txt) count as action words already; these are the other
 # words people use for the same actions, and the frames that ask for an object without a verb.
 verbs: [bring, give, hand, pass, fetch, get, grab, pick, put, place, set, lay, leave, take,

@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from dialog_agent.clarifiers import CLARIFIER_KINDS, ClarifierKind
-from dialog_agent.state import DialogSettings, DialogState, TurnKind
+from dialog_agent.dialog.state import DialogSettings, DialogState, TurnKind
 
 _DEFAULTS = DialogSettings()
 # The values `expect_kind` accepts: Turn kinds of the dialog manager, plus "none" for a

@@ -81,7 +81,7 @@ def run_story(
 ) -> StoryResult:
     """Play the story turn by turn; stop at the first turn whose expectations break (the
     rest of a conversation that went wrong tells nothing)."""
-    from dialog_agent.manager import DialogManager
+    from dialog_agent.dialog.manager import DialogManager
 
     started = time.perf_counter()
     result = StoryResult(path=story.path, name=story.name, status=PASSED, story=story)

@@ -24,7 +24,7 @@ from dialog_agent.clarifiers.attribute import (
 from dialog_agent.decision import hint_matches
 from dialog_agent.lexicon import resolve_hint
 from dialog_agent.nlu_io import ApiCall
-from dialog_agent.scope import has_action_word, words_of
+from dialog_agent.dialog.scope import has_action_word, words_of
 
 
 def _say(key: str, **fields: str) -> str:

@@ -15,14 +15,13 @@ import re
 from dataclasses import dataclass
 from enum import Enum
 from functools import lru_cache
-from pathlib import Path
-
 import yaml
 
 from dialog_agent.lexicon import resolve_hint
 from dialog_agent.nlu_io import verb_classes
+from dialog_agent.paths import PACKAGE_DIR
 
-WORDS_FILE = Path(__file__).resolve().parent / "data" / "request_words.yaml"
+WORDS_FILE = PACKAGE_DIR / "data" / "request_words.yaml"
 _OBJECT_WORDS = frozenset({"this", "that", "these", "those", "it", "them", "the", "a", "an",
                            "my", "your", "some", "one"})
 

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from dialog_agent.state import ConversationState
+from dialog_agent.dialog.state import ConversationState
 
 SCHEMA_VERSION = 2  # 1: no version column (still read, and upgraded on open)
 DEFAULT_BUSY_TIMEOUT_S = 2.0

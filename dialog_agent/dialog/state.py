@@ -2,7 +2,7 @@
 
 Everything here is a dataclass with `to_dict`/`from_dict`, so a conversation can be saved
 to SQLite, exported as JSON and reloaded to continue exactly where it stopped. The logic
-that moves between states lives in `dialog_agent.manager`; this module only holds data.
+that moves between states lives in `dialog_agent.dialog.manager`; this module only holds data.
 """
 from __future__ import annotations
 

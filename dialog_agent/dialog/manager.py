@@ -44,8 +44,8 @@ from dialog_agent.decision import Decision
 from dialog_agent.nlu.base import NLU, NluPrediction
 from dialog_agent.nlu_io import ApiCall, Source
 from dialog_agent.perception.base import PerceptionProvider, PointingUpdate
-from dialog_agent.scope import Scope, classify
-from dialog_agent.state import (
+from dialog_agent.dialog.scope import Scope, classify
+from dialog_agent.dialog.state import (
     ConversationState,
     DialogSettings,
     DialogState,
@@ -56,7 +56,7 @@ from dialog_agent.state import (
     Turn,
     TurnKind,
 )
-from dialog_agent.utterances import (
+from dialog_agent.dialog.utterances import (
     about_pointed,
     bare_noun,
     describe,
@@ -88,7 +88,7 @@ class DialogManager:
 
     `perception` may be None (caches are then set only through `perceive`). Pointing updates
     must be stamped on the same clock as `clock` (the manager polls with `provider.poll(clock())`).
-    `store` (a `dialog_agent.store.ConversationStore`) saves every conversation after each
+    `store` (a `dialog_agent.dialog.store.ConversationStore`) saves every conversation after each
     change; `start(id)` resumes a stored one.
     """
 
