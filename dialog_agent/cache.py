@@ -1,7 +1,9 @@
-"""The pointing cache (DESIGN §4): what perception saw the user point at.
+"""What perception sees (DESIGN §4): every object (`SeenObject`) and the pointing cache.
 
-The perception provider writes entries, the clarifier filters them, the NLU reads their
-labels. Entries are plain data so that conversations can be saved and replayed.
+A `SeenObject` is any object the robot sees, pointed at or not (`objects()` of a provider,
+the candidates of a gesture). The pointing cache holds the candidates of the last gesture:
+the perception provider writes them, the clarifier filters them, the NLU reads their
+labels. Both are plain data so that conversations can be saved and replayed.
 """
 from __future__ import annotations
 
@@ -10,8 +12,8 @@ from typing import Any, Iterable
 
 
 @dataclass(frozen=True)
-class CacheEntry:
-    """One pointing candidate: an object box, its label and how sure perception is."""
+class SeenObject:
+    """One object the robot sees: its box, its label and how likely it is the pointed one."""
 
     id: int
     label: str
@@ -27,7 +29,7 @@ class CacheEntry:
         return data
 
     @classmethod
-    def from_dict(cls, data: dict[str, Any]) -> "CacheEntry":
+    def from_dict(cls, data: dict[str, Any]) -> "SeenObject":
         bbox = tuple(float(v) for v in data["bbox"])
         if len(bbox) != 4:
             raise ValueError(f"bbox must have 4 numbers (x1, y1, x2, y2), got {data['bbox']!r}")
@@ -48,14 +50,14 @@ class PointingCache:
     gesture was recognised at all (the NLU's `p`)."""
 
     pointing: bool = False
-    entries: list[CacheEntry] = field(default_factory=list)
+    entries: list[SeenObject] = field(default_factory=list)
     updated_at: float = 0.0
 
     @property
     def labels(self) -> list[str]:
         return [entry.label for entry in self.entries]
 
-    def update(self, entries: Iterable[CacheEntry], pointing: bool, at: float) -> None:
+    def update(self, entries: Iterable[SeenObject], pointing: bool, at: float) -> None:
         self.entries = list(entries)
         self.pointing = pointing
         self.updated_at = at
@@ -79,6 +81,6 @@ class PointingCache:
     def from_dict(cls, data: dict[str, Any]) -> "PointingCache":
         return cls(
             pointing=bool(data.get("pointing", False)),
-            entries=[CacheEntry.from_dict(e) for e in data.get("entries", [])],
+            entries=[SeenObject.from_dict(e) for e in data.get("entries", [])],
             updated_at=float(data.get("updated_at", 0.0)),
         )

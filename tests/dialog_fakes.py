@@ -7,7 +7,7 @@ it into the decision, exactly as the trained model is meant to behave.
 """
 from __future__ import annotations
 
-from dialog_agent.cache import CacheEntry
+from dialog_agent.cache import SeenObject
 from dialog_agent.clarifiers.base import ClarifierResult
 from dialog_agent.labels import COCO_LABELS
 from dialog_agent.nlu.base import MeaningNLU
@@ -94,7 +94,7 @@ class FakeClock:
 
 
 def entry(id: int, label: str, colour: str | None = None, score: float = 1.0,
-          x: float = 0.0) -> CacheEntry:
+          x: float = 0.0) -> SeenObject:
     attributes = {"colour": colour} if colour else {}
-    return CacheEntry(id=id, label=label, bbox=(x, 10.0, x + 50.0, 60.0), score=score,
+    return SeenObject(id=id, label=label, bbox=(x, 10.0, x + 50.0, 60.0), score=score,
                       attributes=attributes)

@@ -7,15 +7,15 @@ from dataclasses import replace
 
 import pytest
 
-from dialog_agent.cache import CacheEntry
+from dialog_agent.cache import SeenObject
 from dialog_agent.clarifiers.attribute import AttributeClarifier
 from dialog_agent.scenes import demo_scene_path
 
 
-def scene(name: str) -> tuple[list[CacheEntry], str]:
+def scene(name: str) -> tuple[list[SeenObject], str]:
     path = demo_scene_path(name)
     data = json.loads(path.read_text())
-    return [CacheEntry.from_dict(o) for o in data["objects"]], str(path.parent / data["image"])
+    return [SeenObject.from_dict(o) for o in data["objects"]], str(path.parent / data["image"])
 
 
 @pytest.fixture(scope="module")
@@ -149,7 +149,7 @@ def test_a_colour_nobody_has_exactly_falls_back_on_near_colours(clarifier, tmp_p
     draw.rectangle((120, 20, 180, 80), fill=(210, 30, 35))
     path = tmp_path / "shade.png"
     image.save(path)
-    candidates = [CacheEntry(1, "bowl", (10, 20, 90, 80)), CacheEntry(2, "cup", (120, 20, 180, 80))]
+    candidates = [SeenObject(1, "bowl", (10, 20, 90, 80)), SeenObject(2, "cup", (120, 20, 180, 80))]
     result = clarifier.clarify("the white one", candidates, str(path))
     assert result.kept == (1,) and "near" in result.reason
     # A colour that is there exactly never widens: "the grey one" is only the bowl too,

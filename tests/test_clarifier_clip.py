@@ -17,7 +17,7 @@ import torch
 from PIL import Image
 from safetensors.torch import save_file
 
-from dialog_agent.cache import CacheEntry
+from dialog_agent.cache import SeenObject
 from dialog_agent.clarifiers import make_clarifier
 from dialog_agent.clarifiers.attribute import AttributeClarifier
 from dialog_agent.clarifiers.clip import ClipClarifier, ClipWeightsMissing, crop_box
@@ -48,7 +48,7 @@ def tiny(tmp_path_factory):
 def scene(name):
     path = demo_scene_path(name)
     data = json.loads(path.read_text())
-    return [CacheEntry.from_dict(o) for o in data["objects"]], str(path.parent / data["image"])
+    return [SeenObject.from_dict(o) for o in data["objects"]], str(path.parent / data["image"])
 
 
 def test_loads_the_saved_weights_through_open_clip(tiny):

@@ -1,7 +1,7 @@
 """The video provider and `dialog-agent point` on small videos written here (needs OpenCV).
 
 Keypoints come from a scripted source (the synthetic benchmark's trajectories) so these
-tests check the provider's own work -- reading, timing, detector calls, cache entries,
+tests check the provider's own work -- reading, timing, detector calls, seen objects,
 bad input -- without mediapipe; test_pointing_mediapipe.py runs the real estimator.
 """
 import json

@@ -46,7 +46,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _load_scene(name: str) -> tuple[list, str | None]:
-    from dialog_agent.cache import CacheEntry
+    from dialog_agent.cache import SeenObject
     from dialog_agent.scenes import resolve_scene
 
     try:
@@ -55,7 +55,7 @@ def _load_scene(name: str) -> tuple[list, str | None]:
         raise BenchError(f"--scene: {error}") from None
     try:
         data = json.loads(path.read_text())
-        entries = [CacheEntry.from_dict(obj) for obj in data["objects"]]
+        entries = [SeenObject.from_dict(obj) for obj in data["objects"]]
     except (OSError, ValueError, KeyError, TypeError) as error:
         raise BenchError(f"{path}: not a scene file ({error})") from None
     image = str(path.parent / data["image"]) if data.get("image") else None

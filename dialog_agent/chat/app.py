@@ -18,7 +18,7 @@ from dialog_agent.chat.errors import ChatError, log_internal_error
 from dialog_agent.chat.loading import LoadingView
 from dialog_agent.chat.options import ChatOptions
 from dialog_agent.chat.safe_text import clean, plain
-from dialog_agent.chat.session import ChatSession, LazyNLU, say
+from dialog_agent.chat.session import ChatSession, LazyNLU, chat_sentence
 
 INTERRUPTED = 130  # the exit code of a chat stopped by Ctrl-C during a turn
 
@@ -40,7 +40,7 @@ def build_clarifier(console: Console, options: ChatOptions):
 
     if options.clarifier != "clip":
         return make_clarifier("attribute")
-    console.print(plain(say("loading_clip"), "dim"))
+    console.print(plain(chat_sentence("loading_clip"), "dim"))
     pretrained = options.clip_pretrained
     checkpoint = None
     if pretrained and Path(pretrained).expanduser().is_file():
@@ -52,7 +52,7 @@ def build_clarifier(console: Console, options: ChatOptions):
         raise ChatError(f"--clarifier clip: {error}") from None
     reason = getattr(clarifier, "fallback_reason", None)
     if reason:
-        console.print(plain(say("warning", message=reason), "yellow"))
+        console.print(plain(chat_sentence("warning", message=reason), "yellow"))
     return clarifier
 
 
@@ -90,7 +90,7 @@ def build_session(console: Console, options: ChatOptions, scene_path: Path,
         failure = session.saver.take_news().failure
         if failure is not None:  # the very first save failed: nothing could be kept
             raise ChatError(f"--store: {failure}")
-    console.print(plain(say("welcome"), "bold"))
+    console.print(plain(chat_sentence("welcome"), "bold"))
     state = session.manager.state(session.cid)
     if state.turns:  # a conversation resumed from the store
         session.tell("resumed", "dim", cid=session.cid, state=state.state.value,
@@ -124,7 +124,7 @@ def chat_loop(session: ChatSession, read: Callable[[str], str] | None = None) ->
         except ImportError:
             pass
     read = read or input
-    prompt = say("prompt")
+    prompt = chat_sentence("prompt")
     loading = LoadingView(session.console, session.nlu)
     loading.announce()
     picture = getattr(session, "scene_view", None)  # set by `dialog-agent chat`
@@ -177,5 +177,5 @@ def chat_loop(session: ChatSession, read: Callable[[str], str] | None = None) ->
     if live is not None:
         live.stop()
     code = max(code, session.finish())
-    session.console.print(plain(say("bye"), "dim"))
+    session.console.print(plain(chat_sentence("bye"), "dim"))
     return code

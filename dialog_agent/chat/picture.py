@@ -14,7 +14,7 @@ from typing import Sequence
 
 from PIL import Image, ImageDraw, ImageFont
 
-from dialog_agent.cache import CacheEntry
+from dialog_agent.cache import SeenObject
 
 POINTED = (255, 210, 0)  # the pointed boxes, the pointing line and the hand
 BOX = (255, 255, 255)  # every other box
@@ -33,7 +33,7 @@ class Snapshot:
 
     name: str
     image: Path | None
-    objects: tuple[CacheEntry, ...]
+    objects: tuple[SeenObject, ...]
     pointing: bool
     pointed: tuple[int, ...]
 
@@ -56,7 +56,7 @@ def _base(snapshot: Snapshot) -> Image.Image:
     return draw_table((width, height))
 
 
-def _centre(entry: CacheEntry) -> tuple[float, float]:
+def _centre(entry: SeenObject) -> tuple[float, float]:
     x1, y1, x2, y2 = entry.bbox
     return (x1 + x2) / 2, (y1 + y2) / 2
 
@@ -107,7 +107,7 @@ def scene_picture(snapshot: Snapshot) -> Image.Image:
     return image
 
 
-def _box(draw: ImageDraw.ImageDraw, entry: CacheEntry, colour, width: int, font) -> None:
+def _box(draw: ImageDraw.ImageDraw, entry: SeenObject, colour, width: int, font) -> None:
     x1, y1, x2, y2 = entry.bbox
     draw.rectangle((x1, y1, x2, y2), outline=colour, width=width)
     tag = f"#{entry.id} {entry.label}"
@@ -126,7 +126,7 @@ def write_picture(snapshot: Snapshot, path: str | Path) -> Path:
     return path
 
 
-def snapshot_of(name: str, image: Path | str | None, objects: Sequence[CacheEntry],
+def snapshot_of(name: str, image: Path | str | None, objects: Sequence[SeenObject],
                 pointing: bool, pointed: Sequence[int]) -> Snapshot:
     return Snapshot(name=name, image=Path(image) if image else None, objects=tuple(objects),
                     pointing=bool(pointing), pointed=tuple(pointed))

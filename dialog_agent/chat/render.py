@@ -12,7 +12,7 @@ from rich.table import Table
 from rich.text import Text
 
 import prompts
-from dialog_agent.cache import CacheEntry
+from dialog_agent.cache import SeenObject
 from dialog_agent.chat.safe_text import clean, plain
 
 POINTED_STYLE = "bold yellow"
@@ -26,17 +26,17 @@ def format_bbox(bbox: Sequence[float]) -> str:
     return "[" + ", ".join(f"{v:g}" for v in bbox) + "]"
 
 
-def colour_of(entry: CacheEntry) -> str:
+def colour_of(entry: SeenObject) -> str:
     return str(entry.attributes.get("colour") or entry.attributes.get("color") or "-")
 
 
-def describe_entry(entry: CacheEntry) -> str:
+def describe_entry(entry: SeenObject) -> str:
     """`#4 cup (green)`: how the chat names an object in one line (printable as is)."""
     colour = colour_of(entry)
     return clean(f"#{entry.id} {entry.label}" + (f" ({colour})" if colour != "-" else ""))
 
 
-def pointing_text(objects: Sequence[CacheEntry], pointing: bool, ids: Sequence[int]) -> Text:
+def pointing_text(objects: Sequence[SeenObject], pointing: bool, ids: Sequence[int]) -> Text:
     """What the user's (simulated) hand does now."""
     if not pointing:
         return Text(_say("pointing_none"), style="dim")
@@ -47,7 +47,7 @@ def pointing_text(objects: Sequence[CacheEntry], pointing: bool, ids: Sequence[i
     return plain(_say("pointing_now", objects=named), POINTED_STYLE)
 
 
-def scene_table(name: str, objects: Sequence[CacheEntry], pointing: bool,
+def scene_table(name: str, objects: Sequence[SeenObject], pointing: bool,
                 pointed_ids: Sequence[int], image: str | None = None) -> Table:
     """The scene: every object with id, label, box and colour; pointed ones highlighted."""
     title = plain(f"Scene {name}" + (f"  ({image})" if image else ""))

@@ -28,7 +28,8 @@ from dialog_agent.dialog.state import DialogSettings
 _DEFAULTS = DialogSettings()
 
 
-def say(key: str, **fields: Any) -> str:
+def chat_sentence(key: str, **fields: Any) -> str:
+    """The chat sentence `key` of prompts/chat.yaml with its fields filled in."""
     return prompts.sentence("chat", key, **{k: str(v) for k, v in fields.items()})
 
 
@@ -80,7 +81,7 @@ class LazyNLU:
         self.start()
         self._done.wait()
         if self._error is not None:
-            raise RuntimeError(say("model_failed", reason=_one_line(self._error)))
+            raise RuntimeError(chat_sentence("model_failed", reason=_one_line(self._error)))
         return self._nlu
 
     def predict_detailed(self, sources, *, num_beams: int = 4):
@@ -139,7 +140,7 @@ class ChatSession:
 
     def tell(self, key: str, style: str | None = None, **fields: Any) -> None:
         """Print a chat sentence; the fields (user, scene or file text) shown literally."""
-        text = say(key, **{name: clean(value) for name, value in fields.items()})
+        text = chat_sentence(key, **{name: clean(value) for name, value in fields.items()})
         self.console.print(plain(text, style, keep_newlines=True))
 
     def show_conversation(self) -> None:

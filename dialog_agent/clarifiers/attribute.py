@@ -16,7 +16,7 @@ import logging
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
-from dialog_agent.cache import CacheEntry
+from dialog_agent.cache import SeenObject
 from dialog_agent.clarifiers.colours import COLOUR_WORDS, ImageCache, colour_profile
 from dialog_agent.clarifiers.result import ExplainedResult
 from dialog_agent.labels import COCO_LABELS, with_article
@@ -81,11 +81,11 @@ class Constraint:
     negated: bool = False
     # Per-candidate constraints: the soft score in [0, 1] and whether it is satisfied;
     # `relaxed` is the looser test used when no candidate passes `test` (near colours).
-    test: Callable[[CacheEntry], tuple[float, bool]] | None = None
-    relaxed: Callable[[CacheEntry], tuple[float, bool]] | None = None
+    test: Callable[[SeenObject], tuple[float, bool]] | None = None
+    relaxed: Callable[[SeenObject], tuple[float, bool]] | None = None
     # Relational ones: the ids selected among a group, and soft scores over a group.
-    select: Callable[[list[CacheEntry]], set[int]] | None = None
-    soft: Callable[[list[CacheEntry]], dict[int, float]] | None = None
+    select: Callable[[list[SeenObject]], set[int]] | None = None
+    soft: Callable[[list[SeenObject]], dict[int, float]] | None = None
 
 
 CLAUSE_BREAK = "|"  # a token that ends the scope of a negation
@@ -98,7 +98,7 @@ def _tokens(text: str) -> list[str]:
             for w in split_words(text, breaks=True, compounds=True)]
 
 
-def _centre(entry: CacheEntry, axis: str) -> float:
+def _centre(entry: SeenObject, axis: str) -> float:
     x1, y1, x2, y2 = entry.bbox
     if axis == "x":
         return (x1 + x2) / 2
@@ -110,10 +110,10 @@ def _centre(entry: CacheEntry, axis: str) -> float:
 
 
 def _extreme_selector(axis: str, direction: int) -> tuple[Callable, Callable]:
-    def values(group: list[CacheEntry]) -> dict[int, float]:
+    def values(group: list[SeenObject]) -> dict[int, float]:
         return {e.id: direction * _centre(e, axis) for e in group}
 
-    def select(group: list[CacheEntry]) -> set[int]:
+    def select(group: list[SeenObject]) -> set[int]:
         vals = values(group)
         if len(vals) < 2:
             return set(vals)
@@ -127,7 +127,7 @@ def _extreme_selector(axis: str, direction: int) -> tuple[Callable, Callable]:
             limit = best - min(POSITION_TOLERANCE * spread, 0.5 * min(sizes))
         return {i for i, v in vals.items() if v >= limit}
 
-    def soft(group: list[CacheEntry]) -> dict[int, float]:
+    def soft(group: list[SeenObject]) -> dict[int, float]:
         vals = values(group)
         low, high = min(vals.values()), max(vals.values())
         return {i: 1.0 if high == low else (v - low) / (high - low) for i, v in vals.items()}
@@ -136,7 +136,7 @@ def _extreme_selector(axis: str, direction: int) -> tuple[Callable, Callable]:
 
 
 def _middle_selector() -> tuple[Callable, Callable]:
-    def soft(group: list[CacheEntry]) -> dict[int, float]:
+    def soft(group: list[SeenObject]) -> dict[int, float]:
         xs = {e.id: _centre(e, "x") for e in group}
         ordered = sorted(xs.values())
         median = ordered[len(ordered) // 2] if len(ordered) % 2 else None
@@ -145,22 +145,22 @@ def _middle_selector() -> tuple[Callable, Callable]:
             return {i: 0.0 for i in xs}
         return {i: 1.0 - abs(x - median) / spread for i, x in xs.items()}
 
-    def select(group: list[CacheEntry]) -> set[int]:
+    def select(group: list[SeenObject]) -> set[int]:
         return {i for i, s in soft(group).items() if s >= 1.0 - 1e-9}
 
     return select, soft
 
 
 def _ordinal_selector(rank: int, from_right: bool) -> tuple[Callable, Callable]:
-    def ordered(group: list[CacheEntry]) -> list[int]:
+    def ordered(group: list[SeenObject]) -> list[int]:
         return [e.id for e in sorted(group, key=lambda e: _centre(e, "x"), reverse=from_right)]
 
-    def select(group: list[CacheEntry]) -> set[int]:
+    def select(group: list[SeenObject]) -> set[int]:
         ids = ordered(group)
         at = rank - 1 if rank > 0 else len(ids) + rank
         return {ids[at]} if 0 <= at < len(ids) else set()
 
-    def soft(group: list[CacheEntry]) -> dict[int, float]:
+    def soft(group: list[SeenObject]) -> dict[int, float]:
         ids = ordered(group)
         at = rank - 1 if rank > 0 else len(ids) + rank
         n = max(1, len(ids) - 1)
@@ -183,7 +183,7 @@ class AttributeClarifier:
         self._profiles: dict[tuple, dict[str, float]] = {}
 
     # --- colours -------------------------------------------------------------------------
-    def colour_profile(self, entry: CacheEntry, image_path: str | None) -> dict[str, float]:
+    def colour_profile(self, entry: SeenObject, image_path: str | None) -> dict[str, float]:
         """Colour shares of the candidate: from the pixels when the picture can be read,
         else from the scene's `attributes.colour`, else empty (colour unknown)."""
         path = image_path or entry.image
@@ -205,7 +205,7 @@ class AttributeClarifier:
         return {word: 1.0} if word else {}
 
     # --- reading the text ----------------------------------------------------------------
-    def parse(self, text: str, candidates: Sequence[CacheEntry],
+    def parse(self, text: str, candidates: Sequence[SeenObject],
               image_path: str | None) -> list[Constraint]:
         """The constraints the text states, in the order they were said."""
         words = _tokens(text)
@@ -273,21 +273,21 @@ class AttributeClarifier:
                                or _names_label(word))
 
     def _label_constraint(self, labels: frozenset[str], said: str) -> Constraint:
-        def test(entry: CacheEntry) -> tuple[float, bool]:
+        def test(entry: SeenObject) -> tuple[float, bool]:
             ok = entry.label in labels
             return (1.0 if ok else 0.0), ok
 
         return Constraint(f"label={said}", test=test)
 
     def _colour_constraint(self, colour: str, image_path: str | None) -> Constraint:
-        def test(entry: CacheEntry) -> tuple[float, bool]:
+        def test(entry: SeenObject) -> tuple[float, bool]:
             profile = self.colour_profile(entry, image_path)
             share = profile.get(colour, 0.0)
             top = max(profile.values()) if profile else 0.0
             ok = share > 0 and (share >= top or share >= COLOUR_SHARE_NEEDED)
             return share, ok
 
-        def near(entry: CacheEntry) -> tuple[float, bool]:
+        def near(entry: SeenObject) -> tuple[float, bool]:
             """Photos blur colour names: a white bowl in shade reads grey, an orange one
             brown. Used only when no candidate has the colour itself."""
             profile = self.colour_profile(entry, image_path)
@@ -298,7 +298,7 @@ class AttributeClarifier:
         return Constraint(f"colour={colour}", test=test, relaxed=near)
 
     # --- deciding --------------------------------------------------------------------------
-    def clarify(self, text: str, candidates: Sequence[CacheEntry],
+    def clarify(self, text: str, candidates: Sequence[SeenObject],
                 image_path: str | None) -> AttributeResult:
         """Keep the candidates that satisfy every understood constraint.
 

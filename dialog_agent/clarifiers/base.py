@@ -4,7 +4,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Protocol, Sequence
 
-from dialog_agent.cache import CacheEntry
+from dialog_agent.cache import SeenObject
 
 
 @dataclass(frozen=True)
@@ -19,7 +19,7 @@ class Clarifier(Protocol):
     name: str
 
     def clarify(
-        self, text: str, candidates: Sequence[CacheEntry], image_path: str | None
+        self, text: str, candidates: Sequence[SeenObject], image_path: str | None
     ) -> ClarifierResult:
         """Score each candidate against `text`; keep those above the clarifier's threshold."""
         ...

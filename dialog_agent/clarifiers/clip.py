@@ -31,7 +31,7 @@ from typing import Any, Sequence
 
 from PIL import Image
 
-from dialog_agent.cache import CacheEntry
+from dialog_agent.cache import SeenObject
 from dialog_agent.clarifiers.colours import ImageCache
 from dialog_agent.clarifiers.result import ExplainedResult
 
@@ -222,7 +222,7 @@ class ClipClarifier:
         return cls(model, preprocess, tokenizer, description=source.describe(), **options)
 
     # --- embeddings ------------------------------------------------------------------------
-    def _encode_crops(self, image: Image.Image, candidates: Sequence[CacheEntry], image_key: Any):
+    def _encode_crops(self, image: Image.Image, candidates: Sequence[SeenObject], image_key: Any):
         import torch
 
         if image_key is None:
@@ -249,7 +249,7 @@ class ClipClarifier:
             features = self.model.encode_text(tokens)
         return features / features.norm(dim=-1, keepdim=True).clamp_min(1e-8)
 
-    def similarities(self, text: str, candidates: Sequence[CacheEntry], image: Image.Image,
+    def similarities(self, text: str, candidates: Sequence[SeenObject], image: Image.Image,
                      image_key: Any = None) -> tuple[list[float], list[float]]:
         """(cosine similarities, softmax probabilities over the candidates), in order.
         `image_key` names the picture for the crop-feature cache (None: no caching)."""
@@ -263,7 +263,7 @@ class ClipClarifier:
         return cosine.tolist(), probabilities.tolist()
 
     # --- deciding --------------------------------------------------------------------------
-    def clarify(self, text: str, candidates: Sequence[CacheEntry],
+    def clarify(self, text: str, candidates: Sequence[SeenObject],
                 image_path: str | None) -> ExplainedResult:
         candidates = list(candidates)
         if not candidates:

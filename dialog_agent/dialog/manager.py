@@ -38,7 +38,7 @@ import uuid
 from typing import Any, Callable, Sequence
 
 import prompts
-from dialog_agent.cache import CacheEntry, PointingCache
+from dialog_agent.cache import SeenObject, PointingCache
 from dialog_agent.clarifiers.base import Clarifier
 from dialog_agent.decision import Decision
 from dialog_agent.nlu.base import NLU, NluPrediction
@@ -125,22 +125,6 @@ class DialogManager:
         # Why the last gesture answered no open question, per conversation (for the chat).
         self._gesture_notes: dict[str, str] = {}
         self._lock = threading.RLock()
-
-    @classmethod
-    def with_defaults(
-        cls,
-        perception: PerceptionProvider | None,
-        *,
-        model_dir: str | None = None,
-        clarifier_kind: str = "attribute",
-        **options: Any,
-    ) -> "DialogManager":
-        """The embedded NLU (`dialog_agent.nlu.t5.load_nlu`) and the attribute clarifier."""
-        from dialog_agent.clarifiers import make_clarifier
-        from dialog_agent.nlu.t5 import load_nlu
-
-        nlu = load_nlu(model_dir or None)
-        return cls(nlu, make_clarifier(kind=clarifier_kind), perception, **options)
 
     # ----------------------------------------------------------------- conversations
 
@@ -281,8 +265,8 @@ class DialogManager:
         return self._run(conv)
 
     def _fitting(
-        self, conv: ConversationState, text: str, pool: Sequence[CacheEntry]
-    ) -> list[CacheEntry]:
+        self, conv: ConversationState, text: str, pool: Sequence[SeenObject]
+    ) -> list[SeenObject]:
         """The objects of `pool` that the words fit; all of them when the words describe
         none ("the other one"); none when they describe something no object has."""
         if not pool or self.clarifier is None:
@@ -293,13 +277,13 @@ class DialogManager:
         return [] if understood else list(pool)
 
     def _filter(
-        self, conv: ConversationState, text: str, candidates: Sequence[CacheEntry]
+        self, conv: ConversationState, text: str, candidates: Sequence[SeenObject]
     ) -> list[int]:
         """Run the clarifier; the ids it keeps (unknown ids ignored), logged."""
         return self._filter_explained(conv, text, candidates)[0]
 
     def _filter_explained(
-        self, conv: ConversationState, text: str, candidates: Sequence[CacheEntry]
+        self, conv: ConversationState, text: str, candidates: Sequence[SeenObject]
     ) -> tuple[list[int], bool]:
         """`_filter`, and whether the clarifier understood anything in the text (only an
         explaining clarifier says; otherwise True when it kept something)."""
@@ -375,7 +359,7 @@ class DialogManager:
 
     def _request_selects(
         self, conv: ConversationState, decision: Decision
-    ) -> list[CacheEntry] | None:
+    ) -> list[SeenObject] | None:
         """The candidates the words of the request select, when they select some but not
         all of several (or the one left); None when they say nothing about which."""
         read = decision.read_as
@@ -412,7 +396,7 @@ class DialogManager:
         return self._next_candidate(conv, remaining, rejected)
 
     def _next_candidate(
-        self, conv: ConversationState, entries: list[CacheEntry], rejected: list[int]
+        self, conv: ConversationState, entries: list[SeenObject], rejected: list[int]
     ) -> Turn:
         """The most likely remaining candidate the ORIGINAL query fits (asked by running the
         NLU on each candidate alone: "this apple" does not fit a cup), to be confirmed."""
@@ -449,7 +433,7 @@ class DialogManager:
         scene = [o for o in (self.perception.objects() if self.perception is not None else ())
                  if o.label == label and o.id not in rejected
                  and o.id not in {e.id for e in gesture}]
-        remaining: list[CacheEntry] = []
+        remaining: list[SeenObject] = []
         for pool in (gesture, scene):
             remaining = self._fitting(conv, said, pool)
             if remaining:
@@ -470,7 +454,7 @@ class DialogManager:
         return self._deliver(conv, call, entry, last.nlu_output, rejected)
 
     def _deliver(
-        self, conv: ConversationState, call: ApiCall, grounded: CacheEntry | None, output: str,
+        self, conv: ConversationState, call: ApiCall, grounded: SeenObject | None, output: str,
         rejected: Sequence[int] = (),
     ) -> Turn:
         """The call goes out, unless its other argument names several visible objects
@@ -491,8 +475,8 @@ class DialogManager:
         return self._question(conv, text, output)
 
     def _second_candidates(
-        self, call: ApiCall, grounded: CacheEntry | None
-    ) -> tuple[int, list[CacheEntry]] | None:
+        self, call: ApiCall, grounded: SeenObject | None
+    ) -> tuple[int, list[SeenObject]] | None:
         """The visible objects (besides the grounded one) that the call's other argument
         names, narrowed by its own describing words ("the blue bowl"); None if none."""
         slot = call.grounded_index
@@ -575,7 +559,7 @@ class DialogManager:
         self,
         conv: ConversationState,
         call: ApiCall,
-        candidate: CacheEntry,
+        candidate: SeenObject,
         output: str,
         rejected: list[int],
     ) -> Turn:
@@ -589,8 +573,8 @@ class DialogManager:
                     nlu_output=output)
 
     def _resolved(
-        self, conv: ConversationState, call: ApiCall, grounded: CacheEntry | None, output: str,
-        rejected: Sequence[int] = (), *, second: CacheEntry | None = None,
+        self, conv: ConversationState, call: ApiCall, grounded: SeenObject | None, output: str,
+        rejected: Sequence[int] = (), *, second: SeenObject | None = None,
     ) -> Turn:
         conv.state = DialogState.RESOLVED
         conv.pending = None
@@ -656,7 +640,7 @@ class DialogManager:
             return [NluPrediction(source=s, malformed=error) for s in sources]
         return predictions
 
-    def _image_path(self, candidates: Sequence[CacheEntry]) -> str | None:
+    def _image_path(self, candidates: Sequence[SeenObject]) -> str | None:
         for entry in candidates:
             if entry.image:
                 return entry.image

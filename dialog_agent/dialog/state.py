@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 from typing import Any
 
-from dialog_agent.cache import CacheEntry, PointingCache
+from dialog_agent.cache import SeenObject, PointingCache
 from dialog_agent.nlu_io import ApiCall, parse_meaning
 
 
@@ -121,12 +121,12 @@ class Turn:
     text: str
     state: DialogState
     api_call: ApiCall | None = None
-    grounded: CacheEntry | None = None
+    grounded: SeenObject | None = None
     nlu_output: str | None = None
     malformed: bool = False
     # The scene object the call's other argument names ("the bowl" of "put this in the
     # bowl"), when exactly one is visible: extra information, the call string is unchanged.
-    second: CacheEntry | None = None
+    second: SeenObject | None = None
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -147,10 +147,10 @@ class Turn:
             text=str(data["text"]),
             state=DialogState(data["state"]),
             api_call=parse_meaning(data["api_call"]) if data.get("api_call") else None,
-            grounded=CacheEntry.from_dict(data["grounded"]) if data.get("grounded") else None,
+            grounded=SeenObject.from_dict(data["grounded"]) if data.get("grounded") else None,
             nlu_output=data.get("nlu_output"),
             malformed=bool(data.get("malformed", False)),
-            second=CacheEntry.from_dict(data["second"]) if data.get("second") else None,
+            second=SeenObject.from_dict(data["second"]) if data.get("second") else None,
         )
 
 
@@ -162,7 +162,7 @@ class PendingConfirmation:
     """
 
     call: ApiCall
-    candidate: CacheEntry
+    candidate: SeenObject
     nlu_output: str
     rejected: list[int] = field(default_factory=list)
 
@@ -178,7 +178,7 @@ class PendingConfirmation:
     def from_dict(cls, data: dict[str, Any]) -> "PendingConfirmation":
         return cls(
             call=parse_meaning(data["call"]),
-            candidate=CacheEntry.from_dict(data["candidate"]),
+            candidate=SeenObject.from_dict(data["candidate"]),
             nlu_output=str(data.get("nlu_output", "")),
             rejected=[int(i) for i in data.get("rejected", [])],
         )
@@ -191,10 +191,10 @@ class SecondObject:
     position in `call`; `candidates` the objects it may name (narrowed by each answer)."""
 
     call: ApiCall
-    grounded: CacheEntry | None
+    grounded: SeenObject | None
     nlu_output: str
     slot: int
-    candidates: list[CacheEntry]
+    candidates: list[SeenObject]
     rejected: list[int] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
@@ -211,10 +211,10 @@ class SecondObject:
     def from_dict(cls, data: dict[str, Any]) -> "SecondObject":
         return cls(
             call=parse_meaning(data["call"]),
-            grounded=CacheEntry.from_dict(data["grounded"]) if data.get("grounded") else None,
+            grounded=SeenObject.from_dict(data["grounded"]) if data.get("grounded") else None,
             nlu_output=str(data.get("nlu_output", "")),
             slot=int(data["slot"]),
-            candidates=[CacheEntry.from_dict(e) for e in data.get("candidates", [])],
+            candidates=[SeenObject.from_dict(e) for e in data.get("candidates", [])],
             rejected=[int(i) for i in data.get("rejected", [])],
         )
 

@@ -12,7 +12,7 @@ import re
 from typing import Sequence
 
 import prompts
-from dialog_agent.cache import CacheEntry
+from dialog_agent.cache import SeenObject
 from dialog_agent.clarifiers.attribute import (
     COLOUR_WORDS,
     FILLER_AFTER_COLOUR,
@@ -76,7 +76,7 @@ def is_correction(text: str) -> bool:
     return answer == "no" and not has_action_word(words_of(rest))
 
 
-def describe(entry: CacheEntry) -> str:
+def describe(entry: SeenObject) -> str:
     """How the robot names a candidate in a confirmation: its colour, if known, and label."""
     colour = entry.attributes.get("colour") or entry.attributes.get("color")
     return f"{colour} {entry.label}" if colour else entry.label
@@ -88,7 +88,7 @@ def only_attributes(text: str) -> bool:
     return bool(words) and all(w in ATTRIBUTE_WORDS for w in words)
 
 
-def hint_fits(hint: str, entry: CacheEntry) -> bool:
+def hint_fits(hint: str, entry: SeenObject) -> bool:
     """Does the `#hint` the user said fit this candidate once its describing words are set
     aside? "red cup" and "green" fit a cup; "red thermos" does not."""
     rest = " ".join(w for w in split_words(hint) if w not in ATTRIBUTE_WORDS)
@@ -105,11 +105,11 @@ def with_object(call: ApiCall, slot: int, label: str) -> ApiCall:
     return ApiCall(call.verb, tuple(args))
 
 
-def by_position(entries: Sequence[CacheEntry]) -> list[CacheEntry]:
+def by_position(entries: Sequence[SeenObject]) -> list[SeenObject]:
     return sorted(entries, key=lambda e: (e.bbox[0] + e.bbox[2]) / 2)
 
 
-def narrowed_question(entries: Sequence[CacheEntry]) -> str:
+def narrowed_question(entries: Sequence[SeenObject]) -> str:
     """The question that names what is left: "Which white bowl do you mean: the left one or
     the right one?" (alike candidates by position), "Which one do you mean: the red cup or
     the green cup?" (different ones by name)."""

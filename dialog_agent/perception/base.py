@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Protocol, Sequence
 
-from dialog_agent.cache import CacheEntry
+from dialog_agent.cache import SeenObject
 
 
 @dataclass(frozen=True)
@@ -18,13 +18,13 @@ class PointingUpdate:
 
     at: float
     pointing: bool
-    candidates: tuple[CacheEntry, ...]
+    candidates: tuple[SeenObject, ...]
 
 
 class PerceptionProvider(Protocol):
     """Implemented by SceneFileProvider, TimelineProvider and the video provider."""
 
-    def objects(self) -> Sequence[CacheEntry]:
+    def objects(self) -> Sequence[SeenObject]:
         """Every object currently visible (the scene), pointed at or not."""
         ...
 

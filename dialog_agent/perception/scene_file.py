@@ -26,7 +26,7 @@ from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Fie
 from pydantic_core import PydanticCustomError
 
 from dialog_agent.bounded_io import BoundedReadError, load_json, read_text
-from dialog_agent.cache import CacheEntry
+from dialog_agent.cache import SeenObject
 from dialog_agent.labels import COCO_LABELS
 from dialog_agent.perception.base import PointingUpdate
 from dialog_agent.schema_errors import SCHEMA_MESSAGE, first_problem, quote
@@ -110,28 +110,28 @@ SCENE_EXPECTED = 'a JSON object with "objects"'
 
 @dataclass(frozen=True)
 class Scene:
-    """A validated scene: objects as cache entries (image = absolute image path)."""
+    """A validated scene: objects as SeenObjects (image = absolute image path)."""
 
     path: Path
     image: Path | None
-    objects: tuple[CacheEntry, ...]
+    objects: tuple[SeenObject, ...]
     pointing: bool
     pointed: tuple[int, ...]
     name: str = ""
     extra: dict[str, Any] = field(default_factory=dict)
 
     @cached_property
-    def _by_id(self) -> dict[int, CacheEntry]:
+    def _by_id(self) -> dict[int, SeenObject]:
         return {entry.id: entry for entry in self.objects}
 
-    def object(self, object_id: int) -> CacheEntry:
+    def object(self, object_id: int) -> SeenObject:
         return self._by_id[object_id]
 
     @cached_property
     def ids(self) -> tuple[int, ...]:
         return tuple(entry.id for entry in self.objects)
 
-    def candidates(self, ids: Iterable[int]) -> tuple[CacheEntry, ...]:
+    def candidates(self, ids: Iterable[int]) -> tuple[SeenObject, ...]:
         """The entries for `ids`, in that order; ValueError naming the unknown ids."""
         ids = list(ids)
         unknown = [i for i in ids if i not in self._by_id]
@@ -193,7 +193,7 @@ def load_scene(path: str | Path) -> Scene:
                                  f"{item.id} is used twice")
         seen.add(item.id)
     objects = tuple(
-        CacheEntry(id=item.id, label=item.label, bbox=item.bbox, score=item.score,
+        SeenObject(id=item.id, label=item.label, bbox=item.bbox, score=item.score,
                    image=image_str, attributes=item.attributes)
         for item in doc.objects
     )
@@ -221,7 +221,7 @@ class SceneFileProvider:
         self._queue: deque[PointingUpdate] = deque()
         self._initial_sent = False
 
-    def objects(self) -> Sequence[CacheEntry]:
+    def objects(self) -> Sequence[SeenObject]:
         return self.scene.objects
 
     def image_path(self) -> str | None:
@@ -252,5 +252,5 @@ class SceneFileProvider:
         return newest
 
 
-def _seen(entry: CacheEntry, at: float) -> CacheEntry:
+def _seen(entry: SeenObject, at: float) -> SeenObject:
     return replace(entry, last_seen=at)

@@ -11,7 +11,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Iterable, Sequence, Union
 
-from dialog_agent.cache import CacheEntry
+from dialog_agent.cache import SeenObject
 from dialog_agent.perception.base import PointingUpdate
 from dialog_agent.perception.scene_file import Scene, load_scene
 
@@ -24,7 +24,7 @@ class TimelineProvider:
 
     def __init__(
         self,
-        objects: Sequence[CacheEntry],
+        objects: Sequence[SeenObject],
         events: Iterable[TimelineEvent] = (),
         image: str | None = None,
     ) -> None:
@@ -79,7 +79,7 @@ class TimelineProvider:
         self._events.insert(position, update)
         return update
 
-    def objects(self) -> Sequence[CacheEntry]:
+    def objects(self) -> Sequence[SeenObject]:
         return self._objects
 
     def image_path(self) -> str | None:

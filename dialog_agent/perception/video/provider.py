@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterator, Sequence
 
-from dialog_agent.cache import CacheEntry
+from dialog_agent.cache import SeenObject
 from dialog_agent.perception.base import PointingUpdate
 from dialog_agent.perception.video.detectors import Detection, Detector, FileDetections
 from dialog_agent.perception.video.gesture import GestureConfig
@@ -113,14 +113,14 @@ class VideoProvider:
         self._now: float | None = None  # time of the latest poll (camera updates use it)
         self._updates: list[PointingUpdate] = []
         self._delivered = 0
-        self._objects: list[CacheEntry] = []
+        self._objects: list[SeenObject] = []
         self._image: str | None = None
         self.ended = False
         self.error: str | None = None
         self.state = "no person"  # "no person" | "no pointing" | "pointing"
 
     # ------------------------------------------------------------ PerceptionProvider
-    def objects(self) -> Sequence[CacheEntry]:
+    def objects(self) -> Sequence[SeenObject]:
         return list(self._objects)
 
     def image_path(self) -> str | None:
@@ -222,8 +222,8 @@ class VideoProvider:
             self._publish(report.result, bgr, t)
         return ProcessedFrame(bgr, keypoints, report, t)
 
-    def _entry(self, ident: int, label: str, bbox, score: float, t: float) -> CacheEntry:
-        return CacheEntry(id=ident, label=label, bbox=tuple(float(v) for v in bbox),  # type: ignore[arg-type]
+    def _entry(self, ident: int, label: str, bbox, score: float, t: float) -> SeenObject:
+        return SeenObject(id=ident, label=label, bbox=tuple(float(v) for v in bbox),  # type: ignore[arg-type]
                           score=round(float(score), 4), last_seen=t, image=self._image)
 
     def _publish(self, result: GestureResult, bgr: Any | None, t: float) -> None:
