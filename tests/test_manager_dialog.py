@@ -6,7 +6,8 @@ import pytest
 
 import prompts
 from dialog_agent.clarifiers.attribute import AttributeClarifier
-from dialog_agent.dialog.manager import DialogManager, DialogState, narrowed_question
+from dialog_agent.dialog.manager import DialogManager, DialogState
+from dialog_agent.dialog.utterances import narrowed_question
 from dialog_agent.nlu.base import MeaningNLU
 from dialog_agent.perception.timeline import TimelineProvider
 from dialog_agent.dialog.state import ConversationState, DialogSettings, EventKind, TurnKind

@@ -1,14 +1,15 @@
 """What the dialog manager remembers about a conversation, as plain JSON-ready data.
 
 Everything here is a dataclass with `to_dict`/`from_dict`, so a conversation can be saved
-to SQLite, exported as JSON and reloaded to continue exactly where it stopped. The logic
-that moves between states lives in `dialog_agent.dialog.manager`; this module only holds data.
+to SQLite, exported as JSON and reloaded to continue exactly where it stopped. Which
+transition to make is decided by the dialog steps (`dialog_agent.dialog.steps`);
+`ConversationState` makes it: its methods are the one writer of each of its fields.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from enum import Enum
-from typing import Any
+from typing import Any, Iterable, Sequence
 
 from dialog_agent.cache import SeenObject, PointingCache
 from dialog_agent.nlu_io import ApiCall, parse_meaning
@@ -246,6 +247,122 @@ class ConversationState:
     events: list[Event] = field(default_factory=list)
     turns: list[Turn] = field(default_factory=list)
     created_at: float = 0.0
+
+    # ------------------------------------------------------------ transitions
+    # The manager and the steps change a conversation only through these methods.
+
+    def clear_query(self, state: DialogState) -> None:
+        """The one reset of the query state: no open question, rounds or held candidate,
+        and the cache back to the whole gesture (unfiltered)."""
+        self.state = state
+        self.rounds = 0
+        self.pending = None
+        self.resolved = None
+        self.second = None
+        self.question_at = None
+        self.cache = self.gesture.copy()
+
+    def begin_query(self, utterance: str) -> None:
+        """A new request: the query state reset, `utterance` the query the NLU reads."""
+        self.clear_query(self.state)
+        self.original_query = utterance
+
+    def drop_query(self, said: str) -> None:
+        """The request is dropped (cancel, no other candidate): IDLE, having said `said`."""
+        self.clear_query(DialogState.IDLE)
+        self.last_response = said
+
+    def forget(self) -> None:
+        """Back to the start (`reset`): no query, nothing said; the gesture stays."""
+        self.clear_query(DialogState.IDLE)
+        self.original_query = None
+        self.last_response = None
+
+    def see(self, gesture: PointingCache) -> None:
+        """A new gesture: it becomes the cache the NLU reads (unfiltered)."""
+        self.gesture = gesture
+        self.cache = gesture.copy()
+
+    def seen_again(self, at: float) -> None:
+        """The same gesture reported again at `at` (the narrowed cache stays)."""
+        self.gesture.updated_at = at
+
+    def narrow(self, ids: Iterable[int]) -> None:
+        """Keep only these candidates in the cache (what a clarifier or the request chose)."""
+        self.cache.keep(ids)
+
+    def next_round(self) -> None:
+        """One more clarification round (an answer or a better gesture)."""
+        self.rounds += 1
+
+    def restart_rounds(self) -> None:
+        """A new question about another thing (a corrected or second object) starts at 0."""
+        self.rounds = 0
+
+    def drop_pending(self) -> None:
+        """A new gesture replaces a candidate awaiting confirmation."""
+        self.pending = None
+
+    def ask(self, question: str, at: float) -> None:
+        """A follow-up question asked at `at` about the candidates now in the cache."""
+        self.state = DialogState.AWAITING_CLARIFICATION
+        self.question_at = at
+        self.last_response = question
+        self.asked_among = len(self.cache.entries)
+
+    def ask_again(self, at: float) -> None:
+        """The open question asked once more (the answer did not settle it)."""
+        self.question_at = at
+
+    def ask_confirmation(self, pending: PendingConfirmation, question: str, at: float) -> None:
+        """"Do you mean the red cup?" asked at `at`, `pending` held until the answer."""
+        self.pending = pending
+        self.state = DialogState.AWAITING_CONFIRMATION
+        self.question_at = at
+        self.last_response = question
+
+    def hold_second(self, second: SecondObject) -> None:
+        """A call held until the user says which object its other argument means."""
+        self.second = second
+        self.rounds = 0
+
+    def narrow_second(self, candidates: list[SeenObject], question: str) -> None:
+        """An answer narrowed the objects the held call's other argument may mean."""
+        assert self.second is not None
+        self.second.candidates = candidates
+        self.last_response = question
+
+    def resolve(self, call: ApiCall, grounded: SeenObject | None, output: str,
+                rejected: Sequence[int] = ()) -> None:
+        """The call went out; kept (when grounded) so "no, the other one" can move on."""
+        self._close_question(DialogState.RESOLVED, call.format())
+        self.resolved = (PendingConfirmation(call, grounded, output, list(rejected))
+                         if grounded is not None else None)
+
+    def give_up(self, said: str) -> None:
+        """The round limit (or the candidates) ran out: GAVE_UP, having said `said`."""
+        self._close_question(DialogState.GAVE_UP, said)
+
+    def refuse_output(self, said: str) -> None:
+        """The NLU output broke the grammar: IDLE, so the next utterance is a new query."""
+        self._close_question(DialogState.IDLE, said)
+
+    def _close_question(self, state: DialogState, said: str) -> None:
+        self.state = state
+        self.pending = None
+        self.second = None
+        self.question_at = None
+        self.last_response = said
+
+    def log(self, event: Event) -> None:
+        """One more line of the event log."""
+        self.events.append(event)
+
+    def record(self, turn: Turn) -> None:
+        """One more answer of the system."""
+        self.turns.append(turn)
+
+    # ------------------------------------------------------------ JSON
 
     def to_dict(self) -> dict[str, Any]:
         return {

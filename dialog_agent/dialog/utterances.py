@@ -27,7 +27,8 @@ from dialog_agent.nlu_io import ApiCall
 from dialog_agent.dialog.scope import has_action_word, words_of
 
 
-def _say(key: str, **fields: str) -> str:
+def dialog_sentence(key: str, **fields: str) -> str:
+    """The dialog sentence `key` of prompts/dialog.yaml with its fields filled in."""
     return prompts.sentence("dialog", key, **fields)
 
 
@@ -123,11 +124,11 @@ def narrowed_question(entries: Sequence[SeenObject]) -> str:
         labels = list(table.get("positions", {}).get(len(ordered), []))
         if len(labels) != len(ordered):
             ordinals = list(table["ordinals"])
-            labels = [_say("ordinal_position", ordinal=ordinals[i % len(ordinals)])
+            labels = [dialog_sentence("ordinal_position", ordinal=ordinals[i % len(ordinals)])
                       for i in range(len(ordered))]
-    options = [_say("narrowed_option", option=label) for label in labels]
+    options = [dialog_sentence("narrowed_option", option=label) for label in labels]
     joined = ", ".join(options[:-1]) + table["narrowed_or"] + options[-1]
-    return _say("narrowed_question", kind=kind, options=joined)
+    return dialog_sentence("narrowed_question", kind=kind, options=joined)
 
 
 def about_pointed(query: str, read: ApiCall) -> str:
