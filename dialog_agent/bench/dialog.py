@@ -22,6 +22,7 @@ import json
 import os
 import sys
 import time
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -143,16 +144,24 @@ def _load_nlu(args: argparse.Namespace) -> tuple[Any, str]:
         ) from None
 
 
-def run(args: argparse.Namespace) -> int:
-    from dialog_agent.clarifiers import make_clarifier
-    from dialog_agent.dialog.manager import DialogManager, DialogState
+@dataclass
+class _Samples:
+    """What the timed turns measured (after the warm-up), in milliseconds."""
+
+    times: dict[str, list[float]] = field(
+        default_factory=lambda: {"query": [], "clarification": []})
+    cpu_ms: list[float] = field(default_factory=list)  # process CPU time: the work itself
+    nlu_ms: list[float] = field(default_factory=list)
+    clarifier_ms: list[float] = field(default_factory=list)
+    resolved: int = 0
+    pairs: int = 0
+
+
+def _scene_provider(args: argparse.Namespace) -> tuple[Any, list[int], Any]:
+    """The scene, the pointed ids and a scene-file provider pointing at them."""
     from dialog_agent.perception.scene_file import SceneFileError, SceneFileProvider, load_scene
     from dialog_agent.scenes import resolve_scene
 
-    if args.turns < 2:
-        raise BenchError("--turns must be at least 2")
-    if args.beams < 1:
-        raise BenchError("--beams must be at least 1")
     try:
         scene = load_scene(resolve_scene(args.scene))
         pointed = [int(v) for v in args.point.split(",") if v.strip()]
@@ -160,19 +169,16 @@ def run(args: argparse.Namespace) -> int:
         provider.point(pointed, at=0.0)
     except (SceneFileError, ValueError) as error:
         raise BenchError(f"--scene/--point: {error}") from None
-    nlu, nlu_name = _load_nlu(args)
-    timed_nlu = Timed(nlu, ("predict", "predict_detailed"))
-    clarifier = make_clarifier(kind=args.clarifier)
-    timed_clarifier = Timed(clarifier, ("clarify",))
-    timed_clarifier.name = getattr(clarifier, "name", args.clarifier)
-    manager = DialogManager(timed_nlu, timed_clarifier, provider, num_beams=args.beams)
-    cid = manager.start()
+    return scene, pointed, provider
 
-    times: dict[str, list[float]] = {"query": [], "clarification": []}
-    cpu_ms: list[float] = []  # process CPU time per turn: the work itself, without waiting
-    nlu_ms: list[float] = []
-    clarifier_ms: list[float] = []
-    resolved = pairs = 0
+
+def _measure(args: argparse.Namespace, manager: Any, timed_nlu: Timed,
+             timed_clarifier: Timed) -> _Samples:
+    """Query / clarification pairs until `args.turns` turns are timed."""
+    from dialog_agent.dialog.manager import DialogState
+
+    cid = manager.start()
+    samples = _Samples()
     done = timed = 0  # turns run / turns recorded (after the warm-up)
     pair = 0
     while timed < args.turns:
@@ -194,37 +200,24 @@ def run(args: argparse.Namespace) -> int:
             done += 1
             if done <= args.warmup:
                 continue
-            times[kind].append(elapsed)
-            cpu_ms.append(cpu)
-            nlu_ms.append(timed_nlu.seconds * 1000)
-            clarifier_ms.append(timed_clarifier.seconds * 1000)
+            samples.times[kind].append(elapsed)
+            samples.cpu_ms.append(cpu)
+            samples.nlu_ms.append(timed_nlu.seconds * 1000)
+            samples.clarifier_ms.append(timed_clarifier.seconds * 1000)
             if kind == "clarification":
-                pairs += 1
-                resolved += turn.kind == "api_call"
+                samples.pairs += 1
+                samples.resolved += turn.kind == "api_call"
             timed += 1
             if timed >= args.turns:
                 break
+    return samples
 
-    every = times["query"] + times["clarification"]
-    result = {
-        "nlu": nlu_name,
-        "clarifier": timed_clarifier.name,
-        "scene": str(scene.path),
-        "pointed": pointed,
-        "beams": args.beams,
-        "threads": args.threads,
-        "all": summary(every),
-        "query": summary(times["query"]),
-        "clarification": summary(times["clarification"]),
-        "cpu_time": summary(cpu_ms),
-        "nlu_share": summary(nlu_ms),
-        "clarifier_share": summary(clarifier_ms),
-        "clarifications_resolved": f"{resolved}/{pairs}",
-        "target_p95_ms": TARGET_P95_MS,
-        "load_average_1m": _load_average(),  # > threads: the numbers include CPU contention
-    }
-    print(f"dialog turn benchmark: NLU {nlu_name}, clarifier {result['clarifier']}, "
-          f"scene {scene.name} pointed {pointed}, beams {args.beams}, threads {args.threads}")
+
+def _print_table(result: dict[str, Any], scene_name: str) -> None:
+    """The benchmark's table and its verdict against the target."""
+    print(f"dialog turn benchmark: NLU {result['nlu']}, clarifier {result['clarifier']}, "
+          f"scene {scene_name} pointed {result['pointed']}, beams {result['beams']}, "
+          f"threads {result['threads']}")
     for key in ("all", "query", "clarification", "cpu_time", "nlu_share", "clarifier_share"):
         s = result[key]
         print(f"  {key:<16} n={s['n']:<4} p50 {s['p50_ms']:7.2f} ms   p95 {s['p95_ms']:7.2f} ms"
@@ -235,6 +228,42 @@ def run(args: argparse.Namespace) -> int:
               f"on {os.cpu_count()} CPUs")
     verdict = "meets" if result["all"]["p95_ms"] <= TARGET_P95_MS else "MISSES"
     print(f"  p95 {result['all']['p95_ms']:.2f} ms {verdict} the target of {TARGET_P95_MS:.0f} ms")
+
+
+def run(args: argparse.Namespace) -> int:
+    from dialog_agent.clarifiers import make_clarifier
+    from dialog_agent.dialog.manager import DialogManager
+
+    if args.turns < 2:
+        raise BenchError("--turns must be at least 2")
+    if args.beams < 1:
+        raise BenchError("--beams must be at least 1")
+    scene, pointed, provider = _scene_provider(args)
+    nlu, nlu_name = _load_nlu(args)
+    timed_nlu = Timed(nlu, ("predict", "predict_detailed"))
+    clarifier = make_clarifier(kind=args.clarifier)
+    timed_clarifier = Timed(clarifier, ("clarify",))
+    timed_clarifier.name = getattr(clarifier, "name", args.clarifier)
+    manager = DialogManager(timed_nlu, timed_clarifier, provider, num_beams=args.beams)
+    samples = _measure(args, manager, timed_nlu, timed_clarifier)
+    result = {
+        "nlu": nlu_name,
+        "clarifier": timed_clarifier.name,
+        "scene": str(scene.path),
+        "pointed": pointed,
+        "beams": args.beams,
+        "threads": args.threads,
+        "all": summary(samples.times["query"] + samples.times["clarification"]),
+        "query": summary(samples.times["query"]),
+        "clarification": summary(samples.times["clarification"]),
+        "cpu_time": summary(samples.cpu_ms),
+        "nlu_share": summary(samples.nlu_ms),
+        "clarifier_share": summary(samples.clarifier_ms),
+        "clarifications_resolved": f"{samples.resolved}/{samples.pairs}",
+        "target_p95_ms": TARGET_P95_MS,
+        "load_average_1m": _load_average(),  # > threads: the numbers include CPU contention
+    }
+    _print_table(result, scene.name)
     if args.json_out:
         Path(args.json_out).write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
     return 0
