@@ -16,6 +16,7 @@ from dialog_agent.chat.session import ChatSession
 from dialog_agent.clarifiers import make_clarifier
 from dialog_agent.scenes import demo_scene_path
 from dialog_agent.dialog.store import ConversationStore
+from dialog_agent.dialog.state import ConversationState
 from dialog_fakes import FakeNLU
 
 ESC = "\x1b"
@@ -232,7 +233,7 @@ def test_the_chat_prints_its_conversation_id_at_start(tmp_path, monkeypatch):
 def test_store_trouble_at_start_is_one_line(tmp_path, monkeypatch):
     _no_model(monkeypatch)
     path = tmp_path / "c.db"
-    ConversationStore(path).save(__import__("dialog_agent.dialog.state").state.ConversationState(id="b"))
+    ConversationStore(path).save(ConversationState(id="b"))
     with sqlite3.connect(str(path)) as db:
         db.execute("UPDATE conversations SET data = '{broken'")
     console = Console(record=True, width=200, color_system=None)
