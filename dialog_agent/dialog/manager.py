@@ -44,6 +44,7 @@ from typing import Any, Callable
 from dialog_agent.cache import PointingCache
 from dialog_agent.clarifiers.base import Clarifier
 from dialog_agent.dialog.context import StepContext
+from dialog_agent.dialog.pointing_window import in_window, why_no_answer
 from dialog_agent.dialog.scope import Scope, classify
 from dialog_agent.dialog.state import (
     ConversationState,
@@ -205,8 +206,9 @@ class DialogManager:
             conv = self._get(conversation_id)
             changed = self._apply(conv, update)
             self._gesture_notes.pop(conv.id, None)
-            if not (changed and update.pointing and self._in_window(conv, update.at)):
-                note = self._why_no_answer(conv, update, changed)
+            window_s = self.settings.pointing_window_s
+            if not (changed and update.pointing and in_window(conv, update.at, window_s)):
+                note = why_no_answer(conv, update, changed, window_s)
                 if note:
                     self._gesture_notes[conv.id] = note
                 self._save(conv)
@@ -231,27 +233,6 @@ class DialogManager:
         with self._lock:
             news = self._news(self._get(conversation_id))
             return self.perceive(conversation_id, news) if news is not None else None
-
-    def _why_no_answer(
-        self, conv: ConversationState, update: PointingUpdate, changed: bool
-    ) -> str | None:
-        """The chat's note on a gesture that answered no open question, with the real time."""
-        if not conv.state.awaiting or conv.question_at is None:
-            return None
-        if not update.pointing:
-            return dialog_sentence("gesture_none")
-        if not changed:
-            return dialog_sentence("gesture_same")
-        elapsed = update.at - conv.question_at
-        if elapsed > self.settings.pointing_window_s:
-            return dialog_sentence("gesture_late", elapsed=f"{elapsed:.1f}",
-                        window=f"{self.settings.pointing_window_s:g}")
-        return None
-
-    def _in_window(self, conv: ConversationState, at: float) -> bool:
-        if not conv.state.awaiting or conv.question_at is None:
-            return False
-        return conv.question_at <= at <= conv.question_at + self.settings.pointing_window_s
 
     def _news(self, conv: ConversationState) -> PointingUpdate | None:
         """The provider's newest update that this conversation has not seen yet, if any."""
