@@ -26,6 +26,7 @@ from typing import Any
 
 from dialog_agent.state import ConversationState
 
+MEMORY = ":memory:"  # the path of an in-memory store (`ConversationStore(None)`)
 SCHEMA_VERSION = 2  # 1: no version column (still read, and upgraded on open)
 DEFAULT_BUSY_TIMEOUT_S = 2.0
 TABLE = "conversations"
@@ -85,12 +86,17 @@ class ConversationStore:
     `create=False` opens an existing store only (for reading tools). `busy_timeout_s` is how
     long a call waits for another process's lock before it is reported as LOCKED."""
 
-    def __init__(self, path: str | Path, *, create: bool = True,
+    def __init__(self, path: str | Path | None, *, create: bool = True,
                  busy_timeout_s: float = DEFAULT_BUSY_TIMEOUT_S) -> None:
-        self.path = Path(path)
+        self.in_memory = path is None or str(path) == MEMORY  # gone when closed
+        self.path = Path(MEMORY if path is None else path)
         self.busy_timeout_s = busy_timeout_s
         self._versions: dict[str, int] = {}  # the version of each row this store last saw
         self._lock = threading.RLock()
+        if self.in_memory:
+            self._db = sqlite3.connect(MEMORY, isolation_level=None, check_same_thread=False)
+            self._open()
+            return
         if not create and not self.path.is_file():
             raise StoreError(f"{self.path}: no such store file", MISSING)
         if self.path.parent and not self.path.parent.exists():
@@ -112,6 +118,8 @@ class ConversationStore:
 
     def _check_file(self) -> None:
         """SQLite would go on writing to a deleted or replaced file: refuse instead."""
+        if self.in_memory:
+            return
         try:
             same = os.stat(self.path).st_ino == self._inode
         except OSError:
@@ -183,12 +191,7 @@ class ConversationStore:
         """Write the conversation in one transaction. Raises StoreError: LOCKED or BROKEN
         when the file cannot be written (nothing was saved), CONFLICT when another writer
         changed this conversation since this store last read or wrote it."""
-        data = json.dumps(conversation.to_dict(), ensure_ascii=False)
-        if not data.isascii():
-            try:
-                data.encode("utf-8")
-            except UnicodeEncodeError:  # a lone surrogate: keep it as a JSON escape
-                data = json.dumps(conversation.to_dict())
+        data = encode_conversation(conversation)
         cid = conversation.id
         row = (conversation.state.value, conversation.original_query, time.time(), data)
         with self._lock:
@@ -202,7 +205,7 @@ class ConversationStore:
                                          (cid,)).fetchone()
                 expected = self._versions.get(cid)
                 if found is not None and found[0] != expected:
-                    raise StoreError(_conflict(self.path, cid, expected, found[0]), CONFLICT)
+                    raise StoreError(conflict_message(self.path, cid, expected, found[0]), CONFLICT)
                 version = (expected or 0) + 1
                 if found is None:
                     self._db.execute(
@@ -253,7 +256,7 @@ class ConversationStore:
         if not rows:
             return None
         data, version = rows[0]
-        conversation = _decode(self.path, conversation_id, data)
+        conversation = decode_conversation(self.path, conversation_id, data)
         self._versions[conversation_id] = version
         return conversation
 
@@ -274,22 +277,11 @@ class ConversationStore:
     def export_json(self, conversation_id: str | None = None) -> dict[str, Any]:
         """One conversation as `ConversationState.to_dict()`, or all of them under
         {"conversations": [...]} when no id is given."""
-        if conversation_id is not None:
-            conversation = self.load(conversation_id)
-            if conversation is None:
-                raise StoreError(f"{self.path}: no conversation {conversation_id!r}", MISSING)
-            return conversation.to_dict()
-        conversations = [self.load(item.id) for item in self.list()]
-        return {"conversations": [c.to_dict() for c in conversations if c is not None]}
+        return export_conversations(self, conversation_id)
 
     def write_json(self, out_path: str | Path, conversation_id: str | None = None) -> Path:
         """`export_json` written to a file (UTF-8, indented)."""
-        out = Path(out_path)
-        out.write_text(
-            json.dumps(self.export_json(conversation_id), indent=2, ensure_ascii=False) + "\n",
-            encoding="utf-8",
-        )
-        return out
+        return write_export(out_path, self.export_json(conversation_id))
 
     def close(self) -> None:
         self._db.close()
@@ -301,7 +293,38 @@ class ConversationStore:
         self.close()
 
 
-def _conflict(path: Path, cid: str, expected: int | None, found: int) -> str:
+def export_conversations(store: Any, conversation_id: str | None) -> dict[str, Any]:
+    """What `export_json` gives, for any store with `load`, `list` and `path`."""
+    if conversation_id is not None:
+        conversation = store.load(conversation_id)
+        if conversation is None:
+            raise StoreError(f"{store.path}: no conversation {conversation_id!r}", MISSING)
+        return conversation.to_dict()
+    conversations = [store.load(item.id) for item in store.list()]
+    return {"conversations": [c.to_dict() for c in conversations if c is not None]}
+
+
+def write_export(out_path: str | Path, exported: dict[str, Any]) -> Path:
+    """An export written to a file (UTF-8, indented)."""
+    out = Path(out_path)
+    out.write_text(json.dumps(exported, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
+    return out
+
+
+def encode_conversation(conversation: ConversationState) -> str:
+    """The JSON text a store keeps for a conversation: UTF-8 where it can be, JSON escapes
+    for what cannot (a lone surrogate)."""
+    data = json.dumps(conversation.to_dict(), ensure_ascii=False)
+    if not data.isascii():
+        try:
+            data.encode("utf-8")
+        except UnicodeEncodeError:
+            data = json.dumps(conversation.to_dict())
+    return data
+
+
+def conflict_message(path: Path | str, cid: str, expected: int | None, found: int) -> str:
+    """The one line a store says when another writer changed `cid` first."""
     if expected is None:
         return (f"{path}: conversation {cid!r} was created by another chat meanwhile; "
                 "not overwritten")
@@ -309,7 +332,8 @@ def _conflict(path: Path, cid: str, expected: int | None, found: int) -> str:
             f"{found}, this chat has {expected}); not overwritten")
 
 
-def _decode(path: Path, cid: str, data: Any) -> ConversationState:
+def decode_conversation(path: Path | str, cid: str, data: Any) -> ConversationState:
+    """A stored row's JSON as a conversation; StoreError (UNREADABLE) when it is broken."""
     try:
         return ConversationState.from_dict(json.loads(data))
     except (ValueError, KeyError, TypeError, AttributeError, RecursionError) as error:
