@@ -25,7 +25,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Talk to the robot. Type requests; simulate pointing with /point ID..., "
         "see /help for the other commands.",
         epilog="With --store every turn is saved as it happens; what cannot be saved is "
-        "said on that turn and written to FILE.unsaved-ID.json at the end (exit code 1). "
+        "said on that turn and written to FILE.unsaved-ID.json at the end (exit code 1; "
+        "for a postgresql:// store, conversations.unsaved-ID.json in the temp folder). "
         "An internal error's traceback goes to $DIALOG_AGENT_LOG_DIR/chat-errors.log "
         "(default ~/.local/state/dialog-agent/chat-errors.log).",
     )
@@ -38,8 +39,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="open_clip model name for --clarifier clip (default ViT-B-32)")
     parser.add_argument("--clip-pretrained", metavar="TAG|FILE",
                         help="open_clip pretrained tag (local cache) or a local weights file")
-    parser.add_argument("--store", metavar="FILE",
-                        help="save every turn in this SQLite file (resume with --conversation; "
+    parser.add_argument("--store", metavar="FILE|URL",
+                        help="save every turn in this SQLite file, or in PostgreSQL with a "
+                        "postgresql://user@host/dbname URL (resume with --conversation; "
                         "see dialog-agent conversations)")
     parser.add_argument("--conversation", metavar="ID",
                         help="conversation id to start or resume (with --store)")
@@ -91,7 +93,7 @@ def run(args: argparse.Namespace) -> int:
         flag, value = flags[name]
         raise CliError(f"{flag} {value}: {problem}")
     if args.conversation and not args.store:
-        raise CliError("--conversation needs --store FILE (where the conversation is kept)")
+        raise CliError("--conversation needs --store FILE|URL (where the conversation is kept)")
     scene_path = resolve_scene(args.scene)
     try:
         scene = load_scene(scene_path)

@@ -1,9 +1,10 @@
-"""`dialog-agent conversations list|show|export`: what a chat `--store FILE` has kept.
+"""`dialog-agent conversations list|show|export`: what a chat `--store FILE|URL` has kept.
 
     dialog-agent conversations list --store chats.db
     dialog-agent conversations show --store chats.db ID        # the transcript
     dialog-agent conversations export --store chats.db [ID] [--out FILE]   # JSON, all without ID
 
+`--store postgresql://user@host/dbname` reads a PostgreSQL store instead of a file.
 The export is `ConversationState.to_dict()`: the data `chat --conversation ID` continues from.
 """
 from __future__ import annotations
@@ -19,7 +20,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "conversations", help="list, show or export the conversations a chat --store kept",
         description="List, show or export stored conversations (the SQLite file given to "
-        "chat --store).")
+        "chat --store, or its postgresql:// URL).")
     actions = parser.add_subparsers(dest="action", metavar="ACTION", required=True)
     listing = actions.add_parser("list", help="one line per conversation, newest first")
     show = actions.add_parser("show", help="the transcript of one conversation")
@@ -28,8 +29,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     export.add_argument("id", nargs="?", help="the conversation id (default: all of them)")
     export.add_argument("--out", metavar="FILE", help="write the JSON here instead of stdout")
     for action in (listing, show, export):
-        action.add_argument("--store", metavar="FILE", required=True,
-                            help="the SQLite store, as given to chat --store")
+        action.add_argument("--store", metavar="FILE|URL", required=True,
+                            help="the SQLite file or postgresql:// URL, as given to chat --store")
     parser.set_defaults(func=run)
 
 
@@ -64,10 +65,11 @@ def transcript(conversation) -> list[str]:
 
 def run(args: argparse.Namespace) -> int:
     from dialog_agent.chat.safe_text import clean
-    from dialog_agent.store import ConversationStore, StoreError
+    from dialog_agent.store import StoreError
+    from dialog_agent.stores import open_store
 
     try:
-        with ConversationStore(args.store, create=False) as store:
+        with open_store(args.store, create=False) as store:
             if args.action == "list":
                 rows = store.list()
                 if not rows:

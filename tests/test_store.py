@@ -1,4 +1,7 @@
-"""Conversations saved to SQLite: reload in a new manager and continue; list; JSON export."""
+"""Conversations saved to a store: reload in a new manager and continue; list; JSON export.
+
+The contract tests take `backend` and run on both stores (SQLite and PostgreSQL, the latter
+on the test session's throwaway cluster); the rest are about SQLite files."""
 import json
 
 import pytest
@@ -8,8 +11,16 @@ from dialog_agent.perception.timeline import TimelineProvider
 from dialog_agent.state import ConversationState
 from dialog_agent.store import ConversationStore, StoreError
 from dialog_fakes import FakeClock, FakeNLU, WordClarifier, entry
+from store_backends import PostgresBackend, SqliteBackend
 
 OBJECTS = (entry(1, "cup", "red", x=0), entry(2, "cup", "green", x=100))
+
+
+@pytest.fixture(params=["sqlite", "postgresql"])
+def backend(request, tmp_path):
+    if request.param == "sqlite":
+        return SqliteBackend(tmp_path / "conversations.db")
+    return PostgresBackend(request.getfixturevalue("postgres_url"))
 
 
 def manager_with(store, clock=None):
@@ -18,14 +29,13 @@ def manager_with(store, clock=None):
                          store=store)
 
 
-def test_save_reload_and_continue_in_a_new_manager(tmp_path):
-    path = tmp_path / "conversations.db"
-    first = manager_with(ConversationStore(path))
+def test_save_reload_and_continue_in_a_new_manager(backend):
+    first = manager_with(backend.open())
     cid = first.start("kitchen-1")
     assert first.say(cid, "bring me that cup").kind == "question"
 
-    # A new process: new store object, new manager, same file.
-    second = manager_with(ConversationStore(path))
+    # A new process: new store object, new manager, same store.
+    second = manager_with(backend.open())
     assert second.start("kitchen-1") == "kitchen-1"
     resumed = second.state("kitchen-1")
     assert resumed.state is DialogState.AWAITING_CLARIFICATION
@@ -36,13 +46,13 @@ def test_save_reload_and_continue_in_a_new_manager(tmp_path):
     assert second.say("kitchen-1", "open the fridge").text == "open fridge"
 
     # The saved copy includes the continuation.
-    third = ConversationStore(path).load("kitchen-1")
+    third = backend.open().load("kitchen-1")
     assert [t.text for t in third.turns][-2:] == ["carry #cup", "open fridge"]
     assert third.state is DialogState.RESOLVED
 
 
-def test_list_delete_and_unknown_ids(tmp_path):
-    store = ConversationStore(tmp_path / "c.db")
+def test_list_delete_and_unknown_ids(backend):
+    store = backend.open()
     manager = manager_with(store)
     a, b = manager.start("a"), manager.start("b")
     manager.say(b, "wash that cup")
@@ -50,14 +60,16 @@ def test_list_delete_and_unknown_ids(tmp_path):
     assert set(listed) == {"a", "b"}
     assert listed["b"].state == "awaiting_clarification"
     assert listed["b"].original_query == "wash that cup"
+    assert (listed["b"].turns, listed["b"].version) == (1, 2)
+    assert [item.id for item in store.list()] == ["b", "a"]  # the most recently changed first
     assert "a" in store and "zzz" not in store
     assert store.load("zzz") is None
     assert store.delete("a") and not store.delete("a")
     assert [item.id for item in store.list()] == ["b"]
 
 
-def test_json_export_matches_the_state_and_is_valid_json(tmp_path):
-    store = ConversationStore(tmp_path / "c.db")
+def test_json_export_matches_the_state_and_is_valid_json(tmp_path, backend):
+    store = backend.open()
     manager = manager_with(store)
     cid = manager.start("x")
     manager.say(cid, "bring me that cup")
@@ -87,7 +99,7 @@ def test_a_missing_folder_is_named(tmp_path):
         ConversationStore(tmp_path / "missing" / "c.db")
 
 
-def test_a_narrowed_cache_survives_the_reload(tmp_path):
+def test_a_narrowed_cache_survives_the_reload(backend):
     """Mid-clarification, the clarifier's narrowing is part of the saved state."""
     objects = OBJECTS + (entry(3, "apple", "red", x=200),)
 
@@ -95,23 +107,22 @@ def test_a_narrowed_cache_survives_the_reload(tmp_path):
         provider = TimelineProvider(objects, [(0.0, [1, 2, 3])])
         return DialogManager(FakeNLU(), WordClarifier(), provider, clock=FakeClock(), store=store)
 
-    path = tmp_path / "c.db"
-    first = manager(ConversationStore(path))
+    first = manager(backend.open())
     cid = first.start("n")
     first.say(cid, "bring me that")  # cup, cup, apple -> point or describe
     assert first.say(cid, "the red one").kind == "question"  # red cup + red apple left
-    second = manager(ConversationStore(path))
+    second = manager(backend.open())
     second.start("n")
     assert [e.id for e in second.state("n").cache.entries] == [1, 3]
     turn = second.say("n", "the cup")  # only the red cup is a cup among [1, 3]
     assert (turn.kind, turn.grounded.id) == ("api_call", 1)
 
 
-def test_conversations_command_lists_shows_and_exports(tmp_path, capsys):
+def test_conversations_command_lists_shows_and_exports(tmp_path, capsys, backend):
     from cli.main import main
 
-    path = tmp_path / "c.db"
-    manager = manager_with(ConversationStore(path))
+    path = backend.spec
+    manager = manager_with(backend.open())
     manager.start("k1")
     manager.say("k1", "wash that cup")
     assert main(["conversations", "list", "--store", str(path)]) == 0
@@ -128,6 +139,11 @@ def test_conversations_command_lists_shows_and_exports(tmp_path, capsys):
     assert [c["id"] for c in json.loads(capsys.readouterr().out)["conversations"]] == ["k1"]
     assert main(["conversations", "show", "--store", str(path), "zz"]) == 2
     assert "no conversation 'zz'" in capsys.readouterr().err
+
+
+def test_listing_a_missing_store_creates_nothing(tmp_path, capsys):
+    from cli.main import main
+
     assert main(["conversations", "list", "--store", str(tmp_path / "none.db")]) == 2
     assert "no such store file" in capsys.readouterr().err
     assert not (tmp_path / "none.db").exists()  # reading never creates a store
@@ -139,9 +155,8 @@ def test_the_store_uses_wal_and_a_busy_timeout(tmp_path):
     assert store._db.execute("PRAGMA busy_timeout").fetchone()[0] == 500
 
 
-def test_two_writers_to_one_conversation_are_refused_not_overwritten(tmp_path):
-    path = tmp_path / "c.db"
-    first, second = manager_with(ConversationStore(path)), manager_with(ConversationStore(path))
+def test_two_writers_to_one_conversation_are_refused_not_overwritten(backend):
+    first, second = manager_with(backend.open()), manager_with(backend.open())
     first.start("k")
     first.say("k", "open the fridge")
     second.start("k")  # a second chat resumes the conversation (and saves it)
@@ -149,15 +164,14 @@ def test_two_writers_to_one_conversation_are_refused_not_overwritten(tmp_path):
     with pytest.raises(StoreError, match="changed by another chat") as caught:
         first.say("k", "wash that cup")
     assert caught.value.kind == "conflict"
-    stored = ConversationStore(path).load("k")
+    stored = backend.open().load("k")
     assert [t.text for t in stored.turns] == ["open fridge", "open door"]  # nothing lost
     second.say("k", "open the window")  # the newest writer goes on
-    assert len(ConversationStore(path).load("k").turns) == 3
+    assert len(backend.open().load("k").turns) == 3
 
 
-def test_a_new_conversation_created_twice_is_a_conflict(tmp_path):
-    path = tmp_path / "c.db"
-    a, b = ConversationStore(path), ConversationStore(path)
+def test_a_new_conversation_created_twice_is_a_conflict(backend):
+    a, b = backend.open(), backend.open()
     a.save(ConversationState(id="same"))
     with pytest.raises(StoreError, match="created by another chat") as caught:
         b.save(ConversationState(id="same"))
@@ -213,14 +227,10 @@ def test_a_schema_1_store_is_upgraded_and_keeps_its_conversations(tmp_path):
 
 
 @pytest.mark.parametrize("data", ["{broken", "[]", '{"id": "b", "turns": [{"kind": 1}]}', "7"])
-def test_a_stored_conversation_with_broken_json_is_one_line(tmp_path, data):
-    import sqlite3
-
-    path = tmp_path / "c.db"
-    ConversationStore(path).save(ConversationState(id="b"))
-    with sqlite3.connect(str(path)) as db:
-        db.execute("UPDATE conversations SET data = ?", (data,))
-    store = ConversationStore(path)
+def test_a_stored_conversation_with_broken_json_is_one_line(backend, data):
+    backend.open().save(ConversationState(id="b"))
+    backend.set_data("b", data)
+    store = backend.open()
     with pytest.raises(StoreError, match="conversation 'b' cannot be read") as caught:
         store.load("b")
     assert caught.value.kind == "unreadable"

@@ -61,10 +61,11 @@ def open_store(options: ChatOptions):
     cannot be used."""
     if not options.store:
         return None
-    from dialog_agent.store import ConversationStore, StoreError
+    from dialog_agent.store import StoreError
+    from dialog_agent.stores import open_store as open_named_store
 
     try:
-        return ConversationStore(options.store)
+        return open_named_store(options.store)
     except StoreError as error:
         raise ChatError(f"--store: {error}") from None
 

@@ -24,7 +24,7 @@ class ChatOptions:
     clarifier: str = ClarifierKind.ATTRIBUTE.value  # a ClarifierKind value
     clip_model: str | None = None
     clip_pretrained: str | None = None  # an open_clip tag or a local weights file
-    store: str | None = None  # SQLite file for the conversations
+    store: str | None = None  # SQLite file or postgresql:// URL for the conversations
     conversation: str | None = None  # id to start or resume (with store)
     confirm: bool = _DIALOG.confirm
     max_rounds: int = _DIALOG.max_rounds

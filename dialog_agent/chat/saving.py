@@ -6,7 +6,8 @@ store: it passes loads through, and a save that fails (a lock, a broken file, an
 writer) is kept as news (`take_news`) and the conversation is remembered as unsaved. The
 next save writes the whole conversation again, so the turns in between are not lost once
 the store can be written. At the end `rescue` writes what could never be saved to a JSON
-file beside the store, so quitting never hides unsaved turns.
+file beside the store file (in the temp folder for a database server), so quitting never
+hides unsaved turns.
 """
 from __future__ import annotations
 
@@ -17,6 +18,8 @@ from pathlib import Path
 
 from dialog_agent.state import ConversationState
 from dialog_agent.store import ConversationStore, StoreError
+
+RESCUE_STEM = "conversations"  # rescue files of a store without a file: conversations.unsaved-ID.json
 
 
 @dataclass
@@ -46,7 +49,9 @@ class SaveGuard:
 
     def __init__(self, store: ConversationStore) -> None:
         self.store = store
-        self.path = store.path
+        self.path = store.path  # where the store is, as the chat names it
+        # The store's file, beside which rescue files go; None for a database server.
+        self.file = store.path if isinstance(store.path, Path) else None
         self._news = SaveNews()
         self._unsaved: dict[str, ConversationState] = {}
         self._reasons: dict[str, StoreError] = {}
@@ -99,9 +104,13 @@ class SaveGuard:
         for cid, conversation in self._unsaved.items():
             reason = str(self._reasons.get(cid, "not saved"))
             text = json.dumps(conversation.to_dict(), indent=2, ensure_ascii=False) + "\n"
-            name = f"{self.path.name}.unsaved-{_safe_name(cid)}.json"
+            stem = self.file.name if self.file is not None else RESCUE_STEM
+            name = f"{stem}.unsaved-{_safe_name(cid)}.json"
+            folders = [Path(tempfile.gettempdir())]
+            if self.file is not None:
+                folders.insert(0, self.file.parent)
             error = None
-            for folder in (self.path.parent, Path(tempfile.gettempdir())):
+            for folder in folders:
                 target = folder / name
                 try:
                     target.write_text(text, encoding="utf-8")
