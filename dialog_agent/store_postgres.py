@@ -14,13 +14,14 @@ the next call connects again.
 """
 from __future__ import annotations
 
+import re
 import threading
 import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, TypeVar
-from urllib.parse import urlsplit, urlunsplit
+from urllib.parse import urlsplit
 
 import psycopg
 from psycopg import errors as pg_errors
@@ -68,9 +69,9 @@ def display_url(url: str) -> str:
             host = f"{host}:{parts.port}"
         if parts.username:
             host = f"{parts.username}@{host}"
-        return urlunsplit((parts.scheme, host, parts.path, "", ""))
-    except ValueError:
-        return url.partition("://")[0] + "://..."
+        return f"{parts.scheme}://{host}{parts.path}"
+    except ValueError:  # a port that is not a number: keep the text, less any password
+        return re.sub(r"^([^/]*//[^/@:]*):[^/@]*@", r"\1@", url.partition("?")[0])
 
 
 def _one_line(error: BaseException) -> str:

@@ -88,12 +88,12 @@ class PgCluster:
     def url(self, dbname: str = "postgres") -> str:
         return f"postgresql://{self.user}@127.0.0.1:{self.port}/{dbname}"
 
-    def new_database(self, prefix: str = "t") -> str:
-        """A fresh, empty database; its URL."""
+    def new_database(self, name: str | None = None) -> str:
+        """A fresh, empty database (named `name`, else t_1, t_2, ...); its URL."""
         import psycopg
 
         self._databases += 1
-        name = f"{prefix}_{self._databases}"
+        name = name or f"t_{self._databases}"
         with psycopg.connect(self.url(), autocommit=True) as db:
             db.execute(f'CREATE DATABASE "{name}"')
         return self.url(name)
