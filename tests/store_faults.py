@@ -1,7 +1,8 @@
 """Fault scenarios for the conversation store, each against real chat processes
 (tests/chat_child.py: the real command line with a fake model): kill -9 in the middle of
 turns, a lock held by another process, the file corrupted mid-chat, and two chats writing
-one conversation. Each returns counts; `lost` is the number of turns the user saw that are
+one conversation (on a SQLite file, or on PostgreSQL with `two_writers(folder, url)`).
+Each returns counts; `lost` is the number of turns the user saw that are
 neither in the store nor in the rescue file the chat wrote when it could not save.
 
 Used by tests/test_store_faults.py (a few rounds) and scripts/fault_store.py (many).
@@ -34,10 +35,10 @@ def _env() -> dict[str, str]:
     return env
 
 
-def stored_turns(store: Path, cid: str) -> int:
-    from dialog_agent.store import ConversationStore
+def stored_turns(store: Path | str, cid: str) -> int:
+    from dialog_agent.stores import open_store
 
-    with ConversationStore(store, create=False) as reader:
+    with open_store(str(store), create=False) as reader:
         conversation = reader.load(cid)
     return len(conversation.turns) if conversation is not None else 0
 
@@ -45,12 +46,14 @@ def stored_turns(store: Path, cid: str) -> int:
 class Chat:
     """A chat process: type lines, wait for shown turns, read what it printed."""
 
-    def __init__(self, store: Path, cid: str, busy_s: float = 0.2) -> None:
+    def __init__(self, store: Path | str, cid: str, busy_s: float = 0.2,
+                 temp: Path | None = None) -> None:
+        env = _env() if temp is None else dict(_env(), TMPDIR=str(temp))  # its rescue files
         self.process = subprocess.Popen(
             [sys.executable, str(CHILD), str(busy_s), "chat", "--store", str(store),
              "--conversation", cid],
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-            text=True, env=_env(), cwd=str(ROOT), bufsize=1)
+            text=True, env=env, cwd=str(ROOT), bufsize=1)
         self.output: list[str] = []
         self.shown = 0
 
@@ -104,8 +107,12 @@ class Chat:
         return " ".join(line.rstrip("\n") for line in self.output)
 
 
-def rescued_turns(store: Path, cid: str) -> int:
-    path = store.parent / f"{store.name}.unsaved-{cid}.json"
+def rescued_turns(store: Path | str, cid: str, temp: Path | None = None) -> int:
+    """Turns in the rescue file a chat wrote: beside a store file, else in its temp folder."""
+    if isinstance(store, Path):
+        path = store.parent / f"{store.name}.unsaved-{cid}.json"
+    else:
+        path = temp / f"conversations.unsaved-{cid}.json"
     return len(json.loads(path.read_text())["turns"]) if path.exists() else 0
 
 
@@ -191,13 +198,14 @@ def corrupted(folder: Path) -> dict[str, int]:
             "exit_code": code, "lost": max(0, chat.shown - rescued)}
 
 
-def two_writers(folder: Path) -> dict[str, int]:
-    """Chat A and chat B on one conversation, turns interleaved."""
-    store, cid = folder / "two.db", "t"
-    a = Chat(store, cid)
+def two_writers(folder: Path, url: str | None = None) -> dict[str, int]:
+    """Chat A and chat B on one conversation, turns interleaved (in a SQLite file in
+    `folder`, or in the PostgreSQL database at `url`)."""
+    store, cid = url or folder / "two.db", "t"
+    a = Chat(store, cid, temp=folder)
     a.type("open the fridge")
     a.wait_shown(1)
-    b = Chat(store, cid)  # resumes the conversation A is in
+    b = Chat(store, cid, temp=folder)  # resumes the conversation A is in
     b.type("open the door")
     b.wait_shown(1)
     a.type("open the window")  # A's copy is old now: refused, not written over B's
@@ -206,7 +214,7 @@ def two_writers(folder: Path) -> dict[str, int]:
     b.wait_shown(2)
     code_a, code_b = a.finish(), b.finish()
     refused = a.text.count("Not saved:") if "changed by another chat" in a.text else 0
-    stored, rescued = stored_turns(store, cid), rescued_turns(store, cid)
+    stored, rescued = stored_turns(store, cid), rescued_turns(store, cid, folder)
     # A's refused turn is in A's rescue file; every turn B showed is in the store.
     return {"shown": a.shown + b.shown, "stored": stored, "rescued_from_a": rescued,
             "refused": refused, "exit_a": code_a, "exit_b": code_b,

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import random
 
+import pytest
+
 from store_faults import corrupted, kill_mid_turn, lock_before_start, lock_held, two_writers
 
 
@@ -43,8 +45,10 @@ def test_a_store_corrupted_mid_chat_is_told_and_nothing_is_lost(tmp_path):
     assert result["rescued"] == result["shown"] == 3 and result["lost"] == 0
 
 
-def test_two_chats_on_one_conversation_never_overwrite_each_other(tmp_path):
-    result = two_writers(tmp_path)
+@pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
+def test_two_chats_on_one_conversation_never_overwrite_each_other(tmp_path, request, kind):
+    url = request.getfixturevalue("postgres_url") if kind == "postgresql" else None
+    result = two_writers(tmp_path, url)
     assert result["refused"] == 1 and result["exit_a"] == 1 and result["exit_b"] == 0
     assert result["stored"] == 3  # A's first turn and B's two
     assert result["rescued_from_a"] == 2 and result["lost"] == 0
