@@ -23,12 +23,21 @@ SEARCH = ("/usr/local/bin", "/usr/lib/postgresql/*/bin")
 START_TIMEOUT_S = 60
 
 
-def find_binaries() -> tuple[Path | None, str]:
-    """The folder holding initdb and pg_ctl, or None and the reason there is none."""
-    found = shutil.which("initdb")
-    if found and shutil.which("pg_ctl"):
+def _temp_root() -> Path:
+    """A new folder the server's user can reach: under /tmp when we are root (a $TMPDIR in
+    root's home would be closed to the postgres user)."""
+    shared = "/tmp" if os.geteuid() == 0 and os.path.isdir("/tmp") else None
+    return Path(tempfile.mkdtemp(prefix="dialog-agent-pg-", dir=shared))
+
+
+def find_binaries(search: tuple[str, ...] = SEARCH, path: str | None = None
+                  ) -> tuple[Path | None, str]:
+    """The folder holding initdb and pg_ctl (on `path`, default $PATH, else in `search`),
+    or None and the reason there is none."""
+    found = shutil.which("initdb", path=path)
+    if found and shutil.which("pg_ctl", path=path):
         return Path(found).resolve().parent, ""
-    for pattern in SEARCH:
+    for pattern in search:
         for folder in sorted(glob.glob(pattern), reverse=True):  # the newest version first
             if (Path(folder) / "initdb").exists() and (Path(folder) / "pg_ctl").exists():
                 return Path(folder), ""
@@ -47,7 +56,7 @@ class PgCluster:
     """One running cluster; `url(dbname)` is how clients reach a database in it."""
 
     bin_dir: Path
-    root: Path = field(default_factory=lambda: Path(tempfile.mkdtemp(prefix="dialog-agent-pg-")))
+    root: Path = field(default_factory=_temp_root)
     port: int = field(default_factory=_free_port)
     user: str = SYSTEM_USER
     _databases: int = 0

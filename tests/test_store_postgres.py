@@ -177,3 +177,13 @@ def test_the_cluster_url_is_exported_to_child_processes(postgres_cluster):
     assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           timeout=60).stdout.strip() == "ok"
     assert url.startswith("postgresql://") and url.endswith("/dialog_agent_test")
+
+
+def test_without_postgresql_binaries_the_reason_is_given(tmp_path):
+    from pg_cluster import find_binaries
+
+    (tmp_path / "initdb").write_text("")  # initdb alone is not enough
+    folder, reason = find_binaries(search=(str(tmp_path),), path=str(tmp_path / "none"))
+    assert folder is None and "no PostgreSQL binaries (initdb, pg_ctl)" in reason
+    (tmp_path / "pg_ctl").write_text("")
+    assert find_binaries(search=(str(tmp_path),), path="")[0] == tmp_path
