@@ -74,8 +74,18 @@ def display_url(url: str) -> str:
         return re.sub(r"^([^/]*//[^/@:]*):[^/@]*@", r"\1@", url.partition("?")[0])
 
 
-def _one_line(error: BaseException) -> str:
+def _secrets(url: str) -> list[str]:
+    """The URL and its password, longest first: what an error text must not repeat."""
+    found = re.match(r"^[^/]*//[^/@:]*:([^/@]+)@", url)
+    query = re.findall(r"[?&]password=([^&]+)", url)
+    return sorted({url, *([found.group(1)] if found else []), *query}, key=len, reverse=True)
+
+
+def _one_line(error: BaseException, url: str = "") -> str:
+    """The error as one line, with the URL and any password in it masked."""
     text = " ".join(str(error).split()) or type(error).__name__
+    for secret in _secrets(url) if url else ():
+        text = text.replace(secret, display_url(url) if secret == url else "***")
     return text[:200]
 
 
@@ -122,10 +132,10 @@ class PostgresConversationStore:
                                  application_name="dialog-agent")
         except psycopg.Error as error:
             raise StoreError(f"{self.path}: cannot connect to the store "
-                             f"({_one_line(error)})", BROKEN) from None
+                             f"({_one_line(error, self.url)})", BROKEN) from None
         except ValueError as error:  # a URL libpq cannot parse
             raise StoreError(f"{self.path}: not a usable postgresql:// URL "
-                             f"({_one_line(error)})", BROKEN) from None
+                             f"({_one_line(error, self.url)})", BROKEN) from None
         try:
             db.execute("SELECT set_config('lock_timeout', %s, false)",
                        (f"{max(1, int(self.busy_timeout_s * 1000))}ms",))

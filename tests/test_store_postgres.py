@@ -139,12 +139,15 @@ def _closed_port() -> int:
     ("", "an empty store name"),
     ("postgresql://127.0.0.1:{port}/db", "cannot connect to the store"),
     ("postgresql://127.0.0.1:notaport/db", "postgresql://127.0.0.1:notaport/db: "),
+    ("postgresql://u:s3cret@[bad/db", "cannot connect to the store"),
+    ("postgresql://u@127.0.0.1:{port}/db?password=s3cret", "postgresql://u@127.0.0.1:"),
 ])
 def test_a_bad_store_spec_is_a_one_line_error(spec, message):
     spec = spec.replace("{port}", str(_closed_port()))
     with pytest.raises(StoreError) as caught:
         open_store(spec)
     assert message in str(caught.value) and "\n" not in str(caught.value)
+    assert "s3cret" not in str(caught.value)
 
 
 def test_chat_and_conversations_refuse_an_unreachable_server_in_one_line(capsys):
