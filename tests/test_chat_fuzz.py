@@ -1,6 +1,6 @@
-"""Seeded fuzz of the chat (tests/chat_fuzzing.py): hostile commands and utterances never
+"""Seeded fuzz of the chat (tools/fuzz/chat.py): hostile commands and utterances never
 raise, never print "Something went wrong" and never print a control character."""
-from chat_fuzzing import fuzz
+from tools.fuzz.chat import fuzz
 
 
 def test_fuzzed_chat_input_has_no_findings(tmp_path):

@@ -1,11 +1,12 @@
-"""Seeded fuzzing of every reader (a short run; scripts/fuzz_readers.py runs 10,000 each):
+"""Seeded fuzzing of every reader (a short run; python -m tools.fuzz readers runs 10,000 each):
 no input gives a traceback or a multi-line/oversized error, predict keeps one output line
 per input line and writes only grammatical targets."""
 from pathlib import Path
 
 import pytest
 
-from cli import fuzzing
+from tools.fuzz import readers as fuzzing
+from tools.fuzz.tally import table
 
 STORIES = Path(__file__).resolve().parents[1] / "stories"
 
@@ -24,7 +25,7 @@ def _mutate_the_checkouts_stories(monkeypatch):
 def test_fuzzed_inputs_are_accepted_or_refused_in_one_line(reader, count):
     tally = fuzzing.READERS[reader](count, seed=1)
     assert tally.inputs == count
-    assert tally.clean, fuzzing.table([tally]) + "\n" + "\n".join(tally.examples)
+    assert tally.clean, table([tally]) + "\n" + "\n".join(tally.examples)
     assert tally.accepted and tally.refused  # both paths were taken
 
 

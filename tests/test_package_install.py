@@ -110,6 +110,16 @@ def test_the_wheel_holds_every_file_of_its_packages(installed):
     assert sorted(expected - names) == []
 
 
+def test_the_wheel_holds_no_fuzzing_or_test_code(installed):
+    wheel, _ = installed
+    names = zipfile.ZipFile(wheel).namelist()
+    top = {name.split("/")[0] for name in names}
+    assert not top & {"tools", "tests", "scripts", "testsets"}, sorted(top)
+    dev_only = [name for name in names
+                if re.search(r"fuzz|store_faults|chat_child|(^|/)(test_|conftest)", name)]
+    assert dev_only == []
+
+
 def test_the_installed_package_runs_from_outside_the_repository(installed, tmp_path):
     _, target = installed
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME")}

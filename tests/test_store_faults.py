@@ -1,10 +1,10 @@
-"""The store under faults, with real chat processes (tests/store_faults.py): no turn the
+"""The store under faults, with real chat processes (tools/faults/store_faults.py): no turn the
 user saw is lost, and every failure is told on the turn it happens."""
 from __future__ import annotations
 
 import random
 
-from store_faults import corrupted, kill_mid_turn, lock_before_start, lock_held, two_writers
+from tools.faults.store_faults import corrupted, kill_mid_turn, lock_before_start, lock_held, two_writers
 
 
 def test_kill_9_in_the_middle_of_turns_loses_no_shown_turn(tmp_path):

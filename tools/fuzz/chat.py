@@ -4,7 +4,7 @@ session (manager, scene provider, attribute clarifier, rendering) with a stand-i
 
 A finding is an exception out of `ChatSession.handle`, a "Something went wrong", a
 CommandError message that is not one short line, or a control character in what the chat
-printed. Used by tests/test_chat_fuzz.py (seconds) and scripts/fuzz_chat.py (long runs).
+printed. Used by tests/test_chat_fuzz.py (seconds) and `python -m tools.fuzz chat` (long runs).
 """
 from __future__ import annotations
 

@@ -1,10 +1,10 @@
 """Fault scenarios for the conversation store, each against real chat processes
-(tests/chat_child.py: the real command line with a fake model): kill -9 in the middle of
+(tools/faults/chat_child.py: the real command line with a stand-in model): kill -9 in the middle of
 turns, a lock held by another process, the file corrupted mid-chat, and two chats writing
 one conversation. Each returns counts; `lost` is the number of turns the user saw that are
 neither in the store nor in the rescue file the chat wrote when it could not save.
 
-Used by tests/test_store_faults.py (a few rounds) and scripts/fault_store.py (many).
+Used by tests/test_store_faults.py (a few rounds) and `python -m tools.fuzz store-faults` (many).
 """
 from __future__ import annotations
 
@@ -17,8 +17,7 @@ import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-CHILD = Path(__file__).resolve().parent / "chat_child.py"
+ROOT = Path(__file__).resolve().parents[2]  # the checkout
 SHOWN = "API call"  # the first line of every call panel, printed after the turn is saved
 LOCKER = ("import sqlite3, sys\n"
           "db = sqlite3.connect(sys.argv[1], isolation_level=None, timeout=10)\n"
@@ -47,7 +46,7 @@ class Chat:
 
     def __init__(self, store: Path, cid: str, busy_s: float = 0.2) -> None:
         self.process = subprocess.Popen(
-            [sys.executable, str(CHILD), str(busy_s), "chat", "--store", str(store),
+            [sys.executable, "-m", "tools.faults.chat_child", str(busy_s), "chat", "--store", str(store),
              "--conversation", cid],
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
             text=True, env=_env(), cwd=str(ROOT), bufsize=1)

@@ -1,0 +1,1 @@
+"""Fault runs of the conversation store against real chat processes (store_faults.py)."""
