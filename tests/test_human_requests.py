@@ -14,7 +14,7 @@ from dialog_agent.lexicon import resolve_hint
 from dialog_agent.nlu_io import parse_meaning, parse_source, parse_target
 
 ROOT = Path(__file__).resolve().parents[1]
-DATA = ROOT / "benchmarks" / "human_requests.jsonl"
+DATA = ROOT / "testsets" / "human_requests.jsonl"
 CATEGORIES = {"api_one_nopoint", "api_one_point", "api_two_nopoint", "api_two_point", "clarification"}
 
 
@@ -61,11 +61,11 @@ def test_every_response_appears_at_least_ten_times_and_the_mix_is_like_the_paper
 
 def test_the_file_is_what_the_builder_writes_and_the_eval_reader_accepts_it():
     spec = importlib.util.spec_from_file_location("build_human_requests",
-                                                  ROOT / "benchmarks" / "build_human_requests.py")
+                                                  ROOT / "testsets" / "build_human_requests.py")
     builder = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(builder)
     build = builder.build
-    assert build() == _records(), "human_requests.jsonl is stale: run benchmarks/build_human_requests.py"
+    assert build() == _records(), "human_requests.jsonl is stale: run testsets/build_human_requests.py"
     from training.data import read_jsonl
 
     assert len(read_jsonl(DATA)) == len(_records())

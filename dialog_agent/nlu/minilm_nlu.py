@@ -33,7 +33,7 @@ CARD_KIND = "dialog-agent-minilm-nlu"
 # card; see `T5NLU._render`). It copies whole spans of what was said, so growing an argument
 # to the "whole phrase" only adds adjunct words ("the tray real" of "the tray real quick"),
 # and a lower hypothesis should win only where the model is unsure: picked on generated
-# validation and benchmarks/human_requests.jsonl (docs/nlu.md).
+# validation and testsets/human_requests.jsonl (docs/nlu.md).
 POINTER_RANKING = (1.0, False)
 CARD_FILE = "model_card.json"
 CONFIG_FILE = "config.json"

@@ -1,8 +1,8 @@
-"""Write benchmarks/human_requests.jsonl from the hand-written rows.
+"""Write testsets/human_requests.jsonl from the hand-written rows.
 
 Why a builder: the rows (source, meaning) are what a person decided; the target, category
 and template follow mechanically from DESIGN §3, so they are computed with `decide` and can
-never drift from the runtime's wording. Run: `python benchmarks/build_human_requests.py`.
+never drift from the runtime's wording. Run: `python testsets/build_human_requests.py`.
 """
 from __future__ import annotations
 
