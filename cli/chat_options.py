@@ -7,6 +7,7 @@ from __future__ import annotations
 import argparse
 
 from dialog_agent.chat.options import ChatOptions
+from dialog_agent.flag_ranges import MAX_CAMERA, int_in
 
 
 def add_picture_and_video_options(parser: argparse.ArgumentParser) -> None:
@@ -21,7 +22,7 @@ def add_picture_and_video_options(parser: argparse.ArgumentParser) -> None:
     source = parser.add_mutually_exclusive_group()
     source.add_argument("--video", metavar="FILE", default=ChatOptions.video,
                         help="perceive pointing in this video file (vision extra) instead of /point")
-    source.add_argument("--camera", type=int, metavar="N", default=ChatOptions.camera,
+    source.add_argument("--camera", type=int_in(0, MAX_CAMERA), metavar="N", default=ChatOptions.camera,
                         help="perceive pointing live from camera N (vision extra)")
     parser.add_argument("--detections", metavar="FILE", default=ChatOptions.detections,
                         help="with --video: per-frame object detections JSON "

@@ -14,8 +14,10 @@ from cli.chat_options import add_picture_and_video_options
 from cli.errors import CliError
 from dialog_agent.chat.options import DEFAULT_SCENE, ChatOptions
 from dialog_agent.clarifiers import CLARIFIER_KINDS, ClarifierKind
+from dialog_agent.flag_ranges import count, float_in, threads
 from dialog_agent.state import DialogSettings
 from dialog_agent.paths import MODEL_HELP
+from dialog_agent.stories.schema import MAX_ROUNDS, MAX_WINDOW_S
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -45,12 +47,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="conversation id to start or resume (with --store)")
     parser.add_argument("--confirm", action="store_true",
                         help='ask "Do you mean the red cup?" before a grounded call')
-    parser.add_argument("--max-rounds", type=int, default=ChatOptions.max_rounds, metavar="N",
+    parser.add_argument("--max-rounds", type=count(1, MAX_ROUNDS), default=ChatOptions.max_rounds, metavar="N",
                         help="clarification rounds before the robot gives up (default: %(default)s)")
-    parser.add_argument("--pointing-window", type=float, default=ChatOptions.pointing_window,
+    parser.add_argument("--pointing-window", type=float_in(0, MAX_WINDOW_S, above=True), default=ChatOptions.pointing_window,
                         metavar="S", help="seconds after a question in which a new gesture "
                         "answers it (default: %(default)s)")
-    parser.add_argument("--threads", type=int, default=ChatOptions.threads, metavar="N",
+    parser.add_argument("--threads", type=threads(), default=ChatOptions.threads, metavar="N",
                         help="torch CPU threads for the NLU (default 1: fastest for one "
                         "sentence at a time)")
     add_picture_and_video_options(parser)

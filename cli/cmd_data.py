@@ -1,36 +1,12 @@
 """`dialog-agent data generate|stats`: build the NLU dataset and describe it."""
 from __future__ import annotations
 
-import argparse
 import sys
 import time
 from pathlib import Path
 
 from cli.errors import CliError
-
-
-def _positive(name: str, allow_zero: bool = False):
-    def parse(value: str) -> int:
-        try:
-            number = int(value)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be an integer, got {value!r}") from None
-        if number < 0 or (number == 0 and not allow_zero):
-            raise argparse.ArgumentTypeError(f"{name} must be {'>= 0' if allow_zero else '> 0'}, got {value!r}")
-        return number
-    return parse
-
-
-def _fraction(name: str):
-    def parse(value: str) -> float:
-        try:
-            number = float(value)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be a number, got {value!r}") from None
-        if not 0.0 <= number <= 1.0:
-            raise argparse.ArgumentTypeError(f"{name} must be between 0 and 1, got {value!r}")
-        return number
-    return parse
+from dialog_agent.flag_ranges import MAX_SAMPLES, SEED, count, float_in
 
 
 def register(subparsers) -> None:
@@ -40,16 +16,16 @@ def register(subparsers) -> None:
 
     gen = sub.add_parser("generate", help="build train/validation sets from the EPIC narrations")
     gen.add_argument("--out", required=True, type=Path, help="output directory")
-    gen.add_argument("--seed", type=_positive("--seed", allow_zero=True), default=0)
-    gen.add_argument("--size", type=_positive("--size"), default=None,
+    gen.add_argument("--seed", type=SEED, default=0)
+    gen.add_argument("--size", type=count(1, MAX_SAMPLES), default=None,
                      help="training samples (default 65,716 as the published set)")
-    gen.add_argument("--val-size", type=_positive("--val-size", allow_zero=True), default=None,
+    gen.add_argument("--val-size", type=count(0, MAX_SAMPLES), default=None,
                      help="validation samples (default 3,000; for --size below 65,716 the same "
                      "share of it, e.g. 91 for 2,000)")
     gen.add_argument("--epic-dir", type=Path, default=None,
                      help="directory of the EPIC-KITCHENS-100 CSV files (default: the copy shipped "
                      "in dialog_agent/data/epic/)")
-    gen.add_argument("--verb-balance", type=_fraction("--verb-balance"), default=1.0,
+    gen.add_argument("--verb-balance", type=float_in(0, 1), default=1.0,
                      help="a verb class's share goes with (its narrations)**B: 1 = EPIC frequency "
                      "(default), 0 = every verb class alike; lower gives rare requests more samples")
     gen.add_argument("--overwrite", action="store_true", help="replace an existing dataset")
@@ -58,9 +34,9 @@ def register(subparsers) -> None:
 
     stats = sub.add_parser("stats", help="print the statistics of a generated dataset")
     stats.add_argument("dir", type=Path, help="dataset directory")
-    stats.add_argument("--samples", type=_positive("--samples", allow_zero=True), default=0,
+    stats.add_argument("--samples", type=count(0, 10_000), default=0,
                        help="also print N random training samples of each category")
-    stats.add_argument("--seed", type=_positive("--seed", allow_zero=True), default=0,
+    stats.add_argument("--seed", type=SEED, default=0,
                        help="which random samples --samples shows")
     stats.set_defaults(func=stats_command)
 

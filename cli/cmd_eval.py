@@ -7,6 +7,7 @@ import json
 
 from cli.errors import CliError
 from cli.progress import Progress, add_progress_option, status, wanted
+from dialog_agent.flag_ranges import BEAMS, count, threads
 from dialog_agent.paths import MODEL_HELP, model_name
 
 
@@ -24,11 +25,11 @@ def register(subparsers) -> None:
     parser.add_argument("--source", default=None, help="parallel format: one source line per sample")
     parser.add_argument("--target", default=None, help="parallel format: the reference target on the same line")
     parser.add_argument("--split", default="validation", help="split file name inside a dataset directory")
-    parser.add_argument("--beams", type=int, default=4, help="beam size (1 = greedy)")
-    parser.add_argument("--limit", type=int, default=None, help="evaluate the first N samples only")
+    parser.add_argument("--beams", type=BEAMS, default=4, help="beam size (1 = greedy)")
+    parser.add_argument("--limit", type=count(), default=None, help="evaluate the first N samples only")
     parser.add_argument("--json", action="store_true", help="print the metrics as JSON")
     parser.add_argument("--json-out", default=None, help="also write the metrics as JSON to this file")
-    parser.add_argument("--threads", type=int, default=2, help="torch CPU threads")
+    parser.add_argument("--threads", type=threads(), default=2, help="torch CPU threads")
     parser.add_argument("--no-fit-checks", action="store_true",
                         help="take the best hypothesis that parses, without the fit re-ranking and "
                         "whole-phrase mending (dialog_agent/nlu/consistency.py): to measure what they add")

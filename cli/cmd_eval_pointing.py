@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 
 from cli.errors import CliError
+from dialog_agent.flag_ranges import MAX_MARGIN, SEED, count, float_in
 
 DEFAULT_N = 200
 DEFAULT_MARGIN = 20.0
@@ -18,10 +19,10 @@ def register(subparsers) -> None:
         "F1, exact, include, others, none and the false-positive rate on non-pointing "
         "sequences. The default seed is fixed, so numbers are comparable over time.",
     )
-    parser.add_argument("--seed", type=int, default=None, help="benchmark seed (default: the fixed one)")
-    parser.add_argument("--n", type=int, default=DEFAULT_N, help=f"pointing sequences (default {DEFAULT_N}; plus n/4 non-pointing)")
+    parser.add_argument("--seed", type=SEED, default=None, help="benchmark seed (default: the fixed one)")
+    parser.add_argument("--n", type=count(1, 10**6), default=DEFAULT_N, help=f"pointing sequences (default {DEFAULT_N}; plus n/4 non-pointing)")
     parser.add_argument("--methods", default=None, help="comma-separated methods (default: all)")
-    parser.add_argument("--margin", type=float, default=DEFAULT_MARGIN, help=f"margin of the '+' rows, pixels (default {DEFAULT_MARGIN:g})")
+    parser.add_argument("--margin", type=float_in(0, MAX_MARGIN), default=DEFAULT_MARGIN, help=f"margin of the '+' rows, pixels (default {DEFAULT_MARGIN:g})")
     parser.add_argument("--json", action="store_true", help="print the metrics as JSON")
     parser.set_defaults(func=run)
 
@@ -31,10 +32,6 @@ def run(args) -> int:
     from dialog_agent.perception.video.pointing_lines import METHODS
     from dialog_agent.perception.video.synthetic import DEFAULT_SEED, generate
 
-    if args.n < 1:
-        raise CliError("--n must be at least 1")
-    if args.margin < 0:
-        raise CliError("--margin must be >= 0")
     methods = list(METHODS)
     if args.methods:
         methods = [m.strip() for m in args.methods.split(",") if m.strip()]

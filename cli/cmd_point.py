@@ -5,6 +5,7 @@ import json
 from pathlib import Path
 
 from cli.errors import CliError
+from dialog_agent.flag_ranges import MAX_MARGIN, count, float_in, int_in
 
 
 def register(subparsers) -> None:
@@ -18,12 +19,12 @@ def register(subparsers) -> None:
     parser.add_argument("video", help="video file, or a camera index such as 0")
     parser.add_argument("--out", default=None, help="write the annotated video here (.mp4)")
     parser.add_argument("--method", default="forefinger", help="pointing line: forefinger, forearm, eye, nose, shoulder")
-    parser.add_argument("--margin", type=float, default=0.0, help="margin around the line in pixels (the '+' of Constantin et al.)")
+    parser.add_argument("--margin", type=float_in(0, MAX_MARGIN), default=0.0, help="margin around the line in pixels (the '+' of Constantin et al.)")
     parser.add_argument("--detections", default=None, help="per-frame detections JSON (see perception/video/detectors.py)")
     parser.add_argument("--weights", default=None, help="YOLO weights (.onnx) for ultralytics; needs the yolo extra")
-    parser.add_argument("--hand-model", type=int, choices=(0, 1), default=1,
+    parser.add_argument("--hand-model", type=int_in(0, 1), default=1,
                         help="mediapipe hand model: 1 full (default), 0 lite (faster)")
-    parser.add_argument("--max-frames", type=int, default=None, help="stop after this many frames (cameras)")
+    parser.add_argument("--max-frames", type=count(), default=None, help="stop after this many frames (cameras)")
     parser.add_argument("--json", action="store_true", help="print the gestures as JSON")
     parser.set_defaults(func=run)
 

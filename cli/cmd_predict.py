@@ -10,6 +10,7 @@ import os
 import sys
 
 from cli.errors import CliError
+from dialog_agent.flag_ranges import BEAMS, threads
 from dialog_agent.nlu_io import MAX_SOURCE_CHARS, excerpt
 from dialog_agent.paths import MODEL_HELP
 
@@ -22,8 +23,8 @@ def register(subparsers) -> None:
         help="read 'p | objects | utterance' lines on stdin, write one target line each",
     )
     parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
-    parser.add_argument("--beams", type=int, default=4, help="beam size (1 = greedy)")
-    parser.add_argument("--threads", type=int, default=2, help="torch CPU threads")
+    parser.add_argument("--beams", type=BEAMS, default=4, help="beam size (1 = greedy)")
+    parser.add_argument("--threads", type=threads(), default=2, help="torch CPU threads")
     parser.set_defaults(func=run)
 
 

@@ -13,6 +13,7 @@ from typing import Any
 from cli.errors import CliError
 from cli.progress import Progress, add_progress_option, status, wanted
 from dialog_agent.clarifiers import CLARIFIER_KINDS
+from dialog_agent.flag_ranges import threads
 from dialog_agent.paths import MODEL_HELP, model_name
 
 DEFAULT_STORIES = Path(__file__).resolve().parents[1] / "stories"
@@ -31,7 +32,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--junit", metavar="FILE", help="also write the results as JUnit XML")
     parser.add_argument("--clarifier", choices=CLARIFIER_KINDS,
                         help="use this clarifier for every story (default: each story's config)")
-    parser.add_argument("--threads", type=int, default=1, metavar="N",
+    parser.add_argument("--threads", type=threads(), default=1, metavar="N",
                         help="torch CPU threads (default 1: one short sentence at a time "
                         "decodes fastest on one thread)")
     parser.add_argument("-q", "--quiet", action="store_true",

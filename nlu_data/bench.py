@@ -17,6 +17,7 @@ import time
 from pathlib import Path
 
 from dialog_agent.bench.support import BenchError, script_main
+from dialog_agent.flag_ranges import MAX_SAMPLES, SEED, count
 from dialog_agent.paths import epic_dir
 from nlu_data.generate import DEFAULT_TRAIN_SIZE, generate_split, write_dataset
 
@@ -34,8 +35,8 @@ def measure(size: int = DEFAULT_TRAIN_SIZE, seed: int = 0, with_hf: bool = False
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--size", type=int, default=DEFAULT_TRAIN_SIZE, help="training samples")
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--size", type=count(1, MAX_SAMPLES), default=DEFAULT_TRAIN_SIZE, help="training samples")
+    parser.add_argument("--seed", type=SEED, default=0)
     parser.add_argument("--hf", action="store_true", help="also write the datasets copy")
 
 

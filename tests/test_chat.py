@@ -216,13 +216,19 @@ def test_loop_ends_cleanly_on_end_of_input_and_ctrl_c():
 @pytest.mark.parametrize("argv, message", [
     (["chat", "--scene", "moon_base"], "--scene moon_base: no such file or demo scene"),
     (["chat", "--model", "/no/such/model"], "--model /no/such/model: no such directory"),
-    (["chat", "--max-rounds", "0"], "--max-rounds 0: expected a whole number >= 1"),
 ])
 def test_chat_option_errors_are_one_line(argv, message, capsys):
     assert main(argv) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("dialog-agent chat: error: ") and message in err
     assert "\n" not in err
+
+
+def test_chat_max_rounds_outside_its_range_is_refused_by_argparse(capsys):
+    with pytest.raises(SystemExit) as stop:
+        main(["chat", "--max-rounds", "0"])
+    assert stop.value.code == 2
+    assert "argument --max-rounds: expected an integer in 1..100, got '0'" in capsys.readouterr().err
 
 
 def test_chat_scene_file_error_names_the_field(tmp_path, capsys):

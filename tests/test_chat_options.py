@@ -36,7 +36,6 @@ WRONG = [
     ({"video": "v.mp4", "detections": "d.json", "weights": "w.onnx"},
      ["--video", "v.mp4", "--detections", "d.json", "--weights", "w.onnx"],
      "give --detections or --weights, not both"),
-    ({"camera": -1}, ["--camera", "-1"], "--camera -1: expected a camera index >= 0"),
 ]
 
 
@@ -47,6 +46,15 @@ def test_video_option_errors_are_one_line(given, argv, message, capfd):
     assert str(error.value) == message and error.value.exit_code == 2
     assert main(["chat", *argv]) == 2
     assert capfd.readouterr().err.strip() == f"dialog-agent chat: error: {message}"
+
+
+def test_a_negative_camera_is_refused_by_the_options_and_by_the_command_line(capfd):
+    with pytest.raises(ChatError, match=r"^--camera -1: expected a camera index >= 0$"):
+        open_live(Console(), ChatOptions(camera=-1))
+    with pytest.raises(SystemExit) as stop:
+        main(["chat", "--camera", "-1"])
+    assert stop.value.code == 2
+    assert "argument --camera: expected an integer in 0..63, got '-1'" in capfd.readouterr().err
 
 
 def test_no_video_no_provider():

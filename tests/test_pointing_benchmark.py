@@ -98,10 +98,19 @@ def test_eval_pointing_table(capsys):
 
 @pytest.mark.parametrize("argv, message", [
     (["--methods", "elbow"], "--methods"),
-    (["--n", "0"], "--n"),
-    (["--margin", "-1"], "--margin"),
 ])
 def test_eval_pointing_bad_options_are_one_line_errors(capsys, argv, message):
     assert main(["eval-pointing", *argv]) == 2
     err = capsys.readouterr().err.strip()
     assert message in err and len(err.splitlines()) == 1
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--n", "0"], "argument --n: expected an integer in 1..1000000, got '0'"),
+    (["--margin", "-1"], "argument --margin: expected a number in 0..10000, got '-1'"),
+])
+def test_eval_pointing_numbers_outside_their_range_are_refused_by_argparse(capsys, argv, message):
+    with pytest.raises(SystemExit) as stop:
+        main(["eval-pointing", f"{argv[0]}={argv[1]}"])
+    assert stop.value.code == 2
+    assert message in capsys.readouterr().err

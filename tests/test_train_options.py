@@ -36,9 +36,31 @@ def test_renamed_and_inverted_flags_reach_their_fields():
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--vocab-size", "100"], "--vocab-size must be at least 300 (byte fallback needs 256 pieces)"),
-    (["--heads", "0"], "--heads must be at least 1"),
-    (["--lr", "0"], "--lr must be positive"),
+    (["--vocab-size", "100"], "argument --vocab-size: expected an integer in 300..1000000 "
+                              "(byte fallback needs 256 pieces), got '100'"),
+    (["--heads", "0"], "argument --heads: expected an integer in 1..256, got '0'"),
+    (["--lr", "0"], "argument --lr: expected a number in (0, 10], got '0'"),
+])
+def test_a_number_out_of_range_is_refused_by_argparse_naming_the_range(tmp_path, capsys, argv, message):
+    out = tmp_path / "model"
+    with pytest.raises(SystemExit) as stop:
+        main(["train", "--data", str(tmp_path), "--out", str(out), *argv])
+    assert stop.value.code == 2
+    assert capsys.readouterr().err.strip().splitlines()[-1].endswith(message)
+    assert not out.exists()  # nothing was started
+
+
+def test_api_callers_get_the_same_ranges_from_check_options():
+    from training.options import TrainError, check_options
+
+    for changes, message in (({"num_heads": 0}, "--heads must be at least 1"),
+                             ({"lr": 0.0}, "--lr must be positive"),
+                             ({"eval_beams": 100_000}, "--eval-beams must be at most 16")):
+        with pytest.raises(TrainError, match=f"^{message}$"):
+            check_options(TrainOptions(data="d", out="o", **changes))
+
+
+@pytest.mark.parametrize("argv, message", [
     (["--ff-proj", "swish"], "--ff-proj must be relu, gelu, gated-gelu or gated-silu, got 'swish'"),
     (["--target-field", "target", "--model-input", "no-labels"], "--target-field target needs --model-input full"),
 ])

@@ -11,10 +11,26 @@ import argparse
 import typing
 from dataclasses import MISSING, Field, dataclass, field, fields
 
+from dialog_agent.flag_ranges import MAX_BEAMS, MAX_COUNT, MAX_SAMPLES, MAX_SEED, Ranged, cores, float_in, int_in
+
 ARCHITECTURE = "scratch architecture"
 OPTIMISATION = "optimisation"
 VALIDATION = "validation"
 FEED_FORWARD = ("relu", "gelu", "gated-gelu", "gated-silu")
+
+
+# The most each numeric option may be; the least is its `at_least`, above 0 when `positive`,
+# 1 for a count that may be unset (None), else 0. argparse refuses a value outside, naming
+# the range (dialog_agent.flag_ranges), and `check_options` does the same for API callers.
+AT_MOST: dict[str, int | float] = {
+    "d_model": 8192, "d_ff": 65536, "num_heads": 256, "encoder_layers": 64, "decoder_layers": 64,
+    "vocab_size": 1_000_000, "dropout": 0.9, "lr": 10.0, "weight_decay": 10.0, "batch_size": 65536,
+    "warmup_steps": MAX_COUNT, "min_lr_ratio": 1.0, "epochs": 10_000.0, "max_steps": MAX_COUNT,
+    "max_minutes": 10.0**6, "freeze_encoder_blocks": 64, "grad_clip": 10.0**6,
+    "eval_every": MAX_COUNT, "eval_samples": MAX_SAMPLES, "eval_beams": MAX_BEAMS, "seed": MAX_SEED,
+    "limit_train": MAX_COUNT, "max_source_tokens": 4096, "max_target_tokens": 4096,
+    "threads": cores(),
+}
 
 
 class TrainError(ValueError):
@@ -136,6 +152,18 @@ class OptionsHelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
         return super()._get_help_string(action)
 
 
+def value_range(item: Field) -> Ranged | None:
+    """The argparse type of a numeric field: its range (see AT_MOST); None for the others
+    (and for a numeric field AT_MOST forgot, which tests/test_flag_ranges.py then names)."""
+    kind, meta = _value_type(item), item.metadata
+    if kind not in (int, float) or item.name not in AT_MOST:
+        return None
+    lo = meta["at_least"] if meta["at_least"] is not None else int(item.default is None)
+    if kind is float:
+        return float_in(0 if meta["positive"] else lo, AT_MOST[item.name], above=meta["positive"])
+    return int_in(lo, AT_MOST[item.name], why=meta["why"] or "")
+
+
 def add_option_arguments(parser: argparse.ArgumentParser) -> None:
     """One flag per `TrainOptions` field, in its group, with the field's default and help."""
     groups: dict[str, argparse._ArgumentGroup] = {}
@@ -149,11 +177,11 @@ def add_option_arguments(parser: argparse.ArgumentParser) -> None:
             action = "store_false" if item.default else "store_true"
             target.add_argument(flag_of(item), action=action, **names)
         elif item.default is MISSING:
-            target.add_argument(flag_of(item), type=kind, required=True,
+            target.add_argument(flag_of(item), type=value_range(item) or kind, required=True,
                                 metavar=flag_of(item)[2:].upper().replace("-", "_"), **names)
         else:
             metavar = None if meta["choices"] else flag_of(item)[2:].upper().replace("-", "_")
-            target.add_argument(flag_of(item), type=kind, default=item.default,
+            target.add_argument(flag_of(item), type=value_range(item) or kind, default=item.default,
                                 choices=meta["choices"], metavar=metavar, **names)
 
 
@@ -171,6 +199,8 @@ def check_options(options: TrainOptions) -> None:
             raise TrainError(f"{flag} must be at least {meta['at_least']}{why}")
         if meta["positive"] and value is not None and not value > 0:
             raise TrainError(f"{flag} must be positive")
+        if item.name in AT_MOST and value is not None and not value <= AT_MOST[item.name]:
+            raise TrainError(f"{flag} must be at most {AT_MOST[item.name]:g}")
         for values, show in ((meta["allowed"], str), (meta["choices"], repr)):
             if values and value not in values:
                 names = ", ".join(show(v) for v in values[:-1]) + f" or {show(values[-1])}"

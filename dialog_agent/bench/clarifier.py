@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from dialog_agent.bench.support import BenchError, script_main
+from dialog_agent.flag_ranges import count, threads
 
 TEXTS = ("the green one", "the red cup", "the left one", "the bigger bowl", "the second one",
          "not the red one", "the white bowl on the right", "the fruit", "hmm", "the knife")
@@ -32,15 +33,15 @@ TINY_CLIP_CONFIG = {
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--calls", type=int, default=200, help="timed warm calls per clarifier")
-    parser.add_argument("--cold", type=int, default=20, help="timed cold calls per clarifier")
+    parser.add_argument("--calls", type=count(1, 10**6), default=200, help="timed warm calls per clarifier")
+    parser.add_argument("--cold", type=count(0, 10**4), default=20, help="timed cold calls per clarifier")
     parser.add_argument("--scene", default="kitchen_table",
                         help="demo scene name or scene JSON file (all its objects are candidates)")
     parser.add_argument("--clip-model", default=None, help="open_clip model name / config / local-dir:")
     parser.add_argument("--clip-checkpoint", default=None, help="local CLIP weights file")
     parser.add_argument("--clip-pretrained", default=None, help="open_clip tag in the local cache")
     parser.add_argument("--no-clip", action="store_true", help="time the attribute clarifier only")
-    parser.add_argument("--threads", type=int, default=1,
+    parser.add_argument("--threads", type=threads(), default=1,
                         help="torch CPU threads for CLIP (1: steadier on a shared machine)")
     parser.add_argument("--json", type=Path, default=None, help="also write the numbers here")
 

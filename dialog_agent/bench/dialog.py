@@ -27,6 +27,7 @@ from typing import Any, Sequence
 
 from dialog_agent.bench.support import BenchError, script_main
 from dialog_agent.clarifiers import CLARIFIER_KINDS
+from dialog_agent.flag_ranges import BEAMS, count, threads
 from dialog_agent.nlu.base import MeaningNLU
 from dialog_agent.paths import MODEL_HELP
 
@@ -106,8 +107,8 @@ def _load_average() -> float | None:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--turns", type=int, default=200, help="timed turns (default 200)")
-    parser.add_argument("--warmup", type=int, default=10, help="untimed turns first (default 10)")
+    parser.add_argument("--turns", type=count(1, 10**6), default=200, help="timed turns (default 200)")
+    parser.add_argument("--warmup", type=count(0, 10**4), default=10, help="untimed turns first (default 10)")
     parser.add_argument("--scene", default="kitchen_table",
                         help="demo scene name or scene JSON file (default kitchen_table)")
     parser.add_argument("--point", default="3,4",
@@ -116,8 +117,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--nlu", choices=("model", "keyword"), default="model",
                         help="'keyword' times the manager and clarifier without a model")
     parser.add_argument("--clarifier", choices=CLARIFIER_KINDS, default=CLARIFIER_KINDS[0])
-    parser.add_argument("--beams", type=int, default=4, help="beam size (default 4)")
-    parser.add_argument("--threads", type=int, default=1,
+    parser.add_argument("--beams", type=BEAMS, default=4, help="beam size (default 4)")
+    parser.add_argument("--threads", type=threads(), default=1,
                         help="torch CPU threads (default 1: one short sequence gains nothing "
                              "from intra-op threads, and on a busy machine 2 threads spin)")
     parser.add_argument("--json", dest="json_out", default=None, help="write the numbers here")

@@ -28,6 +28,7 @@ from pathlib import Path
 from typing import Callable
 
 from dialog_agent.bench.support import BenchError, script_main
+from dialog_agent.flag_ranges import threads
 from dialog_agent.nlu.base import NluPrediction
 from dialog_agent.nlu.encoding import SPIECE_FILE, Tokenizer, normalize_source, output_to_model_text
 from dialog_agent.paths import EMBEDDED_NLU_DIR, MODEL_HELP
@@ -149,7 +150,7 @@ def main(argv: list[str] | None = None) -> int:
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
     parser.add_argument("--quick", action="store_true", help="fewer repetitions (t5-large: 2 utterances)")
-    parser.add_argument("--threads", type=int, default=2, help="torch CPU threads")
+    parser.add_argument("--threads", type=threads(), default=2, help="torch CPU threads")
     parser.add_argument("--no-large", action="store_true", help="skip the t5-large architecture")
     parser.add_argument("--json", default=None, help="also write the numbers to this JSON file")
 

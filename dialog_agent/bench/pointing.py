@@ -24,15 +24,16 @@ import time
 from pathlib import Path
 
 from dialog_agent.bench.support import BenchError, script_main
+from dialog_agent.flag_ranges import MAX_MARGIN, count, float_in, int_in, threads
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--frames", type=int, default=20000, help="frames for the core timing")
+    parser.add_argument("--frames", type=count(1, 10**7), default=20000, help="frames for the core timing")
     parser.add_argument("--method", default="forefinger", help="pointing line method")
-    parser.add_argument("--margin", type=float, default=20.0, help="margin around the line, pixels")
-    parser.add_argument("--video-frames", type=int, default=150, help="frames of the drawn mediapipe video")
-    parser.add_argument("--cores", type=int, default=2, help="CPU cores for the mediapipe timing")
-    parser.add_argument("--hand-model", type=int, choices=(0, 1), default=1,
+    parser.add_argument("--margin", type=float_in(0, MAX_MARGIN), default=20.0, help="margin around the line, pixels")
+    parser.add_argument("--video-frames", type=count(1, 10**5), default=150, help="frames of the drawn mediapipe video")
+    parser.add_argument("--cores", type=threads(), default=2, help="CPU cores for the mediapipe timing")
+    parser.add_argument("--hand-model", type=int_in(0, 1), default=1,
                         help="mediapipe hand model complexity (0 lite, 1 full; both ship in the wheel)")
     parser.add_argument("--no-mediapipe", action="store_true", help="time the core only")
     parser.add_argument("--json", type=Path, default=None, help="also write the numbers here")
