@@ -11,6 +11,7 @@ chat_ui:
   picture_path: "Scene picture with the ids and the pointing: {path} (/show opens it)"
   picture_inline: "(scene picture: {path})"
   picture_opened: "Opened the scene picture in the image viewer: {path}"
+  picture_failed: "Cannot draw the scene picture ({error}); the chat goes on without it."
   live_source: "Perception: {source} (pointing is recognised in the video; /point and /scene are off)."
   live_holding: "pointing..."
   live_pointing: "pointing at: {candidates}"

@@ -243,3 +243,46 @@ def test_a_new_scene_gets_its_own_picture_shown_again(tmp_path):
     assert view.refresh() is True
     assert written.getvalue().count("\x1b_Gf=100") == 2
     assert (tmp_path / "pictures" / "three_bowls.png").is_file()
+
+
+# ----------------------------------------------------------------- a picture that cannot be drawn
+
+def test_a_picture_that_cannot_be_drawn_is_one_line_and_the_chat_goes_on(tmp_path):
+    from dialog_agent.chat.app import chat_loop
+
+    folder = tmp_path / "scene"
+    folder.mkdir()
+    Image.new("RGB", (200, 100)).save(folder / "table.png")
+    scene = folder / "scene.json"
+    scene.write_text('{"image": "table.png", "objects": [{"id": 1, "label": "cup", '
+                     '"bbox": [1, 1, 50, 50]}, {"id": 2, "label": "cup", "bbox": [60, 1, 99, 50]}]}')
+    session, console, _ = make_session()
+    session.handle(f"/scene {scene}")
+    (folder / "table.png").write_bytes(b"damaged after loading")  # the first refresh fails
+    view = attach(session, SceneView(console, lambda: file_scene_snapshot(session), "kitty",
+                                     tmp_path / "pictures", write=io.StringIO().write))
+    lines = iter(["/point 2", "/show"])
+
+    def read(prompt: str) -> str:
+        line = next(lines, None)
+        if line is None:
+            raise EOFError
+        return line
+
+    assert chat_loop(session, read=read) == 0
+    text = console.export_text()
+    failed = [line for line in text.splitlines() if "Cannot draw the scene picture" in line]
+    assert failed and failed[0].startswith("Cannot draw the scene picture (UnidentifiedImageError")
+    assert "the chat goes on without it" in failed[0]
+    assert session.pointed == (2,) and view.failed  # the chat went on, without the picture
+    assert "Something went wrong" not in text and "Traceback" not in text
+
+
+def test_a_drawn_table_is_bounded_however_far_a_box_reaches(tmp_path):
+    from dialog_agent.cache import CacheEntry
+    from dialog_agent.perception.scene_image import MAX_SIDE
+
+    far = CacheEntry(id=1, label="cup", bbox=(0.0, 0.0, 1e308, 60_000.0))
+    image = write_picture(snapshot_of("far", None, [far], True, (1,)), tmp_path / "far.png")
+    with Image.open(image) as png:
+        assert png.size == (MAX_SIDE, MAX_SIDE)

@@ -3,8 +3,10 @@ and the provider reports the scene's pointing once, then simulated gestures."""
 import json
 
 import pytest
+from PIL import Image
 
-from dialog_agent.perception.scene_file import SceneFileError, SceneFileProvider, load_scene
+from dialog_agent.perception.scene_file import MAX_OBJECTS, MAX_POINTED, SceneFileError, SceneFileProvider, load_scene
+from dialog_agent.perception.scene_image import MAX_SIDE
 from dialog_agent.scenes import demo_scene_path, list_demo_scenes
 
 GOOD = {
@@ -20,7 +22,7 @@ GOOD = {
 
 def write(tmp_path, data, name="scene.json", image=True):
     if image:
-        (tmp_path / "table.png").write_bytes(b"\x89PNG fake")
+        Image.new("RGB", (160, 80)).save(tmp_path / "table.png")
     path = tmp_path / name
     path.write_text(data if isinstance(data, str) else json.dumps(data), encoding="utf-8")
     return path
@@ -143,7 +145,7 @@ def test_provider_rejects_unknown_ids_naming_the_valid_ones(tmp_path):
     ('{"objects": [{"id": 1, "label": "cup", "bbox": [1, 2, 3, 4], '
      '"attributes": {"colour": ' + "[" * 500 + "]" * 500 + '}}]}', "objects[0].attributes: expected"),
     ('{"objects": [], "pointed": [' + ", ".join(["1"] * 5000) + ']}',
-     "pointed[0]: expected the id of an object (valid ids: none), got 1"),
+     f"pointed: expected a list of object ids (at most {MAX_POINTED})"),
     ('{"image": "\\u0000", "objects": []}', "image: unusable file name"),
 ])
 def test_hostile_scene_files_are_one_bounded_line(tmp_path, text, message):
@@ -162,13 +164,61 @@ def test_a_scene_that_is_not_utf8_is_one_line(tmp_path):
         load_scene(path)
 
 
-def test_a_large_scene_loads_in_linear_time(tmp_path):
-    import time
+def test_the_most_objects_load_and_one_more_is_refused(tmp_path):
+    objects = [{"id": i, "label": "cup", "bbox": [i, 1, i + 5, 9]} for i in range(MAX_OBJECTS)]
+    scene = load_scene(write(tmp_path, {"objects": objects, "pointed": list(range(MAX_POINTED))},
+                             image=False))
+    assert len(SceneFileProvider(scene).poll(0.0).candidates) == MAX_POINTED
+    objects.append({"id": MAX_OBJECTS, "label": "cup", "bbox": [1, 1, 5, 9]})
+    with pytest.raises(SceneFileError, match=f"objects: expected a list of objects \\(at most {MAX_OBJECTS}\\)"):
+        load_scene(write(tmp_path, {"objects": objects}, image=False))
 
-    objects = [{"id": i, "label": "cup", "bbox": [i, 1, i + 5, 9]} for i in range(40_000)]
-    path = write(tmp_path, {"objects": objects, "pointed": list(range(0, 40_000, 2))}, image=False)
-    start = time.perf_counter()
-    scene = load_scene(path)
-    provider = SceneFileProvider(scene)
-    assert len(provider.poll(0.0).candidates) == 20_000
-    assert time.perf_counter() - start < 5.0  # quadratic loading took 30 s
+
+# ----------------------------------------------------------------- the image, as the chat draws it
+
+@pytest.mark.parametrize("image, message", [
+    ("/etc/passwd", "image: expected a file name relative to the scene's folder, got the absolute path '/etc/passwd'"),
+    ("../../etc/hostname", "image: expected a file inside the scene's folder"),
+    ("sub/../../table.png", "image: expected a file inside the scene's folder"),
+    ("notes.txt", "image: 'notes.txt' is not an image PIL can read"),
+    ("wide.png", f"image: 'wide.png' is {MAX_SIDE + 1}x1 pixels; at most {MAX_SIDE}x{MAX_SIDE}"),
+])
+def test_an_image_must_be_a_bounded_image_inside_the_scenes_folder(tmp_path, image, message):
+    folder = tmp_path / "scenes"
+    folder.mkdir()
+    (folder / "notes.txt").write_text("no picture at all")
+    Image.new("RGB", (MAX_SIDE + 1, 1)).save(folder / "wide.png")
+    Image.new("RGB", (160, 80)).save(tmp_path / "table.png")  # exists, but outside the folder
+    path = write(folder, with_change(image=image), image=False)
+    with pytest.raises(SceneFileError) as error:
+        load_scene(path)
+    assert message in str(error.value) and "\n" not in str(error.value)
+
+
+def test_an_image_in_a_subfolder_of_the_scene_is_fine(tmp_path):
+    (tmp_path / "pictures").mkdir()
+    Image.new("RGB", (160, 80)).save(tmp_path / "pictures" / "table.png")
+    scene = load_scene(write(tmp_path, with_change(image="pictures/table.png"), image=False))
+    assert scene.image == (tmp_path / "pictures" / "table.png").resolve()
+
+
+@pytest.mark.parametrize("bbox, image, message", [
+    ([10, 10, 161, 50], True, "objects[0].bbox: expected a box within the image (160x80 pixels)"),
+    ([10, 10, 50, 81], True, "objects[0].bbox: expected a box within the image (160x80 pixels)"),
+    ([0, 0, 20000, 20000], False, f"objects[0].bbox: expected a box within the drawing bound "
+                                  f"({MAX_SIDE}x{MAX_SIDE} pixels)"),
+    ([0, 0, 1e308, 5], False, "objects[0].bbox: expected a box within the drawing bound"),
+])
+def test_boxes_must_lie_within_the_image_or_the_drawing_bound(tmp_path, bbox, image, message):
+    data = object_change(0, bbox=bbox)
+    if not image:
+        del data["image"]
+    with pytest.raises(SceneFileError) as error:
+        load_scene(write(tmp_path, data, image=image))
+    assert message in str(error.value)
+
+
+def test_a_scene_without_an_image_uses_its_width_and_height_as_the_bound(tmp_path):
+    data = {"objects": [{"id": 1, "label": "cup", "bbox": [0, 0, 300, 10]}], "width": 200}
+    with pytest.raises(SceneFileError, match=r"within the drawing bound \(200x8192 pixels\)"):
+        load_scene(write(tmp_path, data, image=False))

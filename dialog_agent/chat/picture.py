@@ -4,7 +4,9 @@ pointing drawn on it (issue 13 item 7).
 Why: the chat's table lists boxes as numbers; a user who sees "#4 cup" drawn on the green
 cup, and a line from the hand to what the robot thinks is pointed at, can check the robot's
 view at a glance. Pure drawing (PIL), no terminal: `scene_picture` returns an image and
-`write_picture` a PNG; dialog_agent/chat/terminal_image.py shows it inline.
+`write_picture` a PNG; dialog_agent/chat/terminal_image.py shows it inline. The picture is
+at most MAX_SIDE pixels on each side (a box of 1e308 or 60,000 pixels would ask for
+gigabytes): a larger image is refused with PictureError, boxes beyond the picture are clipped.
 """
 from __future__ import annotations
 
@@ -15,6 +17,7 @@ from typing import Sequence
 from PIL import Image, ImageDraw, ImageFont
 
 from dialog_agent.cache import CacheEntry
+from dialog_agent.perception.scene_image import MAX_SIDE
 
 POINTED = (255, 210, 0)  # the pointed boxes, the pointing line and the hand
 BOX = (255, 255, 255)  # every other box
@@ -24,6 +27,10 @@ NO_POINTING = (200, 200, 200)
 POINTED_WIDTH, BOX_WIDTH, LINE_WIDTH = 4, 2, 3
 FONT_SIZE = 16
 DEFAULT_SIZE = (640, 480)
+
+
+class PictureError(ValueError):
+    """The picture cannot be drawn (an image too large or unreadable); one line."""
 
 
 @dataclass(frozen=True)
@@ -48,16 +55,28 @@ def _font(size: int = FONT_SIZE) -> ImageFont.ImageFont:
 def _base(snapshot: Snapshot) -> Image.Image:
     if snapshot.image is not None and Path(snapshot.image).is_file():
         with Image.open(snapshot.image) as image:
+            if max(image.size) > MAX_SIDE:
+                raise PictureError(f"the image {Path(snapshot.image).name} is {image.size[0]}x"
+                                   f"{image.size[1]} pixels, more than {MAX_SIDE} on a side")
             return image.convert("RGB")
     from dialog_agent.scenes.draw import draw_table
 
-    width = max([DEFAULT_SIZE[0]] + [int(e.bbox[2]) + 1 for e in snapshot.objects])
-    height = max([DEFAULT_SIZE[1]] + [int(e.bbox[3]) + 1 for e in snapshot.objects])
-    return draw_table((width, height))
+    width = max([DEFAULT_SIZE[0]] + [_pixel(e.bbox[2]) + 1 for e in snapshot.objects])
+    height = max([DEFAULT_SIZE[1]] + [_pixel(e.bbox[3]) + 1 for e in snapshot.objects])
+    return draw_table((min(width, MAX_SIDE), min(height, MAX_SIDE)))
+
+
+def _pixel(value: float, limit: int = MAX_SIDE) -> int:
+    """A coordinate as a pixel within 0..limit (nan and 1e308 included)."""
+    return int(min(max(value, 0.0), float(limit))) if value == value else 0
+
+
+def _clipped(entry: CacheEntry) -> tuple[int, int, int, int]:
+    return tuple(_pixel(v) for v in entry.bbox)  # type: ignore[return-value]
 
 
 def _centre(entry: CacheEntry) -> tuple[float, float]:
-    x1, y1, x2, y2 = entry.bbox
+    x1, y1, x2, y2 = _clipped(entry)
     return (x1 + x2) / 2, (y1 + y2) / 2
 
 
@@ -108,8 +127,8 @@ def scene_picture(snapshot: Snapshot) -> Image.Image:
 
 
 def _box(draw: ImageDraw.ImageDraw, entry: CacheEntry, colour, width: int, font) -> None:
-    x1, y1, x2, y2 = entry.bbox
-    draw.rectangle((x1, y1, x2, y2), outline=colour, width=width)
+    x1, y1, x2, y2 = _clipped(entry)
+    draw.rectangle((x1, y1, max(x1, x2), max(y1, y2)), outline=colour, width=width)
     tag = f"#{entry.id} {entry.label}"
     left, top, right, bottom = draw.textbbox((0, 0), tag, font=font)
     w, h = right - left + 8, bottom - top + 6

@@ -4,7 +4,9 @@ The picture (dialog_agent/chat/picture.py) is rewritten to one PNG file whenever
 shows changes (a /point, a /scene, a new video frame), so an image viewer left open on it
 follows the conversation. On a terminal that shows images (terminal_image.py) the picture
 is drawn inline at the start, after /scene and on /show; otherwise the chat prints the
-PNG's path, and /show opens it in the desktop's viewer when there is a desktop.
+PNG's path, and /show opens it in the desktop's viewer when there is a desktop. A picture
+that cannot be drawn (an unreadable image, a full disk) is said in one line, and the chat
+goes on without it: the picture is a help, never a reason to stop the conversation.
 """
 from __future__ import annotations
 
@@ -20,6 +22,7 @@ from rich.console import Console
 
 import prompts
 from dialog_agent.chat import terminal_image
+from dialog_agent.chat.safe_text import clean
 from dialog_agent.chat.picture import Snapshot, scene_picture, snapshot_of
 
 INLINE_COLUMNS = 64  # how wide an inline picture is drawn, in terminal cells
@@ -63,24 +66,46 @@ class SceneView:
         self._write = write or _raw_writer(console)
         self._last: Snapshot | None = None
         self.path: Path | None = None
+        self.failed = False  # drawing failed once: the chat goes on without the picture
 
     def refresh(self) -> bool:
         """Redraw the PNG if what it shows changed; True when it did. A new scene (another
         name) is also shown again, inline or as its path."""
-        snapshot = self.snapshot()
-        if snapshot == self._last:
+        if self.failed:
             return False
-        new_scene = self._last is None or snapshot.name != self._last.name
-        self._draw(snapshot)
-        if new_scene:
-            self._present(snapshot, explicit=False)
-        return True
+        try:
+            snapshot = self.snapshot()
+            if snapshot == self._last:
+                return False
+            new_scene = self._last is None or snapshot.name != self._last.name
+            self._draw(snapshot)
+            if new_scene:
+                self._present(snapshot, explicit=False)
+            return True
+        except Exception as error:  # noqa: BLE001 (any failure to draw: told, then no picture)
+            self._give_up(error)
+            return False
 
     def show(self) -> None:
         """/show: draw the current picture and show it (inline, or open it / print its path)."""
-        snapshot = self.snapshot()
-        self._draw(snapshot)
-        self._present(snapshot, explicit=True)
+        if self.failed:
+            self._tell_failed(self._failure)
+            return
+        try:
+            snapshot = self.snapshot()
+            self._draw(snapshot)
+            self._present(snapshot, explicit=True)
+        except Exception as error:  # noqa: BLE001
+            self._give_up(error)
+
+    def _give_up(self, error: Exception) -> None:
+        self.failed = True
+        self._failure = f"{type(error).__name__}: {clean(error, limit=120)}"
+        self._tell_failed(self._failure)
+
+    def _tell_failed(self, described: str) -> None:
+        self.console.print(_say("picture_failed", error=described), style="yellow",
+                           highlight=False, markup=False, soft_wrap=True)
 
     def _draw(self, snapshot: Snapshot) -> None:
         self._last = snapshot

@@ -13,6 +13,9 @@ does not exist) would otherwise show up much later as a puzzling dialog. Every e
 the file, the field and what was expected, in one line. The fields are declared once, as a
 pydantic schema (`SceneDoc`), whose descriptions are the messages; the file is read within
 limits (`bounded_io`: size, UTF-8, nesting depth) and loads in time linear in its size.
+A scene is also what the chat draws: its image must be an image inside the scene's folder,
+every box must lie within it (or within the drawing bound when there is none), and the
+counts of objects and pointed ids are bounded (scene_image.py).
 """
 from __future__ import annotations
 
@@ -29,10 +32,12 @@ from dialog_agent.bounded_io import BoundedReadError, load_json, read_text
 from dialog_agent.cache import CacheEntry
 from dialog_agent.labels import COCO_LABELS
 from dialog_agent.perception.base import PointingUpdate
+from dialog_agent.perception.scene_image import MAX_SIDE, SceneImageError, image_path, image_size
 from dialog_agent.schema_errors import SCHEMA_MESSAGE, first_problem, quote
 
 MAX_SCENE_BYTES = 32 << 20
-MAX_OBJECTS = 100_000
+MAX_OBJECTS = 1000  # objects on one table; each is drawn and listed
+MAX_POINTED = 100  # ids one gesture points at
 MAX_ID = 2**31 - 1
 MAX_ATTRIBUTES = 32
 MAX_TEXT = 10_000
@@ -98,11 +103,12 @@ class SceneDoc(BaseModel):
                                      description=f"a list of objects (at most {MAX_OBJECTS})")
     pointing: bool = Field(None, description="true or false")
     pointed: list[Annotated[int, Field(ge=0, le=MAX_ID)]] = Field(
-        default_factory=list, max_length=MAX_OBJECTS, description="a list of object ids")
+        default_factory=list, max_length=MAX_POINTED,
+        description=f"a list of object ids (at most {MAX_POINTED})")
     name: str = Field(None, max_length=1000, description="a string")
     description: str = Field(None, max_length=MAX_TEXT, description="a string")
-    width: int = Field(None, gt=0, le=1_000_000, description="a positive integer")
-    height: int = Field(None, gt=0, le=1_000_000, description="a positive integer")
+    width: int = Field(None, gt=0, le=MAX_SIDE, description=f"a positive integer (at most {MAX_SIDE})")
+    height: int = Field(None, gt=0, le=MAX_SIDE, description=f"a positive integer (at most {MAX_SIDE})")
 
 
 SCENE_EXPECTED = 'a JSON object with "objects"'
@@ -176,15 +182,7 @@ def load_scene(path: str | Path) -> Scene:
         place = f"{problem.field}: " if problem.field else ""
         raise SceneFileError(f"{name}: {place}{problem.message}") from None
 
-    image: Path | None = None
-    if doc.image is not None:
-        try:
-            image = (path.parent / doc.image).resolve()
-        except (OSError, ValueError) as error:  # a NUL byte, a name too long
-            raise SceneFileError(f"{name}: image: unusable file name {quote(doc.image)} ({error})") from None
-        if not _is_file(image):
-            raise SceneFileError(f"{name}: image: file {quote(doc.image)} does not exist "
-                                 f"(looked in {path.parent})")
+    image, canvas = _image_and_canvas(path, doc)
     image_str = str(image) if image else None
     seen: set[int] = set()
     for i, item in enumerate(doc.objects):
@@ -192,6 +190,10 @@ def load_scene(path: str | Path) -> Scene:
             raise SceneFileError(f"{name}: objects[{i}].id: expected a unique id, "
                                  f"{item.id} is used twice")
         seen.add(item.id)
+        if item.bbox[2] > canvas[0] or item.bbox[3] > canvas[1]:
+            within = "the image" if image else "the drawing bound"
+            raise SceneFileError(f"{name}: objects[{i}].bbox: expected a box within {within} "
+                                 f"({canvas[0]}x{canvas[1]} pixels), got {quote(list(item.bbox))}")
     objects = tuple(
         CacheEntry(id=item.id, label=item.label, bbox=item.bbox, score=item.score,
                    image=image_str, attributes=item.attributes)
@@ -210,6 +212,18 @@ def load_scene(path: str | Path) -> Scene:
              if key in doc.model_fields_set}
     return Scene(path=path, image=image, objects=objects, pointing=pointing,
                  pointed=tuple(doc.pointed), name=doc.name or path.stem, extra=extra)
+
+
+def _image_and_canvas(path: Path, doc: SceneDoc) -> tuple[Path | None, tuple[int, int]]:
+    """The scene's image (checked) and the size its boxes must fit: the image's, else the
+    scene's width/height, else the drawing bound."""
+    if doc.image is None:
+        return None, (doc.width or MAX_SIDE, doc.height or MAX_SIDE)
+    try:
+        image = image_path(path, doc.image)
+        return image, image_size(image, doc.image)
+    except SceneImageError as error:
+        raise SceneFileError(f"{path}: image: {error}") from None
 
 
 class SceneFileProvider:
