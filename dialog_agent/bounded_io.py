@@ -45,13 +45,31 @@ def read_text(path: Path, max_bytes: int, what: str) -> str:
 
 
 class _LimitedLoader(yaml.SafeLoader):
-    """SafeLoader that refuses aliases (`*name`) and bounds depth and node count; anchors
-    alone are harmless, an alias is how a tiny file expands exponentially."""
+    """SafeLoader that refuses aliases (`*name`) and duplicate keys, and bounds depth and
+    node count; anchors alone are harmless, an alias is how a tiny file expands
+    exponentially, and a second `expect:` or `turns:` would silently replace the first."""
 
-    def __init__(self, stream: str) -> None:
+    def __init__(self, stream: str, max_nodes: int = MAX_NODES) -> None:
         super().__init__(stream)
         self._depth = 0
         self._nodes = 0
+        self._max_nodes = max_nodes
+
+    def construct_mapping(self, node, deep=False):  # noqa: ANN001 (yaml's signature)
+        if isinstance(node, yaml.MappingNode):
+            self.flatten_mapping(node)  # `<<` merges first: a merged key may be overridden
+            first: dict[Any, yaml.Node] = {}
+            for key_node, _ in node.value:
+                key = self.construct_object(key_node, deep=deep)
+                try:
+                    earlier = first.setdefault(key, key_node)
+                except TypeError:  # an unhashable key: SafeLoader names it below
+                    continue
+                if earlier is not key_node:
+                    raise yaml.constructor.ConstructorError(
+                        None, None, f"duplicate key {str(key)[:80]!r} (first at line "
+                        f"{earlier.start_mark.line + 1})", key_node.start_mark)
+        return super().construct_mapping(node, deep)
 
     def compose_node(self, parent, index):  # noqa: ANN001 (yaml's signature)
         event = self.peek_event()
@@ -60,9 +78,9 @@ class _LimitedLoader(yaml.SafeLoader):
                 None, None, f"aliases (*{event.anchor}) are not allowed", event.start_mark
             )
         self._nodes += 1
-        if self._nodes > MAX_NODES:
+        if self._nodes > self._max_nodes:
             raise yaml.composer.ComposerError(
-                None, None, f"more than {MAX_NODES} values", event.start_mark
+                None, None, f"more than {self._max_nodes} values", event.start_mark
             )
         self._depth += 1
         try:
@@ -88,12 +106,13 @@ def _construct_int(loader: _LimitedLoader, node: yaml.ScalarNode) -> int:
 _LimitedLoader.add_constructor("tag:yaml.org,2002:int", _construct_int)
 
 
-def load_yaml(text: str) -> tuple[yaml.Node | None, Any]:
+def load_yaml(text: str, max_nodes: int = MAX_NODES) -> tuple[yaml.Node | None, Any]:
     """(node tree for line numbers, data) of one YAML document; BoundedReadError naming
-    the line on a syntax error, an alias, too deep a nesting, or a number out of range."""
+    the line on a syntax error, an alias, a duplicate key, too deep a nesting, more than
+    `max_nodes` values, or a number out of range."""
     loader = None
     try:
-        loader = _LimitedLoader(text)  # the reader checks the characters here already
+        loader = _LimitedLoader(text, max_nodes)  # the reader checks the characters here already
         root = loader.get_single_node()
         data = loader.construct_document(root) if root is not None else None
     except yaml.YAMLError as error:

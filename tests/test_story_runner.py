@@ -360,3 +360,82 @@ def test_a_story_that_is_not_utf8_is_one_error_and_the_others_still_run(tmp_path
     assert main(["test", str(tmp_path)]) == 1
     out = capsys.readouterr().out
     assert "3 stories: 1 passed, 0 failed, 2 errors" in out
+
+
+# ----------------------------------------------------------------- issue 19 item 4
+
+@pytest.mark.parametrize("text, expected", [
+    ("scene: kitchen_table\nturns:\n  - user: hi\n    expect: one\n    expect: two\n",
+     ":5: not valid YAML (duplicate key 'expect' (first at line 4))"),
+    ("scene: kitchen_table\nturns: [{user: hi}]\nturns: [{user: ho}]\n",
+     ":3: not valid YAML (duplicate key 'turns' (first at line 2))"),
+    ("scene: kitchen_table\nturns:\n  - {user: hi, user: ho}\n", ":3: not valid YAML (duplicate key 'user'"),
+    ("scene: kitchen_table\nturns:\n  - point: [3, 3]\n", ":3: turns[0].point: id 3 is listed twice"),
+    ("scene: {name: kitchen_table, pointed: [2, 1, 2]}\nturns: [{user: hi}]\n",
+     ":1: scene.pointed: id 2 is listed twice"),
+    ("scene: kitchen_table\nturns:\n  - user: hi\n  - user: bring me that\n    expect_grounded: 99\n",
+     ":5: turns[1].expect_grounded: no object with id 99 in the scene; expected ids among 1, 2, 3"),
+])
+def test_duplicate_keys_repeated_ids_and_unknown_grounded_ids_are_refused_at_load(tmp_path, text, expected):
+    path = write(tmp_path, "story.yaml", text)
+    with pytest.raises(StoryError) as caught:
+        load_story(path)
+    message = str(caught.value)
+    assert message.startswith(str(path)) and expected in message, message
+
+
+def test_expect_grounded_none_is_still_fine(tmp_path):
+    story = load_story(write(tmp_path, "s.yaml", "scene: kitchen_table\nturns:\n"
+                                                 "  - user: hi\n    expect_grounded: none\n"))
+    assert story.turns[0].expect.grounded == "none"
+
+
+@pytest.mark.parametrize("body, expected", [
+    ("turns:\n" + "  - user: hi\n" * 90_000, "story file is 1170028 bytes; at most 65536 are accepted"),
+    ("turns:\n  - point: [" + "1," * 25_000 + "1]\n", "not valid YAML (more than 20000 values)"),
+], ids=["bytes", "values"])
+def test_a_huge_story_is_refused_before_it_is_built(tmp_path, body, expected):
+    import time
+
+    path = write(tmp_path, "big.yaml", "scene: kitchen_table\n" + body)
+    start = time.perf_counter()
+    with pytest.raises(StoryError) as caught:
+        load_story(path)
+    assert expected in str(caught.value)
+    assert time.perf_counter() - start < 5.0  # a 1 MB story took 12-22 s of CPU
+
+
+HOSTILE_NAME = "evil \x1b[2J\x1b]8;;http://x.example\x1b\\link\x1b]8;;\x1b\\ \x07\x9b"
+
+
+def test_control_characters_are_escaped_in_every_report(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads: FakeNLU())
+    monkeypatch.setattr("dialog_agent.stories.runner.default_clarifier_factory",
+                        lambda: fake_factory)
+    suite = tmp_path / "suite"
+    suite.mkdir()
+    text = WHICH_CUP.replace("name: which cup", f"name: {HOSTILE_NAME!r}".replace("'", '"'))
+    text = text.replace('"the green one"', '"the green one \\e[31m"').replace(
+        "expect_grounded: 4", "expect_grounded: 3")
+    write(suite, "a_\x1b[2J.yaml", text)
+    write(suite, "b.yaml", "name: \"broken \\e]0;title\\a\"\nscene: kitchen_table\n")
+    junit = tmp_path / "junit.xml"
+    for extra in ([], ["-q"]):
+        assert main(["test", str(suite), "--junit", str(junit), *extra]) == 1
+        out = capsys.readouterr().out
+        assert not {c for c in out if ord(c) < 32 and c != "\n" or 0x7f <= ord(c) < 0xa0}, repr(out)
+        assert "\\x1b" in out
+    xml = junit.read_text(encoding="utf-8")
+    assert "\x1b" not in xml and "\x07" not in xml and "\\x1b[2J" in xml
+    cases = ET.parse(junit).getroot().find("testsuite").findall("testcase")
+    assert any("\\x1b]8;;" in case.get("name") for case in cases)
+    from rich.console import Console
+    import io
+
+    from dialog_agent.stories.report import print_report
+
+    result = run_story(load_story(suite / "a_\x1b[2J.yaml"), FakeNLU(), fake_factory)
+    console = Console(file=io.StringIO(), width=100, force_terminal=True, color_system=None)
+    print_report([result], console)
+    shown = console.file.getvalue()
+    assert "\x1b[2J" not in shown and "\x1b]8" not in shown and "\\x1b[2J" in shown

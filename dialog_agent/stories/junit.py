@@ -2,7 +2,9 @@
 
 One <testcase> per story (classname `stories.<file stem>`), a <failure> for a broken
 expectation, an <error> for a story that could not be loaded or crashed; the transcript
-goes in the element body so a CI page shows the whole conversation.
+goes in the element body so a CI page shows the whole conversation. Control characters
+from story files or the model are written escaped (`\x1b`): XML 1.0 cannot hold most of
+them, and a CI page must not render them.
 """
 from __future__ import annotations
 
@@ -10,6 +12,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Sequence
 
+from dialog_agent.chat.safe_text import clean
 from dialog_agent.stories.results import ERROR, FAILED, StoryResult
 
 
@@ -23,14 +26,16 @@ def junit_tree(results: Sequence[StoryResult], suite_name: str = "dialog-stories
                           failures=str(failures), errors=str(errors), skipped="0",
                           time=f"{total_time:.3f}")
     for result in results:
-        case = ET.SubElement(suite, "testcase", classname=f"stories.{result.test_id}",
-                             name=result.name, file=str(result.path), time=f"{result.seconds:.3f}")
+        case = ET.SubElement(suite, "testcase", classname=f"stories.{clean(result.test_id)}",
+                             name=clean(result.name), file=clean(result.path),
+                             time=f"{result.seconds:.3f}")
+        message = clean(result.message())
         if result.status == FAILED:
-            element = ET.SubElement(case, "failure", message=result.message(), type="StoryFailure")
-            element.text = result.transcript()
+            element = ET.SubElement(case, "failure", message=message, type="StoryFailure")
+            element.text = clean(result.transcript(), keep_newlines=True)
         elif result.status == ERROR:
-            element = ET.SubElement(case, "error", message=result.message(), type="StoryError")
-            element.text = result.transcript() or result.message()
+            element = ET.SubElement(case, "error", message=message, type="StoryError")
+            element.text = clean(result.transcript(), keep_newlines=True) or message
     return root
 
 

@@ -41,7 +41,11 @@ from dialog_agent.stories.model import (
 from dialog_agent.stories.schema import STORY_EXPECTED, SceneDoc, StoryDoc, TurnDoc
 
 STORY_SUFFIXES = (".yaml", ".yml")
-MAX_STORY_BYTES = 1 << 20
+# A story is written by hand (the shipped ones are under 2 KB). Pure-Python YAML reads
+# about 80 KB a second, so a 1 MB story took 12-22 s just to be refused: the size and the
+# value count are bounded before anything is built.
+MAX_STORY_BYTES = 64 << 10
+MAX_STORY_NODES = 20_000
 
 
 class StoryError(ValueError):
@@ -102,7 +106,7 @@ def load_story(path: str | Path) -> Story:
     """Parse and check one story file (StoryError, one line, for anything wrong with it)."""
     path = Path(path)
     try:
-        root, data = load_yaml(read_text(path, MAX_STORY_BYTES, "story file"))
+        root, data = load_yaml(read_text(path, MAX_STORY_BYTES, "story file"), MAX_STORY_NODES)
     except BoundedReadError as error:
         message = str(error)
         if message.startswith("line "):  # `line N: problem` -> `file:N: problem`
@@ -173,11 +177,21 @@ def _scene_ids(scene: SceneSpec, where: _Where) -> frozenset[int]:
     except SceneFileError as error:
         raise where.error("scene", str(error), "scene")
     if scene.pointed is not None:
-        unknown = [i for i in scene.pointed if i not in ids]
-        if unknown:
-            raise where.error("scene.pointed", _unknown_ids_message(unknown, ids),
-                              "scene", "pointed")
+        _check_ids(scene.pointed, ids, where, "scene.pointed", "scene", "pointed")
     return ids
+
+
+def _check_ids(given: tuple[int, ...], ids: frozenset[int], where: _Where, field: str,
+               *keys: str | int) -> None:
+    """Every id in `given` is an object of the scene, and none is listed twice."""
+    unknown = [i for i in given if i not in ids]
+    if unknown:
+        raise where.error(field, _unknown_ids_message(unknown, ids), *keys)
+    seen: set[int] = set()
+    for i in given:
+        if i in seen:
+            raise where.error(field, f"id {i} is listed twice", *keys)
+        seen.add(i)
 
 
 def _unknown_ids_message(unknown: list[int], ids: frozenset[int]) -> str:
@@ -194,11 +208,12 @@ def _turn(doc: TurnDoc, index: int, scene_ids: frozenset[int], where: _Where) ->
         if doc.point is None:
             point = PointEvent(pointing=False)
         else:
-            unknown = [i for i in doc.point if i not in scene_ids]
-            if unknown:
-                raise where.error(f"turns[{index}].point", _unknown_ids_message(unknown, scene_ids),
-                                  *keys, "point")
+            _check_ids(doc.point, scene_ids, where, f"turns[{index}].point", *keys, "point")
             point = PointEvent(pointing=True, ids=doc.point)
+    grounded = doc.expect_grounded
+    if isinstance(grounded, int) and grounded not in scene_ids:
+        raise where.error(f"turns[{index}].expect_grounded",
+                          _unknown_ids_message([grounded], scene_ids), *keys, "expect_grounded")
     expect = Expectation(text=doc.expect, call=doc.expect_call, grounded=doc.expect_grounded,
                          state=doc.expect_state, kind=doc.expect_kind)
     return StoryTurn(index=index, line=where.line_of(*keys), after=float(doc.after),

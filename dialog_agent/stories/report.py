@@ -8,7 +8,9 @@ wrong story.
 On a terminal the rows are a rich table that never grows wider than the terminal (cells are
 cut with an ellipsis; the long "why" lines go below the table, where they can wrap). Piped
 into a file or another program the report is plain text lines, none longer than the width
-(COLUMNS, else 80), without box characters or colour codes, so `grep FAIL` works.
+(COLUMNS, else 80), without box characters or colour codes, so `grep FAIL` works. Story
+names, paths, utterances and replies come from files and a model: every control character
+in them is shown escaped (`\x1b`), never sent to the terminal (clear screen, OSC-8 links).
 """
 from __future__ import annotations
 
@@ -19,6 +21,7 @@ from rich.console import Console
 from rich.table import Table
 from rich.text import Text
 
+from dialog_agent.chat.safe_text import clean
 from dialog_agent.stories.results import ERROR, FAILED, PASSED, StoryResult
 
 STATUS_STYLE = {PASSED: ("PASS", "bold green"), FAILED: ("FAIL", "bold red"),
@@ -56,6 +59,7 @@ def _transcript_lines(result: StoryResult, width: int, indent: str) -> list[str]
     """The transcript, each line wrapped under its own indentation."""
     lines = []
     for line in result.transcript().splitlines():
+        line = clean(line)
         body = line.lstrip()
         lines.extend(_wrapped(body, width, indent + " " * (len(line) - len(body))))
     return lines
@@ -64,23 +68,23 @@ def _transcript_lines(result: StoryResult, width: int, indent: str) -> list[str]
 def plain_lines(results: Sequence[StoryResult], width: int = 80) -> list[str]:
     """The whole report as plain text lines, each at most `width` characters."""
     width = max(MIN_WIDTH, width)
-    id_width = min(max((len(r.test_id) for r in results), default=5), width // 2)
+    id_width = min(max((len(clean(r.test_id)) for r in results), default=5), width // 2)
     lines = ["dialog stories",
              _cut(f"{'result':<6} {'story':<{id_width}} turns {'time':>7}  name", width)]
     for result in results:
         label = STATUS_STYLE[result.status][0]
-        row = (f"{label:<6} {_cut(result.test_id, id_width):<{id_width}} "
+        row = (f"{label:<6} {_cut(clean(result.test_id), id_width):<{id_width}} "
                f"{_turns(result):>5} {result.seconds * 1000:>4.0f} ms")
         if result.name and result.name != result.test_id:
-            row += "  " + result.name
+            row += "  " + clean(result.name)
         lines.append(_cut(row, width))
     for result in results:
         if result.passed:
             continue
         lines.append("")
-        lines.extend(_wrapped(f"{STATUS_STYLE[result.status][0]} {result.test_id}: {result.path}",
-                              width, ""))
-        lines.extend(_wrapped(result.message(), width, INDENT))
+        lines.extend(_wrapped(f"{STATUS_STYLE[result.status][0]} {clean(result.test_id)}: "
+                              f"{clean(result.path)}", width, ""))
+        lines.extend(_wrapped(clean(result.message()), width, INDENT))
         lines.extend(_transcript_lines(result, width, INDENT))
     lines.append(summary_line(results))
     return [line[:width] for line in lines]
@@ -97,9 +101,9 @@ def results_table(results: Sequence[StoryResult], width: int = 80) -> Table:
     table.add_column("time", justify="right", no_wrap=True, min_width=7)
     for result in results:
         label, style = STATUS_STYLE[result.status]
-        story = Text(result.test_id, style="bold" if not result.passed else "")
+        story = Text(clean(result.test_id), style="bold" if not result.passed else "")
         if result.name and result.name != result.test_id:
-            story.append("\n" + _cut(result.name, story_width), style="dim")
+            story.append("\n" + _cut(clean(result.name), story_width), style="dim")
         table.add_row(Text(label, style=style), story, str(_turns(result)),
                       f"{result.seconds * 1000:.0f} ms")
     return table
@@ -122,8 +126,9 @@ def _print_rich(results: Sequence[StoryResult], console: Console) -> None:
         if result.passed:
             continue
         label, style = STATUS_STYLE[result.status]
-        console.rule(Text(f"{result.test_id}: {result.path}", style="bold"), align="left")
-        console.print(Text(f"{label} ", style=style) + Text(result.message()))
+        console.rule(Text(f"{clean(result.test_id)}: {clean(result.path)}", style="bold"),
+                     align="left")
+        console.print(Text(f"{label} ", style=style) + Text(clean(result.message())))
         for line in _transcript_lines(result, max(MIN_WIDTH, console.width), ""):
             console.print(Text(line, style="red" if line.startswith("FAIL") else ""),
                           soft_wrap=True)
@@ -138,7 +143,7 @@ def print_quiet(results: Sequence[StoryResult], console: Console) -> None:
         if result.passed:
             continue
         label, style = STATUS_STYLE[result.status]
-        text = f"{label} {result.path}: {result.message()}"
+        text = f"{label} {clean(result.path)}: {clean(result.message())}"
         if plain:
             for line in _wrapped(text, max(MIN_WIDTH, console.width), ""):
                 console.print(line, markup=False, highlight=False, soft_wrap=True)
