@@ -13,26 +13,7 @@ import pytest
 
 from cli.main import build_parser, main
 from dialog_agent.flag_ranges import MAX_BEAMS, Ranged, float_in, int_in
-
-
-def _commands(parser: argparse.ArgumentParser, path: tuple[str, ...] = ()):
-    """(command path, parser) for every command and subcommand."""
-    yield path, parser
-    for action in parser._actions:
-        if isinstance(action, argparse._SubParsersAction):
-            for name, sub in action.choices.items():
-                yield from _commands(sub, path + (name,))
-
-
-def numeric_options() -> list[tuple[tuple[str, ...], str, object]]:
-    """(command path, flag, argparse type) of every option that takes a number."""
-    found = []
-    for path, parser in _commands(build_parser()):
-        for action in parser._actions:
-            kind = action.type
-            if isinstance(kind, Ranged) or kind in (int, float):
-                found.append((path, action.option_strings[-1] if action.option_strings else action.dest, kind))
-    return found
+from tools.fuzz.flags import numeric_options
 
 
 def _outside(kind: Ranged) -> list[str]:

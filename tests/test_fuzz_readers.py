@@ -1,6 +1,7 @@
 """Seeded fuzzing of every reader (a short run; python -m tools.fuzz readers runs 10,000 each):
-no input gives a traceback or a multi-line/oversized error, predict keeps one output line
-per input line and writes only grammatical targets."""
+no input gives a traceback, a timeout or a multi-line/oversized error; predict keeps one
+output line per input line and writes only grammatical targets; accepted scenes are drawn,
+accepted stories run, and every numeric flag is refused outside its range."""
 from pathlib import Path
 
 import pytest
@@ -21,6 +22,7 @@ def _mutate_the_checkouts_stories(monkeypatch):
     ("scenes", 200),
     ("models", 25),
     ("predict", 48),
+    ("flags", 150),
 ])
 def test_fuzzed_inputs_are_accepted_or_refused_in_one_line(reader, count):
     tally = fuzzing.READERS[reader](count, seed=1)

@@ -37,7 +37,7 @@ def image_path(scene_path: Path, name: str) -> Path:
     try:
         path = (folder / name).resolve()
     except (OSError, ValueError, RuntimeError) as error:  # a NUL byte, a name too long, a loop
-        raise SceneImageError(f"unusable file name {name[:80]!r} ({error})") from None
+        raise SceneImageError(f"unusable file name {name[:80]!r} ({_reason(error)})") from None
     if not path.is_relative_to(folder):
         raise SceneImageError(f"expected a file inside the scene's folder {folder}, got "
                               f"{name[:80]!r}")
@@ -49,7 +49,7 @@ def image_size(path: Path, shown: str) -> tuple[int, int]:
     try:
         size = path.stat().st_size if path.is_file() else None
     except (OSError, ValueError) as error:
-        raise SceneImageError(f"cannot read {shown[:80]!r} ({error})") from None
+        raise SceneImageError(f"cannot read {shown[:80]!r} ({_reason(error)})") from None
     if size is None:
         raise SceneImageError(f"file {shown[:80]!r} does not exist (looked in {path.parent})")
     if size > MAX_IMAGE_BYTES:
@@ -71,3 +71,10 @@ def image_size(path: Path, shown: str) -> tuple[int, int]:
         raise SceneImageError(f"{shown[:80]!r} is {width}x{height} pixels; at most "
                               f"{MAX_SIDE}x{MAX_SIDE}")
     return width, height
+
+
+def _reason(error: Exception) -> str:
+    """What went wrong, without the (possibly huge) path an OSError repeats."""
+    if isinstance(error, OSError) and error.strerror:
+        return error.strerror
+    return str(error)[:120] or type(error).__name__

@@ -29,11 +29,10 @@ TARGETS = ("readers", *READER_NAMES, "chat", "store-faults")
 
 
 def _readers():
-    from tools.fuzz.flags import fuzz_flags
     from tools.fuzz.readers import READERS, STORIES_DIR_ENV
 
     os.environ.setdefault(STORIES_DIR_ENV, str(ROOT / "stories"))  # mutate the checkout's stories
-    return dict(READERS, flags=fuzz_flags)
+    return READERS
 
 
 def _worker(name: str, count: int, seed: int) -> int:

@@ -1,11 +1,13 @@
-"""Seeded fuzzing of the readers: predict sources, stories, scenes and model directories.
+"""Seeded fuzzing of the readers: predict sources, stories, scenes, model directories, flags.
 
 Each reader gets inputs made from real seeds (the stories, the demo scenes, the embedded
 checkpoint's config) by random mutations: hostile characters, spans deleted or repeated,
 values swapped for hostile ones (nan, huge numbers, deep nesting, wrong types), YAML aliases,
 other encodings. A reader passes when every input is either accepted or refused with its own
 one-line error, never a traceback; predict must also keep one output line per input line and
-write only grammatical targets. The test suite runs a few hundred inputs;
+write only grammatical targets. Every accepted scene is also drawn as the chat draws it, and
+every accepted story is run against the real manager and reported (terminal and JUnit);
+the numeric flags are in flags.py. The test suite runs a few hundred inputs;
 `python -m tools.fuzz readers` runs ten thousand per reader and prints the table.
 """
 from __future__ import annotations
@@ -24,6 +26,7 @@ from typing import Any, Callable
 
 import yaml
 
+from tools.fuzz.flags import fuzz_flags
 from tools.fuzz.mutations import HOSTILE_VALUES, dump_json, dump_yaml, mutate_bytes, mutate_data, mutate_text
 from tools.fuzz.tally import MAX_MESSAGE, FuzzTally, judge, judge_file
 
@@ -58,8 +61,38 @@ def story_seeds() -> list[Any]:
     return found or [BUILT_IN_STORY]
 
 
+class RunCrash(Exception):
+    """A story that loaded but crashed while it ran (the runner reports it as an ERROR)."""
+
+
+def _control_characters(text: str) -> bool:
+    return any(ord(c) < 32 and c not in "\n" or 0x7F <= ord(c) < 0xA0 for c in text)
+
+
+def load_and_run_story(path: Path) -> None:
+    """Load the story; run every accepted one against the real manager (a stand-in NLU,
+    the attribute clarifier) and render its reports, terminal and JUnit: a crash in the run
+    or a control character in a report is a failure."""
+    import xml.etree.ElementTree as ET
+
+    from dialog_agent.clarifiers import make_clarifier
+    from dialog_agent.stories.junit import junit_tree
+    from dialog_agent.stories.loader import load_story
+    from dialog_agent.stories.report import plain_lines
+    from dialog_agent.stories.results import ERROR
+    from dialog_agent.stories.runner import run_story
+    from tools.fuzz.chat import FuzzNLU
+
+    result = run_story(load_story(path), FuzzNLU(), lambda kind: make_clarifier("attribute"))
+    if result.status == ERROR:
+        raise RunCrash(result.message()[:300])
+    report = "\n".join(plain_lines([result], 100)) + ET.tostring(junit_tree([result]), encoding="unicode")
+    if _control_characters(report):
+        raise RunCrash(f"control characters in the report of {result.name[:80]!r}")
+
+
 def fuzz_stories(count: int, seed: int = 0) -> FuzzTally:
-    from dialog_agent.stories.loader import StoryError, load_story
+    from dialog_agent.stories.loader import StoryError
 
     rng = random.Random(seed)
     seeds = story_seeds()
@@ -74,7 +107,7 @@ def fuzz_stories(count: int, seed: int = 0) -> FuzzTally:
                 text = dump_yaml(rng, mutate_data(rng, rng.choice(seeds)))
             else:
                 text = mutate_text(rng, dump_yaml(rng, rng.choice(seeds)), 200_000)
-            judge_file(rng, tally, path, text, load_story, StoryError)
+            judge_file(rng, tally, path, text, load_and_run_story, StoryError)
     return tally
 
 
@@ -84,22 +117,78 @@ def scene_seeds() -> list[Any]:
     return [json.loads(demo_scene_path(name).read_text(encoding="utf-8")) for name in list_demo_scenes()]
 
 
+# what an `image` may name: files outside the folder, non-images, an image too large
+HOSTILE_IMAGES = ["/etc/passwd", "../../etc/hostname", "../outside.png", "notes.txt", "big.png",
+                  "sub/../two_cups.png", "sub/../../outside.png", "~/x.png", "C:\\x.png",
+                  "missing.png", ".", "sub", "\x00", "a" * 900]
+
+
+def _scene_folder(tmp: Path) -> Path:
+    """The scene's folder: the demo scenes' PNGs, a text file, an image too large, a
+    subfolder, and an image just outside."""
+    from PIL import Image
+
+    from dialog_agent.perception.scene_image import MAX_SIDE
+    from dialog_agent.scenes import demo_scene_path, list_demo_scenes
+
+    folder = tmp / "scenes"
+    (folder / "sub").mkdir(parents=True)
+    for name in list_demo_scenes():
+        png = demo_scene_path(name).with_suffix(".png")
+        if png.is_file():
+            (folder / png.name).write_bytes(png.read_bytes())
+    (folder / "notes.txt").write_text("no picture")
+    Image.new("RGB", (MAX_SIDE + 1, 2)).save(folder / "big.png")
+    Image.new("RGB", (64, 64)).save(tmp / "outside.png")
+    return folder
+
+
+def gentle_scene(rng: random.Random, data: dict) -> dict:
+    """A scene that is likely still accepted, so drawing gets many inputs: some objects,
+    boxes moved and resized (up to the edges), some pointed ids."""
+    objects = [dict(o) for o in data["objects"] if rng.random() < 0.8] or data["objects"][:1]
+    width, height = (640, 480) if data.get("image") else (8192, 8192)  # the demo PNGs' size
+    for item in objects:
+        x1, y1, x2, y2 = item["bbox"]
+        x1, y1 = rng.uniform(0, x1), rng.uniform(0, y1)
+        item["bbox"] = [x1, y1, rng.uniform(x2, width), rng.uniform(y2, height)]
+    pointed = [o["id"] for o in objects if rng.random() < 0.3]
+    return dict(data, objects=objects, pointed=pointed, pointing=bool(pointed) or rng.random() < 0.5)
+
+
+def load_and_draw_scene(path: Path) -> None:
+    """Load the scene and draw every accepted one as the chat does."""
+    from dialog_agent.chat.picture import scene_picture, snapshot_of
+    from dialog_agent.perception.scene_file import load_scene
+
+    scene = load_scene(path)
+    scene_picture(snapshot_of(scene.name, scene.image, scene.objects, scene.pointing, scene.pointed))
+
+
 def fuzz_scenes(count: int, seed: int = 0) -> FuzzTally:
-    from dialog_agent.perception.scene_file import SceneFileError, load_scene
+    from dialog_agent.perception.scene_file import SceneFileError
 
     rng = random.Random(seed)
-    seeds = [dict(s, image=None) for s in scene_seeds()]  # no image file beside the copy
+    seeds = scene_seeds()
     tally = FuzzTally("scenes")
     with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / "scene.json"
+        path = _scene_folder(Path(tmp)) / "scene.json"
         for n in range(count):
+            data = copy.deepcopy(rng.choice(seeds))
+            if rng.random() < 0.2:
+                data["image"] = rng.choice(HOSTILE_IMAGES)
+            elif rng.random() < 0.1:
+                data.pop("image", None)  # a drawn table instead
+            roll = rng.random()
             if n == 0:
                 text = "[" * 100_000 + "]" * 100_000
-            elif rng.random() < 0.6:
-                text = dump_json(mutate_data(rng, rng.choice(seeds)))
+            elif roll < 0.3:
+                text = dump_json(gentle_scene(rng, data))
+            elif roll < 0.7:
+                text = dump_json(mutate_data(rng, data))
             else:
-                text = mutate_text(rng, dump_json(rng.choice(seeds)), 200_000)
-            judge_file(rng, tally, path, text, load_scene, SceneFileError)
+                text = mutate_text(rng, dump_json(data), 200_000)
+            judge_file(rng, tally, path, text, load_and_draw_scene, SceneFileError)
     return tally
 
 
@@ -226,6 +315,7 @@ READERS: dict[str, Callable[..., FuzzTally]] = {
     "stories": fuzz_stories,
     "scenes": fuzz_scenes,
     "models": fuzz_model_dirs,
+    "flags": fuzz_flags,
 }
 
 

@@ -23,7 +23,12 @@ TIMEOUT_S = 20  # one input running longer than this is a hang
 
 
 class InputTimeout(Exception):
-    """Raised by the alarm inside an input that ran past TIMEOUT_S."""
+    """Raised by the alarm inside an input that ran past TIMEOUT_S (or by a reader whose
+    child process ran past its own limit)."""
+
+
+class KilledBySignal(Exception):
+    """Raised by a reader whose child process was killed by a signal (a segfault)."""
 
 
 @dataclass
@@ -61,7 +66,8 @@ def _on_alarm(signum, frame) -> None:  # noqa: ARG001
 
 
 def judge(tally: FuzzTally, run: Callable[[], Any], expected: type[Exception] | tuple[type[Exception], ...],
-          sample: Any, limit: int, check: Callable[[str], bool] | None = None) -> None:
+          sample: Any, limit: int, check: Callable[[str], bool] | None = None,
+          timeout_s: int = TIMEOUT_S) -> None:
     """Run one input: accepted, refused with a good one-line message (and `check(message)`
     true when given), or a failure."""
     tally.inputs += 1
@@ -69,13 +75,16 @@ def judge(tally: FuzzTally, run: Callable[[], Any], expected: type[Exception] | 
     alarm = hasattr(signal, "SIGALRM")
     if alarm:
         previous = signal.signal(signal.SIGALRM, _on_alarm)
-        signal.alarm(TIMEOUT_S)
+        signal.alarm(timeout_s)
     try:
         run()
         tally.accepted += 1
     except InputTimeout:
         tally.timeouts += 1
         tally.fail("timeout", sample)
+    except KilledBySignal as error:
+        tally.signals += 1
+        tally.fail(f"signal ({error})", sample)
     except expected as error:
         tally.refused += 1
         message = str(error)
