@@ -34,3 +34,21 @@ def test_fuzzed_inputs_are_accepted_or_refused_in_one_line(reader, count):
 def test_the_mutations_are_seeded():
     assert fuzzing.fuzz_lines(30, seed=4) == fuzzing.fuzz_lines(30, seed=4)
     assert fuzzing.fuzz_lines(30, seed=4) != fuzzing.fuzz_lines(30, seed=5)
+
+
+def test_the_one_entry_point_runs_a_reader_in_a_child_and_prints_the_table(capsys):
+    from tools.fuzz.__main__ import main
+
+    assert main(["flags", "--count", "40", "--seed", "3"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].split()[:7] == ["reader", "inputs", "accepted", "refused", "tracebacks",
+                                  "signals", "timeouts"]
+    assert out[1].split()[:2] == ["flags", "40"]
+
+
+def test_the_entry_point_refuses_an_unknown_target(capsys):
+    from tools.fuzz.__main__ import main
+
+    with pytest.raises(SystemExit) as stop:
+        main(["sceens"])
+    assert stop.value.code == 2 and "unknown TARGET 'sceens'" in capsys.readouterr().err

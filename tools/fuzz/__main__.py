@@ -86,7 +86,7 @@ def _run_chat(count: int, seed: int, model: str | None) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m tools.fuzz", description=__doc__.splitlines()[0])
-    parser.add_argument("targets", nargs="*", choices=TARGETS, metavar="TARGET",
+    parser.add_argument("targets", nargs="*", metavar="TARGET",
                         help=f"one or more of {', '.join(TARGETS)}")
     parser.add_argument("--count", type=int, default=10_000, help="inputs per reader (default 10000)")
     parser.add_argument("--seed", type=int, default=0)
@@ -97,8 +97,10 @@ def main(argv: list[str] | None = None) -> int:
         parser.error("--count must be at least 1")
     if args.worker:
         return _worker(args.worker, args.count, args.seed)
-    if not args.targets:
-        parser.error("name at least one TARGET")
+    unknown = [target for target in args.targets if target not in TARGETS]
+    if unknown or not args.targets:
+        parser.error(f"unknown TARGET {unknown[0]!r}; expected one of {', '.join(TARGETS)}"
+                     if unknown else f"name at least one TARGET of {', '.join(TARGETS)}")
     code, tallies = 0, []
     for target in args.targets:
         if target == "chat":
