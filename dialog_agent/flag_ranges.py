@@ -16,7 +16,7 @@ from dataclasses import dataclass
 MAX_BEAMS = 16  # wider beams change nothing here and cost time and memory linearly
 MAX_SEED = 2**32 - 1  # what numpy and random accept alike
 MAX_COUNT = 10**9  # counts of samples, turns, frames: beyond this a run never ends
-MAX_CAMERA = 63  # a camera index (/dev/video0..63)
+MAX_CAMERA = 255  # a camera index (/dev/video0..255, the V4L2 device minors)
 MAX_MARGIN = 10_000.0  # pixels around a pointing line; a frame is a few thousand wide
 MAX_SAMPLES = 10**7  # generated samples of one dataset split
 

@@ -54,7 +54,7 @@ def test_a_negative_camera_is_refused_by_the_options_and_by_the_command_line(cap
     with pytest.raises(SystemExit) as stop:
         main(["chat", "--camera", "-1"])
     assert stop.value.code == 2
-    assert "argument --camera: expected an integer in 0..63, got '-1'" in capfd.readouterr().err
+    assert "argument --camera: expected an integer in 0..255, got '-1'" in capfd.readouterr().err
 
 
 def test_no_video_no_provider():

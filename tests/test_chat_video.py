@@ -133,7 +133,6 @@ def test_a_camera_that_cannot_be_opened_is_one_line(capfd):
     (["--video", "/nonexistent/clip.mp4"], "--video /nonexistent/clip.mp4: video file "
      "/nonexistent/clip.mp4 does not exist"),
     (["--detections", "d.json"], "--detections and --weights need --video FILE or --camera N"),
-    (["--camera", "-1"], "--camera -1: expected a camera index >= 0"),
 ])
 def test_video_option_errors_are_one_line(argv, message, capfd):
     assert main(["chat", *argv]) == 2

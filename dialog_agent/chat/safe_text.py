@@ -2,46 +2,21 @@
 
 Why: the chat prints what the user typed, what a scene file names and what an error quotes.
 Rich would read `[/]` as markup (and crash), and an ANSI escape in a label would be written
-raw to the terminal. `clean` makes any string printable as itself; `ChatConsole` is a
+raw to the terminal. `clean` (dialog_agent/escaped_text.py, shared with the story reports)
+makes any string printable as itself; `ChatConsole` is a
 Console that never interprets markup or emoji codes and cleans every string it renders, so
 a forgotten call site is still safe.
 """
 from __future__ import annotations
 
-import unicodedata
 from typing import Any
 
 from rich.console import Console
 from rich.text import Text
 
+from dialog_agent.escaped_text import clean  # noqa: F401 (the chat's callers import it here)
+
 QUOTE_LIMIT = 80  # at most this many characters of bad input in a message
-_NAMED = {"\n": "\\n", "\r": "\\r", "\t": "\\t"}
-_UNSAFE_CATEGORIES = {"Cc", "Cf", "Cs", "Co", "Cn", "Zl", "Zp"}
-
-
-def _escape(char: str) -> str:
-    if char in _NAMED:
-        return _NAMED[char]
-    code = ord(char)
-    return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}" if code < 0x10000 \
-        else f"\\U{code:08x}"
-
-
-def clean(text: Any, *, keep_newlines: bool = False, limit: int | None = None) -> str:
-    """`text` with every control, format, surrogate, private-use and unassigned character
-    written as an escape (`\\x1b`, `\\u202e`), cut to `limit` characters (with "...")."""
-    text = str(text)
-    if limit is not None and len(text) > limit:
-        text = text[:limit] + "..."
-    out = []
-    for char in text:
-        if char.isascii() and char.isprintable() or char == "\n" and keep_newlines:
-            out.append(char)
-        elif char == " " or unicodedata.category(char) not in _UNSAFE_CATEGORIES:
-            out.append(char)
-        else:
-            out.append(_escape(char))
-    return "".join(out)
 
 
 def quote(text: Any, limit: int = QUOTE_LIMIT) -> str:

@@ -12,7 +12,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Sequence
 
-from dialog_agent.chat.safe_text import clean
+from dialog_agent.escaped_text import clean
 from dialog_agent.stories.results import ERROR, FAILED, StoryResult
 
 

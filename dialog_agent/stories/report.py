@@ -21,7 +21,7 @@ from rich.console import Console
 from rich.table import Table
 from rich.text import Text
 
-from dialog_agent.chat.safe_text import clean
+from dialog_agent.escaped_text import clean
 from dialog_agent.stories.results import ERROR, FAILED, PASSED, StoryResult
 
 STATUS_STYLE = {PASSED: ("PASS", "bold green"), FAILED: ("FAIL", "bold red"),
