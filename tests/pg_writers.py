@@ -8,7 +8,7 @@ CID = "shared"
 
 
 def _turn(text: str):
-    from dialog_agent.state import DialogState, Turn, TurnKind
+    from dialog_agent.dialog.state import DialogState, Turn, TurnKind
 
     return Turn(TurnKind.INFO, text, DialogState.IDLE)
 

@@ -1,11 +1,13 @@
-"""Seeded fuzzing of every reader (a short run; scripts/fuzz_readers.py runs 10,000 each):
-no input gives a traceback or a multi-line/oversized error, predict keeps one output line
-per input line and writes only grammatical targets."""
+"""Seeded fuzzing of every reader (a short run; python -m tools.fuzz readers runs 10,000 each):
+no input gives a traceback, a timeout or a multi-line/oversized error; predict keeps one
+output line per input line and writes only grammatical targets; accepted scenes are drawn,
+accepted stories run, and every numeric flag is refused outside its range."""
 from pathlib import Path
 
 import pytest
 
-from cli import fuzzing
+from tools.fuzz import readers as fuzzing
+from tools.fuzz.tally import table
 
 STORIES = Path(__file__).resolve().parents[1] / "stories"
 
@@ -20,14 +22,33 @@ def _mutate_the_checkouts_stories(monkeypatch):
     ("scenes", 200),
     ("models", 25),
     ("predict", 48),
+    ("flags", 150),
 ])
 def test_fuzzed_inputs_are_accepted_or_refused_in_one_line(reader, count):
     tally = fuzzing.READERS[reader](count, seed=1)
     assert tally.inputs == count
-    assert tally.clean, fuzzing.table([tally]) + "\n" + "\n".join(tally.examples)
+    assert tally.clean, table([tally]) + "\n" + "\n".join(tally.examples)
     assert tally.accepted and tally.refused  # both paths were taken
 
 
 def test_the_mutations_are_seeded():
     assert fuzzing.fuzz_lines(30, seed=4) == fuzzing.fuzz_lines(30, seed=4)
     assert fuzzing.fuzz_lines(30, seed=4) != fuzzing.fuzz_lines(30, seed=5)
+
+
+def test_the_one_entry_point_runs_a_reader_in_a_child_and_prints_the_table(capsys):
+    from tools.fuzz.__main__ import main
+
+    assert main(["flags", "--count", "40", "--seed", "3"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].split()[:7] == ["reader", "inputs", "accepted", "refused", "tracebacks",
+                                  "signals", "timeouts"]
+    assert out[1].split()[:2] == ["flags", "40"]
+
+
+def test_the_entry_point_refuses_an_unknown_target(capsys):
+    from tools.fuzz.__main__ import main
+
+    with pytest.raises(SystemExit) as stop:
+        main(["sceens"])
+    assert stop.value.code == 2 and "unknown TARGET 'sceens'" in capsys.readouterr().err

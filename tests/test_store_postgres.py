@@ -9,7 +9,7 @@ import socket
 import psycopg
 import pytest
 
-from dialog_agent.state import ConversationState
+from dialog_agent.dialog.state import ConversationState
 from dialog_agent.dialog.store import StoreError
 from dialog_agent.dialog.store_postgres import PostgresConversationStore, display_url
 from dialog_agent.dialog.stores import open_store

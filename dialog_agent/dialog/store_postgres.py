@@ -26,7 +26,7 @@ from urllib.parse import urlsplit
 import psycopg
 from psycopg import errors as pg_errors
 
-from dialog_agent.state import ConversationState
+from dialog_agent.dialog.state import ConversationState
 from dialog_agent.dialog.store import (BROKEN, CONFLICT, DEFAULT_BUSY_TIMEOUT_S, FOREIGN, LOCKED,
                                 MISSING, TABLE, StoredConversation, StoreError,
                                 conflict_message, decode_conversation, encode_conversation,
