@@ -13,6 +13,7 @@ import json
 import time
 
 from cli.errors import CliError
+from dialog_agent.transcript import transcript
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -35,31 +36,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def _stamp(seconds: float) -> str:
     return time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(seconds)) if seconds else "-"
-
-
-def transcript(conversation) -> list[str]:
-    """The conversation as lines to read: who said what, and the pointing."""
-    from dialog_agent.chat.safe_text import clean
-    from dialog_agent.state import PERCEPTION, RESET, SYSTEM_SAID, USER_SAID
-
-    lines = []
-    for event in conversation.events:
-        data = event.data
-        if event.kind == USER_SAID:
-            lines.append(f"you> {clean(data.get('text', ''))}")
-        elif event.kind == SYSTEM_SAID:
-            turn = data.get("turn") or {}
-            lines.append(f"robot> {clean(turn.get('text', ''))}  [{clean(turn.get('kind', ''))}]")
-        elif event.kind == PERCEPTION:
-            if not data.get("pointing"):
-                lines.append("(no pointing gesture)")
-            else:
-                pairs = zip(data.get("ids") or [], data.get("labels") or [])
-                named = ", ".join(f"#{i} {label}" for i, label in pairs) or "no object"
-                lines.append(f"(pointing at {clean(named)})")
-        elif event.kind == RESET:
-            lines.append("(reset)")
-    return lines
 
 
 def run(args: argparse.Namespace) -> int:

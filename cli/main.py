@@ -24,6 +24,7 @@ COMMAND_MODULES = (
     "cli.cmd_eval",
     "cli.cmd_predict",
     "cli.cmd_test",
+    "cli.cmd_serve",
     "cli.cmd_bench",
     "cli.cmd_point",
     "cli.cmd_eval_pointing",

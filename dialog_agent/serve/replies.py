@@ -1,0 +1,32 @@
+"""A dialog-manager Turn as the service's JSON (`ReplyOut`, Rasa's REST-channel reply).
+
+The call is the manager's own structure (`ApiCall`, the grounded `CacheEntry`), not the
+rendered sentence parsed back."""
+from __future__ import annotations
+
+from dialog_agent.cache import CacheEntry
+from dialog_agent.serve.schemas import CallOut, ObjectOut, RasaReply, ReplyOut
+from dialog_agent.state import Turn
+
+
+def object_out(entry: CacheEntry | None) -> ObjectOut | None:
+    if entry is None:
+        return None
+    return ObjectOut(id=entry.id, label=entry.label, box=list(entry.bbox), score=entry.score)
+
+
+def reply_out(turn: Turn) -> ReplyOut:
+    call = None
+    if turn.api_call is not None:
+        call = CallOut(text=turn.api_call.format(), verb=turn.api_call.verb,
+                       args=list(turn.api_call.args), grounded=object_out(turn.grounded),
+                       other=object_out(turn.second))
+    return ReplyOut(kind=str(turn.kind), text=turn.text, state=str(turn.state), call=call)
+
+
+def rasa_out(sender: str, turn: Turn) -> list[RasaReply]:
+    """Rasa's REST channel answers a list of bot messages; ours is always one."""
+    reply = reply_out(turn)
+    custom = {"call": reply.call.model_dump() if reply.call else None,
+              "kind": reply.kind, "state": reply.state}
+    return [RasaReply(recipient_id=sender, text=reply.text, custom=custom)]

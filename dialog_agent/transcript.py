@@ -1,0 +1,31 @@
+"""A stored conversation as lines to read (`you> ...`, `robot> ...`, the pointing).
+
+One place for this rendering: `dialog-agent conversations show` prints it and the service's
+`GET /conversations/{id}` returns it, so both show the same transcript.
+"""
+from __future__ import annotations
+
+from dialog_agent.chat.safe_text import clean
+from dialog_agent.state import PERCEPTION, RESET, SYSTEM_SAID, USER_SAID, ConversationState
+
+
+def transcript(conversation: ConversationState) -> list[str]:
+    """The conversation as lines to read: who said what, and the pointing."""
+    lines = []
+    for event in conversation.events:
+        data = event.data
+        if event.kind == USER_SAID:
+            lines.append(f"you> {clean(data.get('text', ''))}")
+        elif event.kind == SYSTEM_SAID:
+            turn = data.get("turn") or {}
+            lines.append(f"robot> {clean(turn.get('text', ''))}  [{clean(turn.get('kind', ''))}]")
+        elif event.kind == PERCEPTION:
+            if not data.get("pointing"):
+                lines.append("(no pointing gesture)")
+            else:
+                pairs = zip(data.get("ids") or [], data.get("labels") or [])
+                named = ", ".join(f"#{i} {label}" for i, label in pairs) or "no object"
+                lines.append(f"(pointing at {clean(named)})")
+        elif event.kind == RESET:
+            lines.append("(reset)")
+    return lines
