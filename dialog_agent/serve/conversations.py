@@ -104,6 +104,22 @@ def event_messages(conv: ConversationState, start: int, state_before: str) -> li
     return messages
 
 
+class _RequestStore:
+    """The store as one request's manager sees it. `start()` saves the conversation it has
+    just loaded, unchanged; while `quiet`, that write (one fsync per turn) is skipped."""
+
+    def __init__(self, store: Store, *, quiet: bool) -> None:
+        self.store = store
+        self.quiet = quiet
+
+    def load(self, conversation_id: str) -> ConversationState | None:
+        return self.store.load(conversation_id)
+
+    def save(self, conversation: ConversationState) -> None:
+        if not self.quiet:
+            self.store.save(conversation)
+
+
 class ConversationService:
     """The service's conversations over one store and one manager factory."""
 
@@ -209,7 +225,10 @@ class ConversationService:
             image = str(demo_scene(scene).image) if demo_scene(scene).image else None
         view = ConversationView(visible, image)
         manager = self.make_manager(view)
+        request_store = _RequestStore(manager.store, quiet=not new)
+        manager.store = request_store
         manager.start(cid)
+        request_store.quiet = False
         conv = manager.state(cid)
         holder["conv"] = conv
         if new:

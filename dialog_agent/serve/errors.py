@@ -17,7 +17,7 @@ from starlette.exceptions import HTTPException
 
 from dialog_agent.serve.conversations import BadField, Exists, NotFound
 from dialog_agent.serve.locks import ConversationBusy
-from dialog_agent.store import LOCKED, StoreError
+from dialog_agent.store import CONFLICT, LOCKED, StoreError
 
 log = logging.getLogger("dialog_agent.serve")
 _QUOTE = 60
@@ -46,8 +46,9 @@ def validation_message(errors: list[dict[str, Any]]) -> str:
         return f"body: not valid JSON ({detail.get('ctx', {}).get('error', 'parse error')})"
     if kind == "extra_forbidden":
         return f"{_field(loc)}: unknown field"
-    if kind == "missing" and loc == ("body",):
-        return "body: missing: expected a JSON object"
+    if kind == "missing":
+        return ("body: missing: expected a JSON object" if loc == ("body",)
+                else f"{_field(loc)}: missing (a required field)")
     message = str(detail.get("msg", "invalid value")).splitlines()[0]
     got = ""
     if "input" in detail and kind not in ("missing", "label", "unique_id"):
@@ -86,6 +87,9 @@ def install(app: FastAPI) -> None:
 
     @app.exception_handler(StoreError)
     async def store_error(request: Request, error: StoreError) -> JSONResponse:
+        if error.kind == CONFLICT:  # other servers kept changing it: every retry was refused
+            return _error(409, "the conversation was changed by another server meanwhile; "
+                          "retry", **{"Retry-After": "1"})
         error_id = uuid.uuid4().hex[:12]
         log.error("error %s: store: %s", error_id, error)
         status = 503 if error.kind == LOCKED else 500
