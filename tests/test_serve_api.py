@@ -52,7 +52,7 @@ def test_a_demo_scene_dialog_asks_then_calls(client):
     assert created == {"id": "robot-7", "scene": "kitchen_table", "state": "idle"}
     question = _ok(client.post("/conversations/robot-7/messages", json={"text": "bring me that"}))
     assert question == {"kind": "question", "text": "Which cup do you mean?",
-                        "state": "awaiting_clarification", "call": None}
+                        "state": "awaiting_clarification", "call": None, "candidate": None}
     call = _ok(client.post("/conversations/robot-7/messages", json={"text": "the green one"}))
     assert call["kind"] == "api_call" and call["state"] == "resolved"
     assert call["call"] == {"text": "carry #cup", "verb": "carry", "args": ["#cup"],

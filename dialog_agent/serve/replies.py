@@ -21,7 +21,9 @@ def reply_out(turn: Turn) -> ReplyOut:
         call = CallOut(text=turn.api_call.format(), verb=turn.api_call.verb,
                        args=list(turn.api_call.args), grounded=object_out(turn.grounded),
                        other=object_out(turn.second))
-    return ReplyOut(kind=str(turn.kind), text=turn.text, state=str(turn.state), call=call)
+    candidate = object_out(turn.grounded) if call is None else None
+    return ReplyOut(kind=str(turn.kind), text=turn.text, state=str(turn.state), call=call,
+                    candidate=candidate)
 
 
 def rasa_out(sender: str, turn: Turn) -> list[RasaReply]:

@@ -115,12 +115,14 @@ class CallOut(BaseModel):
 
 
 class ReplyOut(BaseModel):
-    """What the robot answers to an utterance or a gesture."""
+    """What the robot answers to an utterance or a gesture. `candidate` is the object a
+    confirmation question asks about ("Do you mean the red apple?"), else null."""
 
     kind: str
     text: str
     state: str
     call: CallOut | None = None
+    candidate: ObjectOut | None = None
 
 
 class PerceptionOut(BaseModel):
