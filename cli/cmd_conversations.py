@@ -58,7 +58,7 @@ def run(args: argparse.Namespace) -> int:
                 print(f"conversation {clean(conversation.id)} ({conversation.state.value}, "
                       f"{len(conversation.turns)} turns)")
                 for line in transcript(conversation):
-                    print(line)
+                    print(clean(line))
             elif args.out:
                 store.write_json(args.out, args.id)
                 print(f"wrote {clean(args.out)}")

@@ -1,11 +1,11 @@
 """A stored conversation as lines to read (`you> ...`, `robot> ...`, the pointing).
 
-One place for this rendering: `dialog-agent conversations show` prints it and the service's
-`GET /conversations/{id}` returns it, so both show the same transcript.
+One place for this rendering: `dialog-agent conversations show` prints it (escaping what a
+terminal must not interpret) and the service's `GET /conversations/{id}` returns it as JSON,
+so both show the same transcript.
 """
 from __future__ import annotations
 
-from dialog_agent.chat.safe_text import clean
 from dialog_agent.state import PERCEPTION, RESET, SYSTEM_SAID, USER_SAID, ConversationState
 
 
@@ -15,17 +15,17 @@ def transcript(conversation: ConversationState) -> list[str]:
     for event in conversation.events:
         data = event.data
         if event.kind == USER_SAID:
-            lines.append(f"you> {clean(data.get('text', ''))}")
+            lines.append(f"you> {data.get('text', '')}")
         elif event.kind == SYSTEM_SAID:
             turn = data.get("turn") or {}
-            lines.append(f"robot> {clean(turn.get('text', ''))}  [{clean(turn.get('kind', ''))}]")
+            lines.append(f"robot> {turn.get('text', '')}  [{turn.get('kind', '')}]")
         elif event.kind == PERCEPTION:
             if not data.get("pointing"):
                 lines.append("(no pointing gesture)")
             else:
                 pairs = zip(data.get("ids") or [], data.get("labels") or [])
                 named = ", ".join(f"#{i} {label}" for i, label in pairs) or "no object"
-                lines.append(f"(pointing at {clean(named)})")
+                lines.append(f"(pointing at {named})")
         elif event.kind == RESET:
             lines.append("(reset)")
     return lines

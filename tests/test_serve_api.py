@@ -186,6 +186,7 @@ def test_show_list_and_delete(client, store):
     assert shown["state"] == "awaiting_clarification"
     assert shown["original_query"] == "bring me that" and shown["scene"] == "kitchen_table"
     assert [e["id"] for e in shown["cache"]["entries"]] == [3, 4]
+    assert "image" not in str(shown)  # the server's file paths stay on the server
     assert [t["text"] for t in shown["turns"]] == ["Which cup do you mean?"]
     assert shown["transcript"] == transcript(store.load("robot-7"))
     assert shown["transcript"][-2:] == ["you> bring me that",

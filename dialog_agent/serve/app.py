@@ -18,7 +18,7 @@ from dialog_agent import __version__
 from dialog_agent.serve import errors
 from dialog_agent.serve.conversations import ConversationService, ManagerFactory, Store
 from dialog_agent.serve.events import EventHub
-from dialog_agent.serve.replies import rasa_out, reply_out
+from dialog_agent.serve.replies import public, rasa_out, reply_out
 from dialog_agent.serve.schemas import (
     ConversationList,
     ConversationOut,
@@ -88,7 +88,7 @@ def _routes(app: FastAPI, service: ConversationService) -> None:
         data = conv.to_dict()
         return ConversationOut(id=conv.id, state=data["state"],
                                original_query=data["original_query"], scene=scene,
-                               cache=data["cache"], turns=data["turns"],
+                               cache=public(data["cache"]), turns=public(data["turns"]),
                                transcript=transcript(conv))
 
     @app.delete("/conversations/{cid}", status_code=204)

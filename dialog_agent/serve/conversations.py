@@ -20,6 +20,7 @@ from dialog_agent.manager import DialogManager
 from dialog_agent.perception.base import PerceptionProvider, PointingUpdate
 from dialog_agent.serve.events import EventHub
 from dialog_agent.serve.locks import ConversationLocks
+from dialog_agent.serve.replies import public
 from dialog_agent.serve.scenes import ConversationView, demo_scene
 from dialog_agent.serve.settings import ServeSettings
 from dialog_agent.state import ConversationState, Event, Turn
@@ -92,11 +93,11 @@ def event_messages(conv: ConversationState, start: int, state_before: str) -> li
     messages: list[dict[str, Any]] = []
     for seq in range(start, len(conv.events)):
         event = conv.events[seq]
-        messages.append({"conversation": conv.id, "seq": seq, **event.to_dict()})
+        messages.append({"conversation": conv.id, "seq": seq, **public(event.to_dict())})
         turn = event.data.get("turn") if event.kind == "system_said" else None
         if turn and turn.get("kind") == "api_call":
             messages.append({"conversation": conv.id, "seq": seq, "kind": "api_call",
-                             "at": event.at, "data": turn})
+                             "at": event.at, "data": public(turn)})
     if conv.state.value != state_before:
         messages.append({"conversation": conv.id, "seq": len(conv.events) - 1, "kind": "state",
                          "at": conv.events[-1].at if conv.events else 0.0,

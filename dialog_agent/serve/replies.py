@@ -4,6 +4,8 @@ The call is the manager's own structure (`ApiCall`, the grounded `CacheEntry`), 
 rendered sentence parsed back."""
 from __future__ import annotations
 
+from typing import Any
+
 from dialog_agent.cache import CacheEntry
 from dialog_agent.serve.schemas import CallOut, ObjectOut, RasaReply, ReplyOut
 from dialog_agent.state import Turn
@@ -32,3 +34,13 @@ def rasa_out(sender: str, turn: Turn) -> list[RasaReply]:
     custom = {"call": reply.call.model_dump() if reply.call else None,
               "kind": reply.kind, "state": reply.state}
     return [RasaReply(recipient_id=sender, text=reply.text, custom=custom)]
+
+
+def public(data: Any) -> Any:
+    """Stored conversation data as a client may see it: without the server's image paths
+    (`image` of each object), which say nothing to a robot and show the server's files."""
+    if isinstance(data, dict):
+        return {k: public(v) for k, v in data.items() if k != "image"}
+    if isinstance(data, list):
+        return [public(v) for v in data]
+    return data
