@@ -61,24 +61,12 @@ class DialogClient:
         """One utterance; the reply {"kind", "text", "state", "call"}."""
         return self._call("POST", f"/conversations/{conversation_id}/messages", {"text": text})
 
-    def events(self, conversation_id: str) -> Iterator[dict[str, Any]]:
-        """The conversation's events as they happen (blocks; ends when it is deleted)."""
-        from websockets.exceptions import ConnectionClosed, InvalidStatus
-        from websockets.sync.client import connect
-
+    def events(self, conversation_id: str) -> "EventStream":
+        """The conversation's events from now on (WebSocket), connected before this returns,
+        so nothing said afterwards is missed. Iterate it (blocks); it ends when the
+        conversation is deleted or the stream is closed."""
         url = "ws" + self.base_url[4:] + f"/conversations/{conversation_id}/events"
-        try:
-            with connect(url, additional_headers=self._headers,
-                         open_timeout=self.timeout_s) as socket:
-                for message in socket:
-                    yield json.loads(message)
-        except InvalidStatus as error:
-            raise DialogClientError(error.response.status_code, "events refused") from None
-        except ConnectionClosed as error:
-            if error.rcvd is not None and error.rcvd.code not in (1000, 1001):
-                raise DialogClientError(0, f"events closed: {error.rcvd.reason or error.rcvd.code}") from None
-        except OSError as error:
-            raise DialogClientError(0, f"{url}: {error}") from None
+        return EventStream(url, self._headers, self.timeout_s)
 
     # ----------------------------------------------------------------- the rest
 
@@ -111,6 +99,41 @@ class DialogClient:
         self._http.close()
 
     def __enter__(self) -> "DialogClient":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class EventStream:
+    """An open WebSocket of one conversation's events; iterate for dicts, `close()` to stop."""
+
+    def __init__(self, url: str, headers: dict[str, str], timeout_s: float) -> None:
+        from websockets.exceptions import InvalidStatus, WebSocketException
+        from websockets.sync.client import connect
+
+        self.url = url
+        try:
+            self._socket = connect(url, additional_headers=headers, open_timeout=timeout_s)
+        except InvalidStatus as error:
+            raise DialogClientError(error.response.status_code, f"{url}: events refused") from None
+        except (OSError, WebSocketException, TimeoutError) as error:
+            raise DialogClientError(0, f"{url}: {error}") from None
+
+    def __iter__(self) -> Iterator[dict[str, Any]]:
+        from websockets.exceptions import ConnectionClosed
+
+        try:
+            for message in self._socket:
+                yield json.loads(message)
+        except ConnectionClosed as error:
+            if error.rcvd is not None and error.rcvd.code not in (1000, 1001):
+                raise DialogClientError(0, f"events closed: {error.rcvd.reason or error.rcvd.code}") from None
+
+    def close(self) -> None:
+        self._socket.close()
+
+    def __enter__(self) -> "EventStream":
         return self
 
     def __exit__(self, *exc: object) -> None:

@@ -26,19 +26,23 @@ def test_a_robot_client_against_a_real_server_then_a_clean_stop(tmp_path):
         with DialogClient(server.url, timeout_s=10) as client:
             cid = client.start(scene="kitchen_table")
             events: list[dict] = []
+            stream = client.events(cid)  # subscribed when it returns
             listening = threading.Thread(
-                target=lambda: events.extend(_until_api_call(client.events(cid))), daemon=True)
+                target=lambda: events.extend(_until_api_call(stream)), daemon=True)
             listening.start()
-            time.sleep(0.3)  # the WebSocket is subscribed
             assert client.say(cid, "bring me that")["kind"] == "question"
             answer = client.perceive(cid, pointed=[4])
             assert answer["reply"]["call"]["grounded"]["id"] == 4
             listening.join(10)
+            stream.close()
             assert [e["kind"] for e in events if e["kind"] in ("user_said", "api_call")] == [
                 "user_said", "api_call"]
             with pytest.raises(DialogClientError) as missing:
                 client.say("nobody", "hi")
             assert missing.value.status == 404
+            with pytest.raises(DialogClientError) as refused:
+                client.events("nobody")
+            assert refused.value.status == 403
         assert server.stop() == 0
     assert "fake server stopped" in server.output
     with ConversationStore(store, create=False) as saved:

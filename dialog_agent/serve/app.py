@@ -132,8 +132,8 @@ def _websocket(app: FastAPI, service: ConversationService) -> None:
         if not valid.match(cid) or not await run_in_threadpool(service.store.__contains__, cid):
             await websocket.close(code=4404, reason=f"no conversation {cid[:64]!r}")
             return
-        await websocket.accept()
-        subscription = service.hub.subscribe(cid)
+        subscription = service.hub.subscribe(cid)  # before accept: nothing said after the
+        await websocket.accept()                     # client's handshake can be missed
         reader = asyncio.ensure_future(_until_disconnect(websocket))
         try:
             while True:
