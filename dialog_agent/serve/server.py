@@ -22,7 +22,9 @@ def bind(host: str, port: int) -> socket.socket:
     """A listening socket on host:port (port 0: a free one); BindError in one line."""
     try:
         family = socket.AF_INET6 if ":" in host else socket.AF_INET
-        sock = socket.socket(family, socket.SOCK_STREAM)
+        # IPPROTO_TCP said explicitly: asyncio turns Nagle off (TCP_NODELAY) only on sockets
+        # whose proto says TCP; with proto 0 each answer waits ~40 ms for a delayed ACK.
+        sock = socket.socket(family, socket.SOCK_STREAM, socket.IPPROTO_TCP)
         sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         sock.bind((host, port))
         sock.listen(128)
