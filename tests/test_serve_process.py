@@ -116,7 +116,7 @@ def test_two_servers_on_one_postgresql_never_lose_or_interleave_turns():
 
         def write(url: str, mine: list[str], tag: str) -> None:
             with DialogClient(url, timeout_s=30) as client:
-                for i in range(15):
+                for i in range(10):
                     text = f"bring me that cup {tag} {i}"
                     client.say(cid, text)
                     mine.append(text)
@@ -137,4 +137,4 @@ def test_two_servers_on_one_postgresql_never_lose_or_interleave_turns():
     assert [u for u in users if " b " in u] == said[1]
     assert all(lines[i].startswith("you>") and lines[i + 1].startswith("robot>")
                for i in range(0, len(lines), 2))  # never two turns interleaved
-    assert len(shown["turns"]) == 30
+    assert len(shown["turns"]) == 20

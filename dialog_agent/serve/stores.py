@@ -35,11 +35,11 @@ def open_store(spec: str | None) -> Any:
         return _TemporaryStore()
     if spec.startswith(POSTGRES_PREFIXES):
         try:
-            from dialog_agent.store_postgres import open_store as open_postgres
+            from dialog_agent.store_postgres import PostgresConversationStore
         except ImportError as error:
-            raise StoreError(f"--store {spec.split('@')[-1]}: PostgreSQL stores are not "
-                             f"available in this installation ({error})", BROKEN) from None
-        return open_postgres(spec)
+            raise StoreError(f"{describe_store(spec)}: PostgreSQL stores are not available "
+                             f"in this installation ({error})", BROKEN) from None
+        return PostgresConversationStore(spec)
     return ConversationStore(spec)
 
 
