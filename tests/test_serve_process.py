@@ -138,3 +138,34 @@ def test_two_servers_on_one_postgresql_never_lose_or_interleave_turns():
     assert all(lines[i].startswith("you>") and lines[i + 1].startswith("robot>")
                for i in range(0, len(lines), 2))  # never two turns interleaved
     assert len(shown["turns"]) == 20
+
+
+def test_sigterm_finishes_and_saves_the_turn_in_flight(tmp_path):
+    store = str(tmp_path / "graceful.db")
+    answers: list[dict] = []
+    with fake_server(store, "--slow-ms", "800") as server:
+        with DialogClient(server.url, timeout_s=10) as client:
+            cid = client.start(scene="two_cups")
+            asking = threading.Thread(target=lambda: answers.append(client.say(cid, "bring me that")))
+            asking.start()
+            time.sleep(0.3)  # the turn is in the (slow) NLU now
+            assert server.stop() == 0
+            asking.join(10)
+    assert answers and answers[0]["kind"] == "question"
+    assert _stored_user_texts(store, cid) == ["bring me that"]
+
+
+def test_the_serve_command_on_the_embedded_model(tmp_path):
+    import sys
+
+    from dialog_agent.serve.process import ServerProcess
+
+    command = [sys.executable, "-m", "cli.main", "serve", "--port", "0", "--store",
+               str(tmp_path / "cli.db")]
+    with ServerProcess(command, env={"OMP_NUM_THREADS": "1"}) as server:
+        with DialogClient(server.url, timeout_s=30) as client:
+            cid = client.start(scene="two_cups")
+            assert client.say(cid, "get me that")["text"] == "Which cup do you mean?"
+        assert server.stop() == 0
+    assert "  model: embedded minilm model" in server.output
+    assert "dialog-agent serve: stopped" in server.output

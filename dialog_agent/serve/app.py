@@ -8,6 +8,7 @@ FastAPI runs each in a worker thread and many conversations are served at once.
 from __future__ import annotations
 
 import asyncio
+import re
 from typing import Annotated, Any
 
 from fastapi import FastAPI, Path, Response, WebSocket
@@ -122,8 +123,6 @@ def _routes(app: FastAPI, service: ConversationService) -> None:
 
 
 def _websocket(app: FastAPI, service: ConversationService) -> None:
-    import re
-
     valid = re.compile(CONVERSATION_ID_PATTERN)
 
     @app.websocket("/conversations/{cid}/events")

@@ -214,41 +214,27 @@ class ConversationService:
         raise AssertionError("unreachable")
 
     def _open(self, cid: str, *, scene: str | None = None, new: bool = False) -> _Session:
-        holder: dict[str, Any] = {}
-
-        def visible() -> list[CacheEntry]:
-            if holder["scene"] is not None:
-                return list(demo_scene(holder["scene"]).objects)
-            return list(holder["conv"].gesture.entries)
-
-        image = None
-        if scene is not None:
-            image = str(demo_scene(scene).image) if demo_scene(scene).image else None
-        view = ConversationView(visible, image)
+        """A manager with the conversation loaded (`new`: created, with its demo scene's
+        pointing applied), and where its log stood before this request."""
+        view = ConversationView()
         manager = self.make_manager(view)
         request_store = _RequestStore(manager.store, quiet=not new)
         manager.store = request_store
         manager.start(cid)
         request_store.quiet = False
-        conv = manager.state(cid)
-        holder["conv"] = conv
-        if new:
-            holder["scene"] = scene
-            events_before, state_before = 0, conv.state.value
-            if scene is not None:
-                conv.events.append(Event(at=manager.clock(), kind=SCENE_EVENT,
-                                         data={"name": scene}))
-                found = demo_scene(scene)
-                manager.perceive(cid, PointingUpdate(
-                    manager.clock(), found.pointing, tuple(self._seen(found.candidates(found.pointed),
-                                                                      manager.clock()))))
-        else:
-            holder["scene"] = scene_of(conv)
-            if holder["scene"] is not None and view._image is None:
-                found = demo_scene(holder["scene"])
-                view._image = str(found.image) if found.image else None
-            events_before, state_before = len(conv.events), conv.state.value
-        return _Session(manager, conv, holder["scene"], events_before, state_before)
+        conv = view.conversation = manager.state(cid)
+        if not new:
+            view.scene = scene_of(conv)
+            return _Session(manager, conv, view.scene, len(conv.events), conv.state.value)
+        view.scene = scene
+        session = _Session(manager, conv, scene, 0, conv.state.value)
+        if scene is not None:
+            conv.events.append(Event(at=manager.clock(), kind=SCENE_EVENT, data={"name": scene}))
+            found = demo_scene(scene)
+            at = manager.clock()
+            manager.perceive(cid, PointingUpdate(
+                at, found.pointing, tuple(self._seen(found.candidates(found.pointed), at))))
+        return session
 
     def _update(self, session: _Session, pointing: bool | None,
                 objects: list[dict[str, Any]] | None, pointed: list[int] | None) -> PointingUpdate:

@@ -24,13 +24,15 @@ class ServerProcess:
         self.url = ""
         self.output: list[str] = []
         self._process: subprocess.Popen[str] | None = None
+        self._reader: threading.Thread | None = None
 
     def start(self) -> "ServerProcess":
         self._process = subprocess.Popen(
             self.command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
             env={**os.environ, **(self.env or {})})
         found = threading.Event()
-        threading.Thread(target=self._read, args=(found,), daemon=True).start()
+        self._reader = threading.Thread(target=self._read, args=(found,), daemon=True)
+        self._reader.start()
         deadline = time.monotonic() + self.ready_timeout_s
         while not found.wait(0.05):
             if self._process.poll() is not None or time.monotonic() > deadline:
@@ -64,6 +66,7 @@ class ServerProcess:
             except subprocess.TimeoutExpired:
                 self._process.kill()
                 self._process.wait()
+        self._drain()
         return self._process.returncode
 
     def kill(self) -> None:
@@ -71,6 +74,12 @@ class ServerProcess:
         if self._process is not None and self._process.poll() is None:
             self._process.kill()
             self._process.wait()
+        self._drain()
+
+    def _drain(self) -> None:
+        """Let the reader take the last lines the process wrote (`output` is then whole)."""
+        if self._reader is not None:
+            self._reader.join(5)
 
     def __enter__(self) -> "ServerProcess":
         return self.start()

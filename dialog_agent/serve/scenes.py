@@ -8,12 +8,13 @@ visible objects are the scene's, or for a robot the objects of its last update.
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Callable, Sequence
+from typing import Sequence
 
 from dialog_agent.cache import CacheEntry
 from dialog_agent.perception.base import PointingUpdate
 from dialog_agent.perception.scene_file import Scene, load_scene
 from dialog_agent.scenes import demo_scene_path, list_demo_scenes
+from dialog_agent.state import ConversationState
 
 
 @lru_cache(maxsize=None)
@@ -25,18 +26,21 @@ def demo_scene(name: str) -> Scene:
 
 
 class ConversationView:
-    """A `PerceptionProvider` whose objects come from `objects()` (a scene, or the robot's
-    last update read at call time) and whose `poll` never has news."""
+    """A `PerceptionProvider` for one request's manager: the objects of `scene` when set,
+    else those of the conversation's last update; `poll` never has news."""
 
-    def __init__(self, objects: Callable[[], Sequence[CacheEntry]], image: str | None) -> None:
-        self._objects = objects
-        self._image = image
+    def __init__(self) -> None:
+        self.scene: str | None = None
+        self.conversation: ConversationState | None = None
 
     def objects(self) -> Sequence[CacheEntry]:
-        return self._objects()
+        if self.scene is not None:
+            return demo_scene(self.scene).objects
+        return list(self.conversation.gesture.entries) if self.conversation else []
 
     def image_path(self) -> str | None:
-        return self._image
+        image = demo_scene(self.scene).image if self.scene is not None else None
+        return str(image) if image else None
 
     def poll(self, now: float) -> PointingUpdate | None:
         return None
