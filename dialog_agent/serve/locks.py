@@ -2,12 +2,16 @@
 
 Why a timeout: a client whose request waits behind a long turn of the same conversation is
 better told "busy, retry" (409) than left hanging; other conversations never wait on it.
-Locks are created on first use and dropped when nobody holds or waits for them, so a
-server that saw a million conversations does not keep a million locks.
+Why a queue of tickets rather than a plain lock: a plain lock wakes waiters in no promised
+order, and the issue's promise is arrival order. Locks are created on first use and dropped
+when nobody holds or waits for them, so a server that saw a million conversations does not
+keep a million locks.
 """
 from __future__ import annotations
 
 import threading
+import time
+from collections import deque
 from contextlib import contextmanager
 from typing import Iterator
 
@@ -16,45 +20,56 @@ class ConversationBusy(RuntimeError):
     """The conversation's lock could not be taken within the timeout."""
 
 
-class ConversationLocks:
-    """`with locks.hold(cid, timeout_s):` runs the block alone for that conversation."""
+class _Queue:
+    """The tickets waiting for one conversation, first in line first; `held` while a
+    request runs."""
 
     def __init__(self) -> None:
-        self._guard = threading.Lock()
-        self._locks: dict[str, tuple[threading.Lock, int]] = {}  # cid -> (lock, users)
+        self.waiting: deque[object] = deque()
+        self.held = False
 
-    def _enter(self, cid: str) -> threading.Lock:
-        with self._guard:
-            lock, users = self._locks.get(cid, (None, 0))
-            if lock is None:
-                lock = threading.Lock()
-            self._locks[cid] = (lock, users + 1)
-            return lock
 
-    def _leave(self, cid: str) -> None:
-        with self._guard:
-            lock, users = self._locks[cid]
-            if users <= 1:
-                del self._locks[cid]
-            else:
-                self._locks[cid] = (lock, users - 1)
+class ConversationLocks:
+    """`with locks.hold(cid, timeout_s):` runs the block alone for that conversation, after
+    every request for it that arrived earlier."""
+
+    def __init__(self) -> None:
+        self._changed = threading.Condition(threading.Lock())
+        self._queues: dict[str, _Queue] = {}
 
     @contextmanager
     def hold(self, cid: str, timeout_s: float) -> Iterator[None]:
-        lock = self._enter(cid)
+        ticket = object()
+        deadline = time.monotonic() + max(0.0, timeout_s)
+        with self._changed:
+            queue = self._queues.setdefault(cid, _Queue())
+            queue.waiting.append(ticket)
+            while queue.held or queue.waiting[0] is not ticket:
+                left = deadline - time.monotonic()
+                if left <= 0 or not self._changed.wait(left) and time.monotonic() >= deadline:
+                    if not queue.held and queue.waiting[0] is ticket:
+                        break  # its turn came just as the time ran out
+                    queue.waiting.remove(ticket)
+                    self._drop_if_idle(cid, queue)
+                    self._changed.notify_all()
+                    raise ConversationBusy(
+                        f"conversation {cid!r} is busy with another request (waited "
+                        f"{timeout_s:g} s); retry")
+            queue.waiting.popleft()
+            queue.held = True
         try:
-            # FIFO enough for a robot: threading.Lock wakes waiters in arrival order on CPython.
-            if not lock.acquire(timeout=max(0.0, timeout_s)):
-                raise ConversationBusy(
-                    f"conversation {cid!r} is busy with another request (waited "
-                    f"{timeout_s:g} s); retry")
-            try:
-                yield
-            finally:
-                lock.release()
+            yield
         finally:
-            self._leave(cid)
+            with self._changed:
+                queue.held = False
+                self._drop_if_idle(cid, queue)
+                self._changed.notify_all()
+
+    def _drop_if_idle(self, cid: str, queue: _Queue) -> None:
+        if not queue.held and not queue.waiting and self._queues.get(cid) is queue:
+            del self._queues[cid]
 
     def __len__(self) -> int:
-        with self._guard:
-            return len(self._locks)
+        """Conversations with a request running or waiting now."""
+        with self._changed:
+            return len(self._queues)
