@@ -160,7 +160,7 @@ def run(args: argparse.Namespace) -> int:
                      result.api_calls))
     _print(args, rows, many)
     ratio = rows[1][2] / rows[0][2] if rows[0][2] else 0.0
-    ok = ratio >= TARGET_RATIO and rows[1][5] == 0 and rows[1][6] == 0 and rows[0][6] == 0
+    ok = ratio >= TARGET_RATIO and all(row[5] == 0 and row[6] == 0 for row in rows)
     print(f"  throughput ratio {args.clients} clients / 1 client: {ratio:.2f}x "
           f"({'meets' if ok else 'MISSES'} the target: >= {TARGET_RATIO:.0f}x, 0 errors, 0 lost)")
     try:
