@@ -97,5 +97,9 @@ def _app(args: argparse.Namespace, store, token: str | None):
     settings = ServeSettings(token=token, cors_origins=tuple(args.cors),
                              model_name=model_name(args.model),
                              store_name=describe_store(args.store))
-    make = manager_factory(nlu, make_clarifier(kind=args.clarifier), store)
+    try:
+        clarifier = make_clarifier(kind=args.clarifier)
+    except (OSError, ValueError, RuntimeError) as error:
+        raise CliError(f"--clarifier {args.clarifier}: cannot be used ({error})") from None
+    make = manager_factory(nlu, clarifier, store)
     return create_app(make, store, settings)
