@@ -44,8 +44,8 @@ def run(args) -> int:
     import torch
     from rich.console import Console
 
-    from dialog_agent.nlu.checkpoint import CheckpointError
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.errors import CheckpointError
+    from dialog_agent.nlu.loading import load_nlu
     from training.data import DataError
     from training.eval_data import load_eval_set
     from training.evaluate import evaluate, report_table

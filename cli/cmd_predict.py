@@ -74,8 +74,8 @@ def run(args) -> int:
         raise CliError("--beams must be at least 1")
     import torch
 
-    from dialog_agent.nlu.checkpoint import CheckpointError
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.errors import CheckpointError
+    from dialog_agent.nlu.loading import load_nlu
 
     torch.set_num_threads(args.threads)
     try:

@@ -44,7 +44,7 @@ def load_nlu_for(model_dir: str | None, threads: int = 1) -> Any:
     """The NLU the stories run against; a missing or broken model is a one-line error."""
     import torch
 
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
 
     torch.set_num_threads(max(1, threads))
     try:

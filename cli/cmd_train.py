@@ -45,7 +45,7 @@ def run(args) -> int:
         raise CliError(str(error)) from None
     from rich.console import Console
 
-    from dialog_agent.nlu.checkpoint import CheckpointError
+    from dialog_agent.nlu.errors import CheckpointError
     from training.data import DataError
     from training.train import train
 

@@ -305,7 +305,7 @@ def fuzz_model_dirs(count: int, seed: int = 0, build_every: int = 20) -> FuzzTal
     Every input goes through the card and config checks and the weight-shape check; one
     accepted input in `build_every` also builds the model and loads its weights (building
     is what takes the time, and it is the same code for every accepted config)."""
-    from dialog_agent.nlu.checkpoint import CheckpointError, load_t5, read_card, read_config
+    from dialog_agent.nlu.t5.checkpoint import CheckpointError, load_t5, read_card, read_config
     from dialog_agent.paths import EMBEDDED_NLU_DIR
 
     rng = random.Random(seed)

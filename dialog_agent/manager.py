@@ -137,7 +137,7 @@ class DialogManager:
     ) -> "DialogManager":
         """The embedded NLU (`dialog_agent.nlu.t5.load_nlu`) and the attribute clarifier."""
         from dialog_agent.clarifiers import make_clarifier
-        from dialog_agent.nlu.t5 import load_nlu
+        from dialog_agent.nlu.loading import load_nlu
 
         nlu = load_nlu(model_dir or None)
         return cls(nlu, make_clarifier(kind=clarifier_kind), perception, **options)

@@ -83,7 +83,7 @@ def main(argv: list[str] | None = None) -> int:
 
     import torch
 
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
     from dialog_agent.bench.nlu import SOURCES
     from training.evaluate import evaluate
 

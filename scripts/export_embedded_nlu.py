@@ -15,7 +15,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from dialog_agent.nlu.checkpoint import CheckpointError, load_t5, read_card, save_checkpoint  # noqa: E402
+from dialog_agent.nlu.t5.checkpoint import CheckpointError, load_t5, read_card, save_checkpoint  # noqa: E402
 from dialog_agent.paths import EMBEDDED_NLU_DIR  # noqa: E402
 
 

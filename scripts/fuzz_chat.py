@@ -30,7 +30,7 @@ def main() -> int:
     if args.model:
         import torch
 
-        from dialog_agent.nlu.t5 import load_nlu
+        from dialog_agent.nlu.loading import load_nlu
 
         torch.set_num_threads(1)
         nlu = load_nlu() if args.model == "embedded" else load_nlu(args.model)

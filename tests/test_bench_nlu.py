@@ -6,11 +6,14 @@ import json
 import pytest
 
 from dialog_agent.bench import nlu as bench
-from dialog_agent.nlu import minilm
-from dialog_agent.nlu.encoding import Tokenizer, normalize_source
-from dialog_agent.nlu.minilm_nlu import MiniLmNLU, meaning_tokens
-from dialog_agent.nlu.pointer import SPECIAL
-from dialog_agent.nlu.t5 import T5NLU, load_nlu
+from dialog_agent.nlu.minilm import encoder as minilm
+from dialog_agent.nlu.model_input import normalize_source
+from dialog_agent.nlu.t5.encoding import Tokenizer
+from dialog_agent.nlu.minilm.model import MiniLmNLU
+from dialog_agent.nlu.minilm.spans import meaning_tokens
+from dialog_agent.nlu.minilm.pointer import SPECIAL
+from dialog_agent.nlu.loading import load_nlu
+from dialog_agent.nlu.t5.model import T5NLU
 from dialog_agent.nlu_io import parse_meaning, parse_source
 from tests.minilm_tiny import write_tiny_encoder
 
@@ -22,7 +25,7 @@ SOURCES = ["yes | cup | bring me this cup", "no |  | open the fridge", "yes | ap
 def tiny_t5_dir(tmp_path_factory):
     from transformers import T5Config, T5ForConditionalGeneration
 
-    from dialog_agent.nlu.checkpoint import save_checkpoint
+    from dialog_agent.nlu.t5.checkpoint import save_checkpoint
 
     import torch
 
@@ -46,8 +49,8 @@ def tiny_minilm_files(tmp_path_factory):
 def tiny_minilm_dir(tmp_path, tiny_minilm_files, monkeypatch):
     import torch
 
-    from dialog_agent.nlu.minilm_nlu import save_model
-    from dialog_agent.nlu.pointer import PointerConfig, PointerDecoder
+    from dialog_agent.nlu.minilm.files import save_model
+    from dialog_agent.nlu.minilm.pointer import PointerConfig, PointerDecoder
 
     monkeypatch.setattr(minilm, "package_files", lambda: tiny_minilm_files)  # load_nlu's encoder: the tiny one
     torch.manual_seed(0)

@@ -41,10 +41,10 @@ class _FakeNlu:
 
 @pytest.fixture
 def fake(monkeypatch):
-    import dialog_agent.nlu.t5 as t5
+    import dialog_agent.nlu.loading as loading
 
     nlu = _FakeNlu({s: p for s, _, p in ROWS})
-    monkeypatch.setattr(t5, "load_nlu", lambda model=None: nlu)
+    monkeypatch.setattr(loading, "load_nlu", lambda model=None: nlu)
     return nlu
 
 

@@ -6,13 +6,10 @@ import pytest
 from nlu_tiny_data import write_tiny_dataset
 
 from cli.main import main
-from dialog_agent.nlu.checkpoint import CheckpointError, read_card
-from dialog_agent.nlu.encoding import (
-    Tokenizer,
-    model_text_to_output,
-    normalize_source,
-    output_to_model_text,
-)
+from dialog_agent.nlu.errors import CheckpointError
+from dialog_agent.nlu.model_input import normalize_source
+from dialog_agent.nlu.t5.checkpoint import read_card
+from dialog_agent.nlu.t5.encoding import Tokenizer, model_text_to_output, output_to_model_text
 
 
 def test_missing_model_directory_is_a_one_line_error(tmp_path, capsys):
@@ -111,7 +108,7 @@ def _embedded_copy(tmp_path, config_change=None, card_change=None):
 def test_bad_model_configs_are_one_line_errors_before_building(tmp_path, config, card, message):
     import time
 
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
 
     directory = _embedded_copy(tmp_path, config, card)
     start = time.perf_counter()

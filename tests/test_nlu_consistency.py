@@ -109,7 +109,7 @@ def test_the_nlu_takes_the_best_hypothesis_that_fits(tmp_path):
     from nlu_tiny_data import write_tiny_dataset
 
     from cli.main import main
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
 
     data = write_tiny_dataset(tmp_path / "data")
     out = tmp_path / "model"
@@ -133,7 +133,7 @@ def test_the_nlu_mends_a_cut_short_hypothesis_before_taking_a_worse_one(tmp_path
     from nlu_tiny_data import write_tiny_dataset
 
     from cli.main import main
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
 
     data = write_tiny_dataset(tmp_path / "data")
     out = tmp_path / "model"
@@ -158,7 +158,7 @@ def test_a_fit_margin_lets_the_checks_overrule_only_an_unsure_model_and_mending_
 
     from cli.main import main
     from dialog_agent.nlu.beam import ScoredText
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
 
     data = write_tiny_dataset(tmp_path / "data")
     out = tmp_path / "model"
@@ -181,8 +181,8 @@ def test_a_fit_margin_lets_the_checks_overrule_only_an_unsure_model_and_mending_
 def test_a_card_with_a_bad_ranking_option_is_a_one_line_error():
     import pytest
 
-    from dialog_agent.nlu.checkpoint import CheckpointError
-    from dialog_agent.nlu.t5 import ranking_options
+    from dialog_agent.nlu.errors import CheckpointError
+    from dialog_agent.nlu.ranking import ranking_options
 
     assert ranking_options({"fit_margin": 2, "mend_phrases": False}) == (2.0, False)
     assert ranking_options({}, 1.0, False) == (1.0, False)

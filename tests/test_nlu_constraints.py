@@ -4,8 +4,9 @@ import pytest
 
 from nlu_tiny_data import tiny_samples
 
-from dialog_agent.nlu.constraints import SpanConstraint, SpanVocabulary
-from dialog_agent.nlu.encoding import EOS_ID, Tokenizer, normalize_source, output_to_model_text
+from dialog_agent.nlu.t5.constraints import SpanConstraint, SpanVocabulary
+from dialog_agent.nlu.model_input import normalize_source
+from dialog_agent.nlu.t5.encoding import EOS_ID, Tokenizer, output_to_model_text
 from dialog_agent.nlu_io import parse_source
 from training.tokenizer import train_tokenizer
 

@@ -46,7 +46,7 @@ def test_training_writes_a_complete_checkpoint(trained):
 
 
 def test_loaded_model_predicts_grammatical_targets(trained, data_dir):
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
     from dialog_agent.nlu_io import parse_target
 
     nlu = load_nlu(trained)
@@ -64,8 +64,8 @@ def test_loaded_model_predicts_grammatical_targets(trained, data_dir):
 def test_fast_decoder_agrees_with_hf_generate(trained, data_dir):
     import torch
 
-    from dialog_agent.nlu.encoding import normalize_source
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.model_input import normalize_source
+    from dialog_agent.nlu.loading import load_nlu
 
     nlu = load_nlu(trained)
     sources = [normalize_source(s["source"]) for s in _lines(data_dir / "train.jsonl")[:24]]
@@ -126,7 +126,7 @@ def test_existing_run_is_not_overwritten_and_resume_continues(tmp_path, data_dir
 
 def test_interrupt_saves_state_and_a_loadable_checkpoint(tmp_path, data_dir, monkeypatch):
     import training.train as train_module
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
 
     real_collate = train_module._collate
     calls = {"n": 0}
@@ -148,13 +148,13 @@ def test_interrupt_saves_state_and_a_loadable_checkpoint(tmp_path, data_dir, mon
 def test_pretrained_init_from_a_local_t5_directory(tmp_path, data_dir):
     from transformers import T5Config, T5ForConditionalGeneration
 
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
     from training.tokenizer import train_tokenizer
 
     pretrained = tmp_path / "tiny-t5"
     texts = [json.loads(line)["source"] for line in (data_dir / "train.jsonl").read_text().splitlines()]
     spiece = train_tokenizer(texts + ["carry # cup", "put cup, sink"], pretrained / "spiece.model", 300)
-    from dialog_agent.nlu.encoding import Tokenizer
+    from dialog_agent.nlu.t5.encoding import Tokenizer
 
     config = T5Config(vocab_size=Tokenizer(spiece).vocab_size, d_model=32, d_ff=64, d_kv=16, num_heads=2,
                       num_layers=2, num_decoder_layers=1, decoder_start_token_id=0, pad_token_id=0,

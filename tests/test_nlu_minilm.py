@@ -6,19 +6,14 @@ import importlib.util
 import pytest
 import torch
 
-from dialog_agent.nlu import minilm
-from dialog_agent.nlu.checkpoint import CheckpointError
-from dialog_agent.nlu.minilm import EncoderError, EncoderFiles, MiniLmEncoder, file_sha256
-from dialog_agent.nlu.minilm_nlu import (
-    MiniLmNLU,
-    PieceView,
-    SpanRule,
-    beam_search,
-    load_minilm_nlu,
-    meaning_tokens,
-    render,
-)
-from dialog_agent.nlu.pointer import SPECIAL, PointerConfig, PointerDecoder
+from dialog_agent.nlu.minilm import encoder as minilm
+from dialog_agent.nlu.errors import CheckpointError
+from dialog_agent.nlu.minilm.encoder import EncoderError, EncoderFiles, MiniLmEncoder, file_sha256
+from dialog_agent.nlu.minilm.files import load_minilm_nlu
+from dialog_agent.nlu.minilm.model import MiniLmNLU
+from dialog_agent.nlu.minilm.search import beam_search
+from dialog_agent.nlu.minilm.spans import PieceView, SpanRule, meaning_tokens, render
+from dialog_agent.nlu.minilm.pointer import SPECIAL, PointerConfig, PointerDecoder
 from dialog_agent.nlu_io import parse_meaning, parse_source, verb_classes
 from tests.minilm_tiny import write_tiny_encoder
 from tests.nlu_tiny_data import tiny_samples, write_tiny_dataset
@@ -134,7 +129,7 @@ def test_trained_decoder_reads_the_tiny_set_and_loads_by_directory(tmp_path, tin
     assert (tmp_path / "cache" / "train.l1-2.000.safetensors").is_file()
     # load_nlu picks the loader by the card's kind; the encoder comes from the (here: tiny) wheel files
     monkeypatch.setattr(minilm, "package_files", lambda: tiny_files)
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
 
     nlu = load_nlu(tmp_path / "model")
     assert isinstance(nlu, MiniLmNLU)
@@ -188,7 +183,7 @@ def test_feature_cache_is_refused_for_another_dataset_and_keeps_chosen_chunks(tm
 
 @pytest.mark.skipif(importlib.util.find_spec(minilm.PACKAGE) is None, reason="MiniLM wheel not installed")
 def test_shipped_minilm_model_reads_requests_through_load_nlu():
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
     from dialog_agent.paths import EMBEDDED_MINILM_NLU_DIR
 
     nlu = load_nlu(EMBEDDED_MINILM_NLU_DIR)

@@ -50,7 +50,7 @@ from dialog_agent.scenes import demo_scene_path, list_demo_scenes
 assert list_demo_scenes() and load_scene(demo_scene_path("two_cups"))
 
 from safetensors import safe_open
-from dialog_agent.nlu.checkpoint import read_card
+from dialog_agent.nlu.t5.checkpoint import read_card
 assert EMBEDDED_NLU_DIR.resolve().is_relative_to(target)
 assert read_card(EMBEDDED_NLU_DIR)["target_field"] == "meaning"
 assert (EMBEDDED_NLU_DIR / "spiece.model").stat().st_size > 0

@@ -14,7 +14,7 @@ from nlu_tiny_data import write_tiny_dataset  # noqa: E402
 
 from cli.main import main  # noqa: E402
 from cli.progress import Progress, status, wanted  # noqa: E402
-from dialog_agent.nlu.t5 import NluPrediction  # noqa: E402
+from dialog_agent.nlu.base import NluPrediction  # noqa: E402
 from training.evaluate import evaluate  # noqa: E402
 from training.eval_data import load_eval_set
 
@@ -92,7 +92,7 @@ def test_a_terminal_gets_a_bar_that_goes_away():
 
 
 def _eval(data_dir, monkeypatch, capsys, *extra):
-    monkeypatch.setattr("dialog_agent.nlu.t5.load_nlu", lambda model=None: BatchedNLU())
+    monkeypatch.setattr("dialog_agent.nlu.loading.load_nlu", lambda model=None: BatchedNLU())
     assert main(["eval", "--data", str(data_dir), "--json", "--threads", "1", *extra]) == 0
     return capsys.readouterr()
 

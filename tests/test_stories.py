@@ -89,7 +89,7 @@ def embedded_nlu():
         pytest.skip("embedded NLU model not built yet")
     import torch
 
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
 
     threads = torch.get_num_threads()
     torch.set_num_threads(1)  # one short sentence at a time: fastest on one thread

@@ -13,7 +13,7 @@ import tempfile
 from pathlib import Path
 from typing import Iterable
 
-from dialog_agent.nlu.encoding import EOS_ID, PAD_ID, UNK_ID
+from dialog_agent.nlu.t5.encoding import EOS_ID, PAD_ID, UNK_ID
 
 
 def train_tokenizer(texts: Iterable[str], out_file: Path, vocab_size: int = 2000, seed: int = 0) -> Path:

@@ -279,7 +279,8 @@ def _claim_out_dir(options: TrainOptions) -> Path:
 
 def _model_texts(options: TrainOptions, data: _Data) -> tuple[list[str], list[str]]:
     """Training sources and targets as the model sees them."""
-    from dialog_agent.nlu.encoding import normalize_source, output_to_model_text
+    from dialog_agent.nlu.model_input import normalize_source
+    from dialog_agent.nlu.t5.encoding import output_to_model_text
 
     try:
         sources = [normalize_source(s.source, options.model_input) for s in data.train_set]
@@ -294,7 +295,7 @@ def _model_and_tokenizer(options: TrainOptions, texts: list[str], spiece: Path, 
     """A scratch model with a vocabulary trained on `texts`, or a pretrained T5 and its own.
 
     Only the main process writes `spiece`; the others wait for it."""
-    from dialog_agent.nlu.encoding import Tokenizer
+    from dialog_agent.nlu.t5.encoding import Tokenizer
     from training.tokenizer import train_tokenizer
 
     if options.init == "scratch":
@@ -400,7 +401,7 @@ class _Run:
 
     def validate(self) -> float:
         """Complete match of the final target on the fixed validation subset."""
-        from dialog_agent.nlu.t5 import T5NLU
+        from dialog_agent.nlu.t5.model import T5NLU
         from training.metrics import complete_match
 
         options, subset = self.options, self.data.val_subset
@@ -413,7 +414,7 @@ class _Run:
         return complete_match([s.target for s in subset], predictions)
 
     def save_best(self, score: float | None) -> None:
-        from dialog_agent.nlu.checkpoint import save_checkpoint
+        from dialog_agent.nlu.t5.checkpoint import save_checkpoint
 
         card = dict(self.card_base)
         card["metrics"] = {
@@ -535,7 +536,7 @@ def _evaluate_and_keep(run: _Run, progress, task) -> None:
 
 def _finish(run: _Run, stop_reason: str) -> dict:
     """Save the final state (and a checkpoint if none was validated yet); return the card."""
-    from dialog_agent.nlu.checkpoint import read_card
+    from dialog_agent.nlu.t5.checkpoint import read_card
 
     main = run.accelerator.is_main_process
     if main:

@@ -55,7 +55,7 @@ def _parser() -> argparse.ArgumentParser:
 
 def prepare(encoder, samples, cache, verbs: dict[str, int], fixed: int) -> tuple[list[int], list, list]:
     """Indices of usable samples, their piece views and their target ids."""
-    from dialog_agent.nlu.minilm_nlu import PieceView, meaning_tokens
+    from dialog_agent.nlu.minilm.spans import PieceView, meaning_tokens
     from dialog_agent.nlu_io import parse_meaning, parse_source
 
     keep, views, targets = [], [], []
@@ -105,7 +105,7 @@ class CachedNLU:
     """A MiniLmNLU whose encoder output is read from a feature cache (validation in training)."""
 
     def __new__(cls, encoder, decoder, cache, samples, views_by_source):
-        from dialog_agent.nlu.minilm_nlu import MiniLmNLU
+        from dialog_agent.nlu.minilm.model import MiniLmNLU
 
         class _Cached(MiniLmNLU):
             def encode(self, flags, utterances):
@@ -128,7 +128,7 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     import torch
 
-    from dialog_agent.nlu.minilm import EncoderError, MiniLmEncoder, package_files
+    from dialog_agent.nlu.minilm.encoder import EncoderError, MiniLmEncoder, package_files
 
     torch.set_num_threads(args.threads)
     try:
@@ -153,9 +153,11 @@ def train(args: argparse.Namespace, encoder, encoder_weights: Path, command: str
     torch.manual_seed(args.seed)
     random.seed(args.seed)
 
-    from dialog_agent.nlu.minilm import file_sha256
-    from dialog_agent.nlu.minilm_nlu import POINTER_RANKING, PieceView, save_model
-    from dialog_agent.nlu.pointer import SPECIAL, PointerConfig, PointerDecoder
+    from dialog_agent.nlu.minilm.encoder import file_sha256
+    from dialog_agent.nlu.minilm.files import save_model
+    from dialog_agent.nlu.minilm.model import POINTER_RANKING
+    from dialog_agent.nlu.minilm.spans import PieceView
+    from dialog_agent.nlu.minilm.pointer import SPECIAL, PointerConfig, PointerDecoder
     from dialog_agent.nlu_io import parse_source, verb_classes
     from training.data import read_jsonl, split_file
     from training.metrics import complete_match

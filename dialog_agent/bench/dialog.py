@@ -128,7 +128,7 @@ def _load_nlu(args: argparse.Namespace) -> tuple[Any, str]:
         return KeywordNLU(), "keyword stand-in (no model)"
     import torch
 
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
     from dialog_agent.paths import nlu_model_dir
 
     torch.set_num_threads(args.threads)

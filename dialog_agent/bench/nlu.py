@@ -29,7 +29,8 @@ from typing import Callable
 
 from dialog_agent.bench.support import BenchError, script_main
 from dialog_agent.nlu.base import NluPrediction
-from dialog_agent.nlu.encoding import SPIECE_FILE, Tokenizer, normalize_source, output_to_model_text
+from dialog_agent.nlu.model_input import normalize_source
+from dialog_agent.nlu.t5.encoding import SPIECE_FILE, Tokenizer, output_to_model_text
 from dialog_agent.paths import EMBEDDED_NLU_DIR, MODEL_HELP
 
 # The scratch T5 model's SentencePiece vocabulary counts the baselines' tokens, whichever
@@ -161,8 +162,8 @@ def run(args) -> int:
     from rich.console import Console
     from rich.table import Table
 
-    from dialog_agent.nlu.checkpoint import CheckpointError
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.errors import CheckpointError
+    from dialog_agent.nlu.loading import load_nlu
 
     torch.set_num_threads(args.threads)
     console = Console()

@@ -28,7 +28,7 @@ def _load_nlu(model_dir: str | None, threads: int = 1):
     is ~100x faster on one thread than on two busy ones (measured on the shared 2 cores)."""
     import torch
 
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
 
     torch.set_num_threads(max(1, threads))
     return load_nlu(model_dir or None)

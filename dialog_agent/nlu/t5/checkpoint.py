@@ -22,6 +22,7 @@ from typing import Any
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from dialog_agent.bounded_io import BoundedReadError, load_json, read_text
+from dialog_agent.nlu.errors import CheckpointError
 from dialog_agent.schema_errors import first_problem
 
 CARD_FILE = "model_card.json"
@@ -101,10 +102,6 @@ def check_config(raw: Any, path: Path) -> T5ConfigDoc:
         if getattr(doc, name) >= doc.vocab_size:
             raise CheckpointError(f"{path}: {name}: expected an id below vocab_size {doc.vocab_size}")
     return doc
-
-
-class CheckpointError(ValueError):
-    """A model directory that is missing, incomplete, or not an NLU checkpoint."""
 
 
 def read_card(model_dir: Path) -> dict:

@@ -1,30 +1,25 @@
-"""The T5 NLU at run time: source strings in, grammar-checked DESIGN §3 targets out.
+"""The model-independent half of an NLU: beam hypotheses in, one grounded prediction out.
 
-The model writes a meaning (`carry #`, `carry #apple`); `decision.decide` turns it into the
-final target for the source's candidate labels, so the clarification sentences are always
-exactly those of `prompts/`. Beam search returns several hypotheses: we take the best one
-that parses and fits the words (`consistency`), so a malformed or misread top hypothesis
-costs nothing when the second one is fine; a hypothesis that copied only part of a noun
-phrase is mended to the whole phrase. Only when none parses is the output reported as
-malformed (never passed on as if it were valid).
+Both model kinds (`nlu.minilm`, `nlu.t5`) write beam hypotheses as meaning strings (a direct
+T5 model: final targets); `RankedNLU` parses each source, asks the model for its beams and
+picks one: the best that parses and fits the words (`consistency`), so a malformed or
+misread top hypothesis costs nothing when the second one is fine; a hypothesis that copied
+only part of a noun phrase may be mended to the whole phrase. Only when none parses is the
+output reported as malformed (never passed on as if it were valid). `decision.decide` turns
+the meaning into the final target for the source's candidate labels, so the clarification
+sentences are always exactly those of `prompts/`.
 """
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Sequence
 
 from dialog_agent.decision import Decision, decide
 from dialog_agent.lexicon import resolve_hint
 from dialog_agent.nlu.base import NluPrediction
 from dialog_agent.nlu.beam import Hypothesis, ScoredText
-from dialog_agent.nlu.checkpoint import CheckpointError, load_t5, read_card
 from dialog_agent.nlu.consistency import MENDABLE, misfit, whole_phrases
-from dialog_agent.nlu.encoding import (
-    SPIECE_FILE,
-    Tokenizer,
-    encode_source,
-    model_text_to_output,
-)
+from dialog_agent.nlu.errors import CheckpointError
+from dialog_agent.nlu.model_input import encode_source
 from dialog_agent.nlu_io import (
     ApiCall,
     Source,
@@ -35,73 +30,40 @@ from dialog_agent.nlu_io import (
     parse_target,
 )
 
-from dialog_agent.paths import nlu_model_dir
 
-__all__ = ["NluPrediction", "T5NLU", "load_nlu"]
+class RankedNLU:
+    """Parsing, ranking, fit checks and rendering around a model's beam search.
 
+    A model kind subclasses it and supplies `_beams` (output ids and scores per source) and
+    `_hypotheses` (the same, rendered as text) plus `parameter_count`. `target_field` is what
+    the model writes (`meaning`, or `target` for a direct model), `model_input` what it reads
+    (`model_input.MODEL_INPUTS`); `fit_checks`, `fit_margin` and `mend_phrases` say how far
+    the fit checks may overrule the model's order (see `_render`)."""
 
-class T5NLU:
-    """A loaded checkpoint plus its tokenizer and fast decoder."""
-
-    def __init__(self, model, tokenizer: Tokenizer, card: dict, *, max_source_tokens: int = 128,
-                 max_output_tokens: int | None = None, span_constrained: bool | None = None,
-                 length_penalty: float | None = None, fit_checks: bool | None = None) -> None:
-        from dialog_agent.nlu.constraints import SpanVocabulary
-        from dialog_agent.nlu.fast_decode import FastT5Decoder
-
-        self.model = model.eval()
-        self.tokenizer = tokenizer
+    def __init__(self, card: dict, *, target_field: str, model_input: str, length_penalty: float,
+                 fit_checks: bool, ranking: tuple[float | None, bool]) -> None:
         self.card = card
-        self.target_field = card.get("target_field", "meaning")
-        self.model_input = card.get("model_input", "full")
-        self.max_source_tokens = max_source_tokens
+        self.target_field = target_field
+        self.model_input = model_input
         # Beam scores are summed log-probabilities / length**length_penalty.
-        self.length_penalty = float(card.get("length_penalty", 1.0) if length_penalty is None else length_penalty)
-        if span_constrained is None:
-            span_constrained = card.get("decoding", "span-constrained") == "span-constrained"
-        vocab = SpanVocabulary(tokenizer) if span_constrained and self.target_field == "meaning" else None
-        self.span_vocabulary = vocab if vocab is not None and vocab.valid else None
-        default_out = 64 if self.target_field == "target" else 32
-        self.decoder = FastT5Decoder(model, max_length=max_output_tokens or default_out)
-        # Re-rank beam hypotheses by how they fit the utterance (meaning models only).
-        self.fit_checks = self.target_field == "meaning" if fit_checks is None else fit_checks
-        self.fit_margin, self.mend_phrases = ranking_options(card)
+        self.length_penalty = length_penalty
+        self.fit_checks = fit_checks
+        self.fit_margin, self.mend_phrases = ranking
 
-    # -- raw model output --------------------------------------------------------------
+    # -- what a model kind supplies --------------------------------------------------------
     def _beams(self, normalized: Sequence[str], num_beams: int, batch_size: int,
                utterances: Sequence[str] | None = None) -> tuple[list[int], list[list[Hypothesis]]]:
-        """Per source: how many tokens the encoder read, and its beam hypotheses, best first,
-        their output ids each ending with eos (the decoder steps it took)."""
-        import torch
-
-        from dialog_agent.nlu.constraints import SpanConstraint
-        from dialog_agent.nlu.encoding import EOS_ID
-
-        ids = self.tokenizer.encode(normalized, max_length=self.max_source_tokens)
-        order = sorted(range(len(ids)), key=lambda i: len(ids[i]))
-        results: list[list[Hypothesis]] = [[] for _ in ids]
-        for start in range(0, len(order), batch_size):
-            chunk = order[start : start + batch_size]
-            width = max(len(ids[i]) for i in chunk)
-            input_ids = torch.zeros((len(chunk), width), dtype=torch.long)
-            mask = torch.zeros((len(chunk), width), dtype=torch.long)
-            for row, i in enumerate(chunk):
-                input_ids[row, : len(ids[i])] = torch.tensor(ids[i])
-                mask[row, : len(ids[i])] = 1
-            constraints = None
-            if self.span_vocabulary is not None and utterances is not None:
-                constraints = [SpanConstraint(self.span_vocabulary, utterances[i]) for i in chunk]
-            hyps = self.decoder.beam(input_ids, mask, num_beams=num_beams, constraints=constraints,
-                                     length_penalty=self.length_penalty)
-            for row, i in enumerate(chunk):
-                results[i] = [Hypothesis(list(h.tokens) + [EOS_ID], h.score) for h in hyps[row]]
-        return [len(row) for row in ids], results
+        """Per source: how many tokens the encoder read, and its beam hypotheses, best first."""
+        raise NotImplementedError
 
     def _hypotheses(self, normalized: Sequence[str], num_beams: int, batch_size: int,
                     utterances: Sequence[str] | None = None) -> list[list[ScoredText]]:
-        _, beams = self._beams(normalized, num_beams, batch_size, utterances)
-        return [[ScoredText(model_text_to_output(self.tokenizer.decode(h.tokens)), h.score) for h in row]
-                for row in beams]
+        """Per source: its beam hypotheses as scored text, best first."""
+        raise NotImplementedError
+
+    def parameter_count(self) -> int:
+        """Weights this NLU runs on per request."""
+        raise NotImplementedError
 
     def lengths(self, sources: Sequence[str], num_beams: int = 4) -> tuple[list[int], list[int]]:
         """Per source, the tokens the encoder reads and the tokens the decoder writes for its
@@ -111,10 +73,6 @@ class T5NLU:
         normalized = [encode_source(source, self.model_input) for source in parsed]
         inputs, beams = self._beams(normalized, num_beams, 32, [source.utterance for source in parsed])
         return inputs, [len(row[0].tokens) if row else 0 for row in beams]
-
-    def parameter_count(self) -> int:
-        """Weights this NLU runs on per request (all of them, encoder and decoder)."""
-        return sum(p.numel() for p in self.model.parameters())
 
     # -- public API ---------------------------------------------------------------------
     def predict_detailed(self, sources: Sequence[str], num_beams: int = 4, batch_size: int = 32) -> list[NluPrediction]:
@@ -237,23 +195,3 @@ def ranking_options(card: dict, margin: float | None = None, mend: bool = True) 
     if not isinstance(mend, bool):
         raise CheckpointError(f"model card: mend_phrases must be true or false, not {mend!r}")
     return (None if margin is None else float(margin)), mend
-
-
-def load_nlu(model_dir: str | Path | None = None) -> T5NLU:
-    """Load a checkpoint directory, or an embedded model by name (None: the default, see
-    `paths.DEFAULT_MODEL`). Raises CheckpointError.
-
-    A directory whose card says `dialog-agent-minilm-nlu` loads as a `MiniLmNLU` (same
-    interface): the model kind is chosen by the directory's card."""
-    directory = nlu_model_dir(model_dir)
-    from dialog_agent.nlu.minilm_nlu import is_minilm_dir, load_minilm_nlu
-
-    if is_minilm_dir(directory):  # a MiniLM encoder + pointer decoder directory
-        return load_minilm_nlu(directory)
-    card = read_card(directory)
-    model = load_t5(directory)
-    try:
-        tokenizer = Tokenizer(directory / SPIECE_FILE)
-    except (ValueError, RuntimeError, OSError) as error:
-        raise CheckpointError(f"{directory / SPIECE_FILE}: unusable tokenizer ({error})") from None
-    return T5NLU(model, tokenizer, card)

@@ -18,8 +18,8 @@ import torch
 import torch.nn.functional as F
 
 from dialog_agent.nlu.beam import Hypothesis, next_beams
-from dialog_agent.nlu.constraints import masks_for
-from dialog_agent.nlu.encoding import EOS_ID, PAD_ID
+from dialog_agent.nlu.t5.constraints import masks_for
+from dialog_agent.nlu.t5.encoding import EOS_ID, PAD_ID
 
 
 def _transposed(module) -> torch.Tensor:

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import torch
 
-from dialog_agent.nlu.encoding import EOS_ID, Tokenizer
+from dialog_agent.nlu.t5.encoding import EOS_ID, Tokenizer
 
 
 class SpanVocabulary:

@@ -1,8 +1,6 @@
-"""What the T5 model reads and writes, as text and as token ids.
+"""What the T5 model reads and writes as token ids, and the text form of what it writes.
 
-The model sees a *normalized* source (canonical separators, utterance lower-cased: a person
-typing "Bring me THAT" means the same as "bring me that", and a lower-cased vocabulary is
-smaller and generalises better) and writes the meaning with `#` split off its hint noun
+The model reads a normalized source (`nlu.model_input`) and writes the meaning with `#` split off its hint noun
 (`carry # apple`), so that "apple" after `#` is the same token as "apple" in the utterance and
 the model can copy nouns it never saw after a `#`.
 
@@ -15,7 +13,6 @@ import re
 from pathlib import Path
 from typing import Sequence
 
-from dialog_agent.nlu_io import Source, parse_source
 
 PAD_ID = 0
 EOS_ID = 1
@@ -24,28 +21,6 @@ SPIECE_FILE = "spiece.model"
 
 _HASH_GLUED = re.compile(r"#(?=[^\s,])")
 _HASH_SPACED = re.compile(r"#\s+(?=[^\s,])")
-
-
-MODEL_INPUTS = ("no-labels", "full")
-
-
-def normalize_source(text: str, model_input: str = "full") -> str:
-    """Canonical, lower-cased `p | o1, o2 | utterance` (raises SourceFormatError)."""
-    return encode_source(parse_source(text), model_input)
-
-
-def encode_source(source: Source, model_input: str = "full") -> str:
-    """The model's input text for a parsed source: `p | o1, o2 | utterance`, lower-cased.
-
-    With `model_input="no-labels"` the candidate labels are left out (`p | utterance`): the
-    meaning does not depend on them (`decide` uses them afterwards), and a model that never
-    sees them cannot copy a distractor label into its output."""
-    flag = "yes" if source.pointing else "no"
-    if model_input == "no-labels":
-        return f"{flag} | {source.utterance.lower()}"
-    if model_input != "full":
-        raise ValueError(f"unknown model input format {model_input!r} (expected one of {MODEL_INPUTS})")
-    return f"{flag} | {', '.join(source.labels)} | {source.utterance.lower()}"
 
 
 def output_to_model_text(text: str) -> str:

@@ -1,0 +1,53 @@
+"""Span-constrained beam search over the pointer decoder (one encoder pass per batch)."""
+from __future__ import annotations
+
+import torch
+
+from dialog_agent.nlu.beam import NEG_INF, Hypothesis, next_beams
+from dialog_agent.nlu.minilm.pointer import END, START, PointerDecoder
+from dialog_agent.nlu.minilm.spans import SpanRule
+
+
+def beam_search(decoder: PointerDecoder, features: torch.Tensor, mask: torch.Tensor, rules: list[SpanRule],
+                num_beams: int = 4, length_penalty: float = 1.0) -> list[list[Hypothesis]]:
+    """Per row, up to `num_beams` finished hypotheses (output ids after START, ending with
+    END), best first."""
+    k = max(1, num_beams)
+    batch = features.shape[0]
+    copyable = torch.zeros(mask.shape, dtype=torch.bool)
+    for row, rule in enumerate(rules):
+        for j in range(min(len(rule.view.spans), mask.shape[1])):
+            copyable[row, j] = rule.view.is_piece(j)
+    state = decoder.expand(decoder.encode(features, mask, copyable), k)
+    width = decoder.config.fixed + features.shape[1]
+    caches = [[] for _ in decoder.blocks]
+    tokens = torch.full((batch * k,), START, dtype=torch.long)
+    scores = torch.full((batch, k), NEG_INF)
+    scores[:, 0] = 0.0
+    histories: list[list[int]] = [[] for _ in range(batch * k)]
+    finished: list[list[Hypothesis]] = [[] for _ in range(batch)]
+    open_rows = [True] * batch
+    for position in range(decoder.config.max_length):
+        logp = decoder.step(tokens, position, state, caches)
+        allowed = torch.full((batch * k, width), NEG_INF)
+        live = scores.view(-1).tolist()
+        for row in range(batch * k):
+            if open_rows[row // k] and live[row] > NEG_INF:  # dead beams hold filler tokens
+                allowed[row, rules[row // k].allowed(histories[row])] = 0.0
+        total = (scores.view(-1, 1) + logp + allowed).view(batch, k * width)
+        top_scores, top_index = total.topk(2 * k, dim=1)
+        step = next_beams(top_scores.tolist(), top_index.tolist(), width, k, END, END, open_rows)
+        for b, row, score in step.ended:
+            finished[b].append(Hypothesis(histories[row] + [END], score / (position + 1) ** length_penalty))
+        for b in range(batch):
+            if len(finished[b]) >= k:
+                open_rows[b] = False
+        if not any(open_rows):
+            break
+        index = torch.tensor(step.rows)
+        tokens = torch.tensor(step.tokens)
+        scores = torch.tensor(step.scores).view(batch, k)
+        histories = [histories[r] + [t] for r, t in zip(step.rows, step.tokens)]
+        for cache in caches:
+            cache[:] = [c.index_select(0, index) for c in cache]
+    return [sorted(row, key=lambda h: h.score, reverse=True)[:k] for row in finished]
