@@ -1,4 +1,5 @@
-"""`dialog-agent train --data DIR --out DIR`: train the T5 NLU (see training/train.py).
+"""`dialog-agent train --kind minilm|t5 --data DIR --out DIR`: the one trainer of both NLU kinds
+(training/train_minilm.py: the default MiniLM pointer decoder; training/train.py: the scratch T5).
 
 The flags are the fields of `training.options.TrainOptions` (one place for each option, its
 default, help and checks); only `--paper-recipe`, a preset of several of them, is added here.
@@ -13,14 +14,16 @@ from training.options import (OptionsHelpFormatter, TrainError, add_option_argum
 def register(subparsers) -> None:
     parser = subparsers.add_parser(
         "train",
-        help="train the T5 NLU on a generated dataset",
-        description="Train T5 on DIR/train.jsonl, validate on DIR/validation.jsonl, keep the best "
-        "checkpoint (safetensors + spiece.model + config.json + model_card.json) in --out.",
+        help="train an NLU (MiniLM pointer decoder or scratch T5) on a generated dataset",
+        description="Train on DIR/train.jsonl, validate on DIR/validation.jsonl, keep the best model in "
+        "--out: --kind minilm (default) a pointer decoder on the frozen MiniLM encoder (config.json + "
+        "decoder.safetensors + model_card.json), --kind t5 a T5 checkpoint (safetensors + spiece.model + "
+        "config.json + model_card.json).",
         formatter_class=OptionsHelpFormatter,
     )
     add_option_arguments(parser)
     parser.add_argument("--paper-recipe", action="store_true",
-                        help="Adam, lr 2.5e-4, batch 32, embeddings + first two encoder blocks frozen")
+                        help="--kind t5: Adam, lr 2.5e-4, batch 32, embeddings + first two encoder blocks frozen")
     parser.set_defaults(func=run)
 
 
@@ -43,6 +46,10 @@ def run(args) -> int:
         check_options(options)
     except TrainError as error:
         raise CliError(str(error)) from None
+    if args.paper_recipe and options.kind != "t5":
+        raise CliError("--paper-recipe is an option of --kind t5 only")
+    if options.kind == "minilm":
+        return _train_minilm(options)
     from rich.console import Console
 
     from dialog_agent.nlu.errors import CheckpointError
@@ -67,4 +74,16 @@ def run(args) -> int:
         f"done ({card.get('stop_reason')}): best validation complete match "
         f"{metrics.get('validation_subset_complete')}% at step {card.get('step')}, checkpoint in {args.out}"
     )
+    return 0
+
+
+def _train_minilm(options) -> int:
+    from training.data import DataError
+    from training.options import command_line
+    from training.train_minilm import train
+
+    try:
+        train(options, command_line(options))  # reports its progress and the model written
+    except (DataError, TrainError, ValueError, OSError) as error:
+        raise CliError(str(error)) from None
     return 0

@@ -45,16 +45,18 @@ def test_non_t5_config_is_refused(tmp_path, capsys):
     assert "model_type is 'bert'" in capsys.readouterr().err
 
 
-def test_data_directory_without_dataset(tmp_path, capsys):
-    assert main(["train", "--data", str(tmp_path), "--out", str(tmp_path / "m"), "--no-progress"]) == 2
+@pytest.mark.parametrize("kind", ["minilm", "t5"])
+def test_data_directory_without_dataset(tmp_path, capsys, kind):
+    assert main(["train", "--kind", kind, "--data", str(tmp_path), "--out", str(tmp_path / "m"), "--no-progress"]) == 2
     assert "train.jsonl" in capsys.readouterr().err
 
 
-def test_bad_dataset_line_is_named(tmp_path, capsys):
+@pytest.mark.parametrize("kind", ["minilm", "t5"])
+def test_bad_dataset_line_is_named(tmp_path, capsys, kind):
     data = write_tiny_dataset(tmp_path / "data")
     with (data / "train.jsonl").open("a") as handle:
         handle.write('{"source": "no |  | x", "meaning": ""}\n')
-    assert main(["train", "--data", str(data), "--out", str(tmp_path / "m"), "--no-progress"]) == 2
+    assert main(["train", "--kind", kind, "--data", str(data), "--out", str(tmp_path / "m"), "--no-progress"]) == 2
     assert "train.jsonl:73" in capsys.readouterr().err
 
 

@@ -12,7 +12,7 @@ from nlu_tiny_data import write_tiny_dataset
 
 from cli.main import main
 
-TINY = ["--d-model", "64", "--d-ff", "128", "--heads", "2", "--encoder-layers", "2", "--decoder-layers", "2",
+TINY = ["--kind", "t5", "--d-model", "64", "--d-ff", "128", "--heads", "2", "--encoder-layers", "2", "--decoder-layers", "2",
         "--vocab-size", "450", "--batch-size", "16", "--lr", "3e-3", "--dropout", "0", "--warmup-steps", "30",
         "--threads", "1", "--no-progress"]
 
@@ -161,7 +161,7 @@ def test_pretrained_init_from_a_local_t5_directory(tmp_path, data_dir):
                       eos_token_id=1)
     T5ForConditionalGeneration(config).save_pretrained(pretrained)
     out = tmp_path / "finetuned"
-    assert main(["train", "--data", str(data_dir), "--out", str(out), "--init", str(pretrained), "--max-steps", "6",
+    assert main(["train", "--kind", "t5", "--data", str(data_dir), "--out", str(out), "--init", str(pretrained), "--max-steps", "6",
                  "--eval-every", "3", "--paper-recipe", "--threads", "1", "--no-progress"]) == 0
     card = json.loads((out / "model_card.json").read_text())
     assert card["init"] == str(pretrained)
@@ -182,7 +182,7 @@ def test_hub_name_without_a_reachable_hub_fails_fast_with_a_clear_error(tmp_path
     for key, value in env.items():
         monkeypatch.setenv(key, value)
     started = time.monotonic()
-    code = main(["train", "--data", str(data_dir), "--out", str(tmp_path / "out"), "--init", "t5-small",
+    code = main(["train", "--data", str(data_dir), "--out", str(tmp_path / "out"), "--kind", "t5", "--init", "t5-small",
                  "--max-steps", "2", "--threads", "1", "--no-progress"])
     assert code != 0
     assert time.monotonic() - started < 30

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import importlib.util
+import json
 
 import pytest
 import torch
@@ -112,23 +113,27 @@ def test_constrained_beam_writes_only_verbs_and_spans_said(tiny_encoder):
                 assert not arg.lstrip("#") or f" {arg.lstrip('#')} " in f" {utterance} "  # whole words
 
 
-def _train_tiny(tmp_path, encoder, files):
-    from training.train_minilm import _parser, train
+def _train_tiny(tmp_path, files, monkeypatch):
+    """`dialog-agent train --kind minilm` on the tiny set, the encoder from the (tiny) wheel files."""
+    from cli.main import main
 
+    monkeypatch.setattr(minilm, "package_files", lambda: files)
     data = write_tiny_dataset(tmp_path / "data")
-    args = _parser().parse_args([
-        "--data", str(data), "--out", str(tmp_path / "model"), "--cache-dir", str(tmp_path / "cache"),
-        "--max-steps", "150", "--eval-every", "150", "--batch-size", "24", "--d-model", "32", "--d-ff", "64",
-        "--heads", "2", "--warmup-steps", "10", "--dropout", "0", "--lr", "3e-3", "--layers", "1,2"])
-    return train(args, encoder, files.weights, "test")
+    assert main([
+        "train", "--kind", "minilm", "--data", str(data), "--out", str(tmp_path / "model"),
+        "--cache-dir", str(tmp_path / "cache"), "--max-steps", "150", "--eval-every", "150",
+        "--batch-size", "24", "--d-model", "32", "--d-ff", "64", "--heads", "2", "--warmup-steps", "10",
+        "--dropout", "0", "--lr", "3e-3", "--feature-layers", "1,2"]) == 0
+    return json.loads((tmp_path / "model" / "model_card.json").read_text(encoding="utf-8"))
 
 
 def test_trained_decoder_reads_the_tiny_set_and_loads_by_directory(tmp_path, tiny_files, tiny_encoder, monkeypatch):
-    card = _train_tiny(tmp_path, tiny_encoder, tiny_files)
+    card = _train_tiny(tmp_path, tiny_files, monkeypatch)
     assert card["validation_subset_complete"] >= 80.0
+    assert card["train_command"].startswith("dialog-agent train --kind minilm --data ")
+    assert card["options"]["feature_layers"] == "1,2" and card["encoder_layers"] == [1, 2]
     assert (tmp_path / "cache" / "train.l1-2.000.safetensors").is_file()
     # load_nlu picks the loader by the card's kind; the encoder comes from the (here: tiny) wheel files
-    monkeypatch.setattr(minilm, "package_files", lambda: tiny_files)
     from dialog_agent.nlu.loading import load_nlu
 
     nlu = load_nlu(tmp_path / "model")

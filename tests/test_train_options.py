@@ -28,11 +28,38 @@ def test_every_option_has_a_flag_in_the_help(capsys):
 
 
 def test_renamed_and_inverted_flags_reach_their_fields():
-    options = _parse(["--data", "d", "--out", "o", "--heads", "2", "--ff-proj", "gated-gelu",
+    options = _parse(["--kind", "t5", "--data", "d", "--out", "o", "--heads", "2", "--ff-proj", "gated-gelu",
                       "--no-progress", "--resume", "--target-field", "target"])
     assert options.num_heads == 2 and options.feed_forward_proj == "gated-gelu"
     assert options.progress is False and options.resume is True
     assert options.model_input == "full"  # what the full targets need, unless said otherwise
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--vocab-size", "500"], "--vocab-size is an option of --kind t5 only (this run is --kind minilm)"),
+    (["--kind", "t5", "--cache-dir", "c"], "--cache-dir is an option of --kind minilm only (this run is --kind t5)"),
+    (["--paper-recipe"], "--paper-recipe is an option of --kind t5 only"),
+])
+def test_an_option_of_the_other_kind_is_one_line_naming_the_flag(tmp_path, capsys, argv, message):
+    out = tmp_path / "model"
+    assert main(["train", "--data", str(tmp_path), "--out", str(out), *argv]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1
+    assert not out.exists()
+
+
+def test_each_kind_fills_in_its_own_defaults():
+    minilm, t5 = _parse(["--data", "d", "--out", "o"]), _parse(["--kind", "t5", "--data", "d", "--out", "o"])
+    assert (minilm.kind, minilm.batch_size, minilm.decoder_layers, minilm.eval_beams) == ("minilm", 128, 2, 4)
+    assert (t5.batch_size, t5.decoder_layers, t5.eval_beams, t5.max_minutes) == (32, 3, 1, None)
+    assert _parse(["--data", "d", "--out", "o", "--batch-size", "8"]).batch_size == 8
+
+
+def test_the_recorded_command_names_only_what_differs_from_the_defaults():
+    from training.options import command_line
+
+    options = _parse(["--data", "d", "--out", "o", "--lr", "3e-3", "--cached-only", "--batch-size", "128"])
+    assert command_line(options) == "dialog-agent train --kind minilm --data d --out o --cached-only --lr 0.003"
 
 
 @pytest.mark.parametrize("argv, message", [
@@ -44,7 +71,7 @@ def test_renamed_and_inverted_flags_reach_their_fields():
 ])
 def test_an_option_out_of_range_is_one_line_naming_the_flag(tmp_path, capsys, argv, message):
     out = tmp_path / "model"
-    assert main(["train", "--data", str(tmp_path), "--out", str(out), *argv]) == 2
+    assert main(["train", "--kind", "t5", "--data", str(tmp_path), "--out", str(out), *argv]) == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1
     assert not out.exists()  # nothing was started

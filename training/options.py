@@ -1,9 +1,12 @@
-"""The training options, declared once: the `TrainOptions` dataclass is the CLI too.
+"""The training options of both model kinds, declared once: the `TrainOptions` dataclass is the CLI too.
 
-Each field carries its command-line flag, help, group and checks in its metadata, so
-`dialog-agent train --help` lists every option with its default, `options_from_args` builds
-the dataclass from the parsed flags without a field-by-field copy, and `check_options` gives
-API callers the same one-line errors as the CLI.
+Each field carries its command-line flag, help, group, checks and the model kinds it applies
+to (`--kind minilm`, the default NLU's pointer decoder on the frozen encoder; `--kind t5`, the
+scratch T5) in its metadata, so `dialog-agent train --help` lists every option with its
+default, `options_from_args` builds the dataclass from the parsed flags without a
+field-by-field copy, and `check_options` gives API callers the same one-line errors as the
+CLI. Where the two kinds want different defaults the field defaults to None and
+`KIND_DEFAULTS` fills it in.
 """
 from __future__ import annotations
 
@@ -11,10 +14,21 @@ import argparse
 import typing
 from dataclasses import MISSING, Field, dataclass, field, fields
 
-ARCHITECTURE = "scratch architecture"
+KINDS = ("minilm", "t5")
+ARCHITECTURE = "architecture"
+MINILM = "minilm pointer decoder (--kind minilm)"
 OPTIMISATION = "optimisation"
 VALIDATION = "validation"
 FEED_FORWARD = ("relu", "gelu", "gated-gelu", "gated-silu")
+T5_ONLY = ("t5",)
+MINILM_ONLY = ("minilm",)
+# Per kind, the defaults of the fields that default to None (None there: no limit / torch's own).
+KIND_DEFAULTS = {
+    "minilm": {"batch_size": 128, "decoder_layers": 2, "eval_samples": 600, "eval_beams": 4,
+               "max_minutes": 30.0, "threads": 1},
+    "t5": {"batch_size": 32, "decoder_layers": 3, "eval_samples": 1000, "eval_beams": 1,
+           "max_minutes": None, "threads": None},
+}
 
 
 class TrainError(ValueError):
@@ -24,77 +38,104 @@ class TrainError(ValueError):
 def option(default=MISSING, help: str | None = None, *, flag: str | None = None,
            group: str | None = None, choices: tuple[str, ...] | None = None,
            allowed: tuple[str, ...] | None = None, at_least: int | None = None,
-           why: str | None = None, positive: bool = False) -> Field:
+           why: str | None = None, positive: bool = False, kinds: tuple[str, ...] = KINDS) -> Field:
     """A `TrainOptions` field and how the CLI shows and checks it.
 
-    `choices` are enforced by argparse; `allowed`, `at_least` (with `why` in the message) and
-    `positive` by `check_options`, so a wrong value is one line naming the flag.
+    `choices` are enforced by argparse; `allowed`, `at_least` (with `why` in the message),
+    `positive` and `kinds` (the model kinds that read it: setting it for another is an
+    error, not a silent no-op) by `check_options`, so a wrong value is one line naming the flag.
     """
     metadata = {"help": help, "flag": flag, "group": group, "choices": choices, "allowed": allowed,
-                "at_least": at_least, "why": why, "positive": positive}
+                "at_least": at_least, "why": why, "positive": positive, "kinds": kinds}
     return field(default=default, metadata=metadata)
 
 
 @dataclass
 class TrainOptions:
     data: str = option(help="dataset directory (train.jsonl, validation.jsonl)")
-    out: str = option(help="output checkpoint directory")
+    out: str = option(help="output model directory")
+    kind: str = option("minilm", "the model kind: 'minilm' (frozen MiniLM encoder + pointer decoder, "
+                       "the default NLU) or 't5' (compact T5 from scratch, or a fine-tuned pretrained T5)",
+                       choices=KINDS)
     init: str = option("scratch", "'scratch' (compact config, own vocabulary) or a pretrained T5 "
-                       "name/directory")
+                       "name/directory", kinds=T5_ONLY)
     target_field: str = option("meaning", "train on the short meaning (rendered by code) or the "
-                               "full target", choices=("meaning", "target"))
+                               "full target", choices=("meaning", "target"), kinds=T5_ONLY)
     # None: from target_field ("no-labels" with meaning, "full" with target)
     model_input: str | None = option(None, "what the model reads: 'p | utterance' (default with "
                                      "meaning) or the full source 'p | labels | utterance' "
                                      "(default and required with --target-field target)",
-                                     choices=("no-labels", "full"))
-    # compact scratch architecture
+                                     choices=("no-labels", "full"), kinds=T5_ONLY)
+    # architecture (of the scratch T5, or of the pointer decoder)
     d_model: int = option(256, "hidden size", group=ARCHITECTURE, at_least=1)
     d_ff: int = option(1024, "feed-forward size", group=ARCHITECTURE, at_least=1)
     num_heads: int = option(4, "attention heads", flag="--heads", group=ARCHITECTURE, at_least=1)
-    encoder_layers: int = option(4, "encoder blocks", group=ARCHITECTURE, at_least=1)
-    decoder_layers: int = option(3, "decoder blocks", group=ARCHITECTURE, at_least=1)
+    encoder_layers: int = option(4, "encoder blocks", group=ARCHITECTURE, at_least=1, kinds=T5_ONLY)
+    decoder_layers: int | None = option(None, "decoder blocks (default 2 minilm, 3 t5)",
+                                        group=ARCHITECTURE, at_least=1)
     vocab_size: int = option(2000, "sentencepiece vocabulary size", group=ARCHITECTURE,
-                             at_least=300, why="byte fallback needs 256 pieces")
+                             at_least=300, why="byte fallback needs 256 pieces", kinds=T5_ONLY)
     dropout: float = option(0.1, "dropout rate", group=ARCHITECTURE)
     feed_forward_proj: str = option("relu", "relu or gated-gelu", flag="--ff-proj",
-                                    group=ARCHITECTURE, allowed=FEED_FORWARD)
+                                    group=ARCHITECTURE, allowed=FEED_FORWARD, kinds=T5_ONLY)
+    # the pointer decoder on the frozen encoder
+    feature_layers: str = option("3,6", "MiniLM hidden layers to concatenate (0 = embeddings)",
+                                 group=MINILM, kinds=MINILM_ONLY)
+    adapter_layers: int = option(1, "adapter blocks over the encoder features", group=MINILM,
+                                 kinds=MINILM_ONLY)
+    cache_dir: str = option("/tmp/minilm-cache", "feature cache directory", group=MINILM,
+                            kinds=MINILM_ONLY)
+    cached_only: bool = option(False, "train on the training chunks already cached (do not encode "
+                               "the rest); chunks finished meanwhile by another process join at each "
+                               "epoch", group=MINILM, kinds=MINILM_ONLY)
+    train_chunks: str | None = option(None, "train on these cache chunks only, e.g. 0-23,25 (each "
+                                      "2,048 samples of a fixed shuffle)", group=MINILM, kinds=MINILM_ONLY)
+    cache_only: str | None = option(None, "only encode training chunk K, K+N, K+2N, ... (run N such "
+                                    "processes side by side) and exit; K/N", group=MINILM,
+                                    kinds=MINILM_ONLY)
     # optimisation
-    optimizer: str = option("adamw", "optimizer", group=OPTIMISATION, choices=("adamw", "adam"))
-    lr: float | None = option(None, "default 1e-3 scratch, 2.5e-4 pretrained", group=OPTIMISATION,
-                              positive=True)
+    optimizer: str = option("adamw", "optimizer", group=OPTIMISATION, choices=("adamw", "adam"),
+                            kinds=T5_ONLY)
+    lr: float | None = option(None, "default 1e-3 scratch T5 and minilm, 2.5e-4 pretrained T5",
+                              group=OPTIMISATION, positive=True)
     weight_decay: float = option(0.01, "AdamW weight decay", group=OPTIMISATION)
-    batch_size: int = option(32, "samples per step and process", group=OPTIMISATION, at_least=1)
+    batch_size: int | None = option(None, "samples per step and process (default 128 minilm, 32 t5)",
+                                    group=OPTIMISATION, at_least=1)
     warmup_steps: int = option(300, "steps of linear warm-up", group=OPTIMISATION)
     schedule: str = option("cosine", "decay after the warm-up", group=OPTIMISATION,
-                           choices=("cosine", "linear", "constant"))
+                           choices=("cosine", "linear", "constant"), kinds=T5_ONLY)
     min_lr_ratio: float = option(0.05, "the decay's floor, as a share of --lr", group=OPTIMISATION)
     epochs: float = option(10.0, "passes over the training set (unless --max-steps)",
-                           group=OPTIMISATION)
-    max_steps: int | None = option(None, "optimizer steps (None: from --epochs)",
+                           group=OPTIMISATION, kinds=T5_ONLY)
+    max_steps: int | None = option(None, "optimizer steps (None: from --epochs, or the time budget)",
                                    group=OPTIMISATION)
-    max_minutes: float | None = option(None, "training time budget", group=OPTIMISATION,
-                                       positive=True)
+    max_minutes: float | None = option(None, "training time budget (default 30 minilm, none t5)",
+                                       group=OPTIMISATION, positive=True)
     freeze_embeddings: bool = option(False, "do not train the shared embeddings",
-                                     group=OPTIMISATION)
+                                     group=OPTIMISATION, kinds=T5_ONLY)
     freeze_encoder_blocks: int = option(0, "do not train the first N encoder blocks",
-                                        group=OPTIMISATION)
+                                        group=OPTIMISATION, kinds=T5_ONLY)
     grad_clip: float = option(1.0, "gradient norm clip (0: none)", group=OPTIMISATION)
     # validation
     eval_every: int = option(500, "validate every N steps", group=VALIDATION, at_least=1)
-    eval_samples: int = option(1000, "fixed validation subset size", group=VALIDATION, at_least=1)
-    eval_beams: int = option(1, "beam size of the validation", group=VALIDATION, at_least=1)
+    eval_samples: int | None = option(None, "fixed validation subset size (default 600 minilm, 1000 t5)",
+                                      group=VALIDATION, at_least=1)
+    eval_beams: int | None = option(None, "beam size of the validation (default 4 minilm, 1 t5)",
+                                    group=VALIDATION, at_least=1)
     seed: int = option(0, "seed of the tokenizer, initialisation, batches and validation subset")
-    limit_train: int | None = option(None, "use only the first N training samples")
-    max_source_tokens: int = option(128, "source tokens kept per sample")
-    max_target_tokens: int = option(64, "target tokens kept per sample")
-    threads: int | None = option(None, "torch CPU threads")
-    resume: bool = option(False, "continue the run saved in --out")
+    limit_train: int | None = option(None, "use only the first N training samples", kinds=T5_ONLY)
+    max_source_tokens: int = option(128, "source tokens kept per sample", kinds=T5_ONLY)
+    max_target_tokens: int = option(64, "target tokens kept per sample", kinds=T5_ONLY)
+    threads: int | None = option(None, "torch CPU threads (default 1 minilm, torch's own t5)")
+    resume: bool = option(False, "continue the run saved in --out", kinds=T5_ONLY)
     progress: bool = option(True, "no progress bar (log file only)", flag="--no-progress")
 
     def __post_init__(self) -> None:
-        if self.model_input is None:
+        if self.model_input is None and self.kind == "t5":  # the pointer decoder reads no labels
             self.model_input = "no-labels" if self.target_field == "meaning" else "full"
+        for name, default in KIND_DEFAULTS.get(self.kind, {}).items():
+            if getattr(self, name) is None:
+                setattr(self, name, default)
 
     def resolved_lr(self) -> float:
         if self.lr is not None:
@@ -162,10 +203,39 @@ def options_from_args(args: argparse.Namespace) -> TrainOptions:
     return TrainOptions(**{item.name: getattr(args, item.name) for item in fields(TrainOptions)})
 
 
+def recorded_options(options: TrainOptions) -> dict:
+    """The options a model card records: those its kind reads (the progress bar aside)."""
+    return {item.name: getattr(options, item.name) for item in fields(options)
+            if options.kind in item.metadata["kinds"] and item.name != "progress"}
+
+
+def command_line(options: TrainOptions) -> str:
+    """`dialog-agent train ...` with the flags that differ from their defaults: what rebuilds
+    the run, whatever way it was started (CLI, API, torchrun)."""
+    import shlex
+
+    parts = ["dialog-agent", "train", "--kind", options.kind, "--data", str(options.data), "--out", str(options.out)]
+    resolved = TrainOptions(data=options.data, out=options.out, kind=options.kind)
+    for item in fields(options):
+        value = getattr(options, item.name)
+        if item.name in ("kind", "data", "out") or value == getattr(resolved, item.name):
+            continue
+        if isinstance(value, bool):
+            parts.append(flag_of(item))
+        else:
+            parts += [flag_of(item), str(value)]
+    return " ".join(shlex.quote(part) for part in parts)
+
+
 def check_options(options: TrainOptions) -> None:
-    """Raise a `TrainError` naming the flag of the first option out of its range."""
+    """Raise a `TrainError` naming the flag of the first option out of its range, or set for
+    a model kind that does not read it."""
     for item in fields(options):
         meta, value, flag = item.metadata, getattr(options, item.name), flag_of(item)
+        if options.kind not in meta["kinds"] and value != item.default:
+            raise TrainError(f"{flag} is an option of --kind {meta['kinds'][0]} only (this run is --kind {options.kind})")
+        if value is None and item.default is None:
+            continue
         if meta["at_least"] is not None and value < meta["at_least"]:
             why = f" ({meta['why']})" if meta["why"] else ""
             raise TrainError(f"{flag} must be at least {meta['at_least']}{why}")

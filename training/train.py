@@ -21,11 +21,11 @@ import json
 import math
 import random
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from pathlib import Path
 
 from training.data import DataError, dataset_metadata, file_sha256, read_jsonl, split_file
-from training.options import TrainError, TrainOptions, check_options, paper_recipe  # noqa: F401 (re-exported)
+from training.options import TrainError, TrainOptions, check_options, paper_recipe, recorded_options  # noqa: F401 (re-exported)
 
 STATE_DIR = "train_state"
 LOG_FILE = "train_log.jsonl"
@@ -357,7 +357,7 @@ def _card_base(options: TrainOptions, data: _Data, accelerator) -> dict:
         "decoding": "span-constrained" if options.target_field == "meaning" else "free",
         "length_penalty": 1.0,
         "init": options.init,
-        "options": {k: v for k, v in asdict(options).items() if k != "progress"},
+        "options": recorded_options(options),
         "data": {
             "path": str(data.path),
             "train_file": data.train_file.name,

@@ -155,32 +155,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", default=None, help="also write the numbers to this JSON file")
 
 
-def run(args) -> int:
-    import json
-
-    import torch
-    from rich.console import Console
-    from rich.table import Table
-
+def _load(model: str | None):
     from dialog_agent.nlu.errors import CheckpointError
     from dialog_agent.nlu.loading import load_nlu
 
-    torch.set_num_threads(args.threads)
-    console = Console()
     try:
-        nlu = load_nlu(args.model)
+        return load_nlu(model)
     except CheckpointError as error:
         raise BenchError(str(error)) from None
-    params = nlu.parameter_count()
-    console.print(f"threads {torch.get_num_threads()}, {len(SOURCES)} utterances, torch {torch.__version__}")
-    ours, predictions = bench_embedded(nlu, SOURCES, repeats=2 if args.quick else 5)
-    own_in, own_out = nlu.lengths(SOURCES, num_beams=4)
-    in_lengths, out_lengths, target_lengths = t5_lengths(SOURCES, predictions)
-    console.print(f"{type(nlu).__name__} done: its own input tokens mean {statistics.mean(own_in):.1f}, "
-                  f"output tokens mean {statistics.mean(own_out):.1f}; T5 baselines: input "
-                  f"{statistics.mean(in_lengths):.1f}, output {statistics.mean(out_lengths):.1f}, "
-                  f"full target {statistics.mean(target_lengths):.1f}")
-    rows = [("ours" if args.model is None else Path(args.model).name, params, ours)]
+
+
+def _baselines(args, nlu, lengths: tuple[list[int], list[int], list[int]], console) -> tuple[list, dict[str, float]]:
+    """The t5 architectures' rows, and ours' beam-4 p95 timed beside each of them."""
+    in_lengths, out_lengths, target_lengths = lengths
+    rows = []
     beside: dict[str, list[float]] = {}  # ours' beam-4 times taken between a baseline's runs
 
     def timer(name: str) -> Callable[[], None]:
@@ -200,7 +188,11 @@ def run(args) -> int:
                               between=timer("t5-large full"))
         rows.append(("t5-large full", full["params"], full))
         console.print("t5-large done")
-    ours_beside = {name: _percentile(times, 0.95) for name, times in beside.items()}
+    return rows, {name: _percentile(times, 0.95) for name, times in beside.items()}
+
+
+def _latency_table(rows: list, ours: dict, ours_beside: dict[str, float]):
+    from rich.table import Table
 
     table = Table(title="NLU latency per utterance (ms) and batch throughput (utterances/s)")
     for column in ("model", "params", "greedy p50", "greedy p95", "beam4 p50", "beam4 p95",
@@ -215,27 +207,58 @@ def run(args) -> int:
             f"{numbers[1]['throughput']:.1f}", f"{numbers[4]['throughput']:.1f}",
             f"{numbers[4]['p95'] / base:.1f}x",
         )
-    console.print(table)
+    return table
+
+
+def _verdict(rows: list, ours: dict, ours_beside: dict[str, float], with_large: bool) -> str:
+    target_ok = ours[4]["p95"] <= 0.030
+    verdict = f"beam-4 p95 {ours[4]['p95'] * 1e3:.1f} ms ({'meets' if target_ok else 'misses'} <= 30 ms)"
+    if with_large:
+        for name, _, numbers in rows[-2:]:
+            ratio = numbers[4]["p95"] / ours_beside[name]
+            verdict += (f"; {ratio:.0f}x faster than {name} at beam-4 p95 (ours {ours_beside[name] * 1e3:.1f} ms "
+                        f"beside it; {'meets' if ratio >= 50 else 'misses'} >= 50x)")
+    return verdict
+
+
+def _write_json(path: str, rows: list, ours_beside: dict[str, float]) -> None:
+    import json
+
+    report = {name: {"params": count, **{str(k): v for k, v in numbers.items() if k != "params"}}
+              for name, count, numbers in rows}
+    for name, p95 in ours_beside.items():
+        report[name]["ours_beam4_p95_beside"] = p95
+    Path(path).write_text(json.dumps(report, indent=2))
+
+
+def run(args) -> int:
+    import torch
+    from rich.console import Console
+
+    torch.set_num_threads(args.threads)
+    console = Console()
+    nlu = _load(args.model)
+    params = nlu.parameter_count()
+    console.print(f"threads {torch.get_num_threads()}, {len(SOURCES)} utterances, torch {torch.__version__}")
+    ours, predictions = bench_embedded(nlu, SOURCES, repeats=2 if args.quick else 5)
+    own_in, own_out = nlu.lengths(SOURCES, num_beams=4)
+    lengths = t5_lengths(SOURCES, predictions)
+    console.print(f"{type(nlu).__name__} done: its own input tokens mean {statistics.mean(own_in):.1f}, "
+                  f"output tokens mean {statistics.mean(own_out):.1f}; T5 baselines: input "
+                  f"{statistics.mean(lengths[0]):.1f}, output {statistics.mean(lengths[1]):.1f}, "
+                  f"full target {statistics.mean(lengths[2]):.1f}")
+    baseline_rows, ours_beside = _baselines(args, nlu, lengths, console)
+    rows = [("ours" if args.model is None else Path(args.model).name, params, ours), *baseline_rows]
+    console.print(_latency_table(rows, ours, ours_beside))
     console.print(f"ours: {type(nlu).__name__}.predict_detailed (full pipeline); t5-small / t5-large: "
                   "random-weight architectures, HF generate, the T5 tokens of the same inputs and of the meaning "
                   "ours chose; 't5-large full': as many output tokens as the final target text has (what the "
                   "model of Constantin et al., trained on full targets, writes); ratio = model / ours, both "
                   "at beam-4 p95, ours timed on all utterances after each of that model's beam-4 runs (the "
                   "same load of the machine for both)")
-    target_ok = ours[4]["p95"] <= 0.030
-    verdict = f"beam-4 p95 {ours[4]['p95'] * 1e3:.1f} ms ({'meets' if target_ok else 'misses'} <= 30 ms)"
-    if not args.no_large:
-        for name, _, numbers in rows[-2:]:
-            ratio = numbers[4]["p95"] / ours_beside[name]
-            verdict += (f"; {ratio:.0f}x faster than {name} at beam-4 p95 (ours {ours_beside[name] * 1e3:.1f} ms "
-                        f"beside it; {'meets' if ratio >= 50 else 'misses'} >= 50x)")
-    console.print(verdict)
+    console.print(_verdict(rows, ours, ours_beside, not args.no_large))
     if args.json:
-        report = {name: {"params": count, **{str(k): v for k, v in numbers.items() if k != "params"}}
-                  for name, count, numbers in rows}
-        for name, p95 in ours_beside.items():
-            report[name]["ours_beam4_p95_beside"] = p95
-        Path(args.json).write_text(json.dumps(report, indent=2))
+        _write_json(args.json, rows, ours_beside)
     return 0
 
 
