@@ -218,15 +218,77 @@ def test_fast_inference_step_matches_the_module_step():
     assert torch.allclose(slow[finite], fast[finite], atol=1e-5)
 
 
-def test_fast_bert_forward_matches_bert_model(tiny_encoder):
-    encoded = tiny_encoder.tokenize([True, False], ["bring me this cup", "open the fridge please"])
+def _reference_bert(files: EncoderFiles):
+    """`transformers.BertModel` on the same files: the reference the plain forward pass must equal."""
+    from safetensors.torch import load_file
+    from transformers import BertConfig, BertModel
+
+    config = BertConfig.from_dict(json.loads(files.config.read_text(encoding="utf-8")))
+    model = BertModel(config, add_pooling_layer=False)
+    state = {k.removeprefix("bert."): v.float() for k, v in load_file(str(files.weights)).items()}
+    model.load_state_dict({k: v for k, v in state.items() if not k.startswith("pooler.")}, strict=False)
+    return model.eval()
+
+
+def _hidden_states(model, encoded):
     with torch.no_grad():
-        reference = tiny_encoder.model(input_ids=encoded.input_ids, attention_mask=encoded.attention_mask,
-                                       token_type_ids=encoded.token_type_ids, output_hidden_states=True)
-    expected = torch.cat([reference.hidden_states[i] for i in tiny_encoder.layers], dim=-1)
+        return model(input_ids=encoded.input_ids, attention_mask=encoded.attention_mask,
+                     token_type_ids=encoded.token_type_ids, output_hidden_states=True).hidden_states
+
+
+def test_plain_bert_forward_matches_bert_model(tiny_files, tiny_encoder):
+    encoded = tiny_encoder.tokenize([True, False], ["bring me this cup", "open the fridge please"])
+    reference = _hidden_states(_reference_bert(tiny_files), encoded)
+    expected = torch.cat([reference[i] for i in tiny_encoder.layers], dim=-1)
     got = tiny_encoder.features(encoded)
     mask = encoded.attention_mask.bool()
-    assert torch.allclose(got[mask], expected[mask], atol=1e-4)
+    assert torch.allclose(got[mask], expected[mask], atol=1e-5)
+    assert tiny_encoder.parameter_count() == sum(p.numel() for p in _reference_bert(tiny_files).parameters())
+
+
+@pytest.mark.skipif(importlib.util.find_spec(minilm.PACKAGE) is None, reason="MiniLM wheel not installed")
+def test_plain_bert_on_the_real_weights_matches_bert_model_and_its_tokenizer():
+    """The shipped encoder: the same hidden states as BertModel, and the `tokenizers` pieces
+    are the ids transformers' own tokenizer gives for the same pairs."""
+    from transformers import BertTokenizerFast
+
+    files = minilm.package_files()
+    encoder = MiniLmEncoder.from_files(files, layers=(3, 6))
+    pairs = [("yes", "could you bring me that cup, please?"), ("no", "opne the frigde for maria")]
+    encoded = encoder.tokenize([flag == "yes" for flag, _ in pairs], [u for _, u in pairs])
+    reference_ids = BertTokenizerFast.from_pretrained(str(files.directory), local_files_only=True)(
+        [flag for flag, _ in pairs], [u for _, u in pairs], padding=True, return_tensors="pt")
+    assert torch.equal(encoded.input_ids, reference_ids["input_ids"])
+    assert torch.equal(encoded.token_type_ids, reference_ids["token_type_ids"])
+    reference = _hidden_states(_reference_bert(files), encoded)
+    mask = encoded.attention_mask.bool()
+    got = encoder.features(encoded)
+    assert torch.allclose(got[mask], torch.cat([reference[3], reference[6]], dim=-1)[mask], atol=1e-5)
+
+
+def test_a_config_or_weights_of_another_shape_is_a_one_line_error(tiny_files, tmp_path):
+    for name in ("model.safetensors", "tokenizer.json"):
+        (tmp_path / name).write_bytes((tiny_files.directory / name).read_bytes())
+    config = json.loads(tiny_files.config.read_text(encoding="utf-8"))
+    (tmp_path / "config.json").write_text(json.dumps({**config, "num_hidden_layers": 3}))
+    with pytest.raises(EncoderError, match="weights do not fit the config .missing .'encoder.layer.2"):
+        minilm.load_bert(EncoderFiles(tmp_path, tiny_files.sha256))
+    (tmp_path / "config.json").write_text(json.dumps({**config, "hidden_act": "relu"}))
+    with pytest.raises(EncoderError, match="unsupported BERT variant"):
+        minilm.load_bert(EncoderFiles(tmp_path, tiny_files.sha256))
+
+
+def test_predict_runs_without_importing_transformers():
+    """The cold start of every command: the encoder needs no `transformers` at run time."""
+    import subprocess
+    import sys
+
+    code = ("import sys\nfrom dialog_agent.nlu.loading import load_nlu\n"
+            "print(load_nlu().predict(['yes | cup, cup | bring me that'])[0])\n"
+            "print('transformers' in sys.modules)")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.split("\n")[:2] == ["Which cup do you mean?", "False"]
 
 
 def test_an_encoder_that_reads_lower_layers_stops_there_with_the_same_values(tiny_files):
@@ -234,13 +296,11 @@ def test_an_encoder_that_reads_lower_layers_stops_there_with_the_same_values(tin
     numbers as the full forward pass gives for its layers."""
     reference_encoder = MiniLmEncoder.from_files(tiny_files, layers=(-1,))
     encoded = reference_encoder.tokenize([True], ["bring me this cup"])
-    with torch.no_grad():
-        reference = reference_encoder.model(input_ids=encoded.input_ids, attention_mask=encoded.attention_mask,
-                                            token_type_ids=encoded.token_type_ids, output_hidden_states=True)
-    depth = len(reference.hidden_states) - 1
+    reference = _hidden_states(_reference_bert(tiny_files), encoded)
+    depth = len(reference) - 1
     for layers in [(1,), (0, 1), (-1,), (1, depth)]:
         encoder = MiniLmEncoder.from_files(tiny_files, layers=layers)
-        expected = torch.cat([reference.hidden_states[i] for i in layers], dim=-1)
-        assert torch.allclose(encoder.features(encoded), expected, atol=1e-4)
-    computed = encoder._fast(encoded.input_ids, encoded.attention_mask, encoded.token_type_ids, depth=1)
+        expected = torch.cat([reference[i] for i in layers], dim=-1)
+        assert torch.allclose(encoder.features(encoded), expected, atol=1e-5)
+    computed = encoder.bert(encoded.input_ids, encoded.attention_mask, encoded.token_type_ids, depth=1)
     assert len(computed) == 2  # the embeddings and layer 1 only

@@ -84,5 +84,5 @@ class MiniLmNLU(RankedNLU):
 
     def parameter_count(self) -> int:
         """Weights run per request: the frozen encoder's and the decoder's."""
-        return sum(p.numel() for p in self.encoder.model.parameters()) + \
+        return self.encoder.parameter_count() + \
             sum(p.numel() for p in self.decoder.parameters())
