@@ -30,14 +30,24 @@ COMMAND_MODULES = (
 )
 
 
-def build_parser() -> argparse.ArgumentParser:
+def command_name(module: str) -> str:
+    """The subcommand a module registers: `cli.cmd_eval_pointing` -> `eval-pointing`."""
+    return module.removeprefix("cli.cmd_").replace("_", "-")
+
+
+def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
+    """The parser of every subcommand, or only of the one `argv` names: a command pays only
+    for the imports of its own module (`predict` needs none of the chat's or the data
+    generator's), which is most of a cold start after torch."""
     parser = argparse.ArgumentParser(
         prog="dialog-agent",
         description="Task-oriented multimodal robot dialog with pointing gestures.",
     )
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for name in COMMAND_MODULES:
+    first = next(iter(argv), None) if argv else None
+    chosen = [name for name in COMMAND_MODULES if command_name(name) == first]
+    for name in chosen or COMMAND_MODULES:
         try:
             module = importlib.import_module(name)
         except ModuleNotFoundError as error:
@@ -49,7 +59,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    parser = build_parser(argv)
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()

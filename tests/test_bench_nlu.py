@@ -76,7 +76,7 @@ def test_bench_prints_the_table_for_either_kind_of_model(model_dir, monkeypatch,
     bench.add_arguments(parser)
     out = tmp_path / "bench.json"
     assert bench.run(parser.parse_args(["--model", str(model_dir), "--quick", "--threads", "1",
-                                        "--json", str(out)])) == 0
+                                        "--json", str(out), "--cold-runs", "0"])) == 0
     printed = capsys.readouterr().out
     assert "beam4 p95 ratio" in printed and "x faster than t5-large at beam-4 p95" in printed
     result = json.loads(out.read_text())
@@ -117,3 +117,24 @@ def test_ours_is_timed_after_each_beam4_run_of_a_baseline():
     calls = []
     bench.bench_baseline(TINY_T5, [5, 6, 7], [3, 2, 4], count=3, batch_rows=2, between=lambda: calls.append(1))
     assert len(calls) == 3  # once per timed beam-4 utterance, not for greedy or the batch
+
+
+def test_a_child_run_is_timed_to_its_first_line_with_its_own_peak_memory():
+    import sys
+
+    from dialog_agent.bench.cold_start import child_run
+
+    code = "import sys; data = bytearray(80 << 20); print(sys.stdin.readline().upper(), end='', flush=True)"
+    run = child_run([sys.executable, "-c", code], "yes | cup | take this\n")
+    assert run.first_line == "YES | CUP | TAKE THIS" and run.returncode == 0
+    assert run.peak_rss_mb >= 80 and 0 < run.seconds < 60
+    small = child_run([sys.executable, "-c", "print('x')"])
+    assert small.peak_rss_mb < run.peak_rss_mb - 60  # each child's own peak, not the largest so far
+
+
+def test_a_cold_start_whose_child_fails_is_a_one_line_bench_error(tmp_path):
+    from dialog_agent.bench.cold_start import cold_start
+    from dialog_agent.bench.support import BenchError
+
+    with pytest.raises(BenchError, match="cold start: a child process failed .*does not exist"):
+        cold_start(str(tmp_path / "missing"), runs=1)

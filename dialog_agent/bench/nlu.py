@@ -1,6 +1,6 @@
 """Benchmark: NLU latency per utterance and batch throughput, our NLU model vs T5 baselines.
 
-    dialog-agent bench nlu [--quick] [--model DIR] [--threads N]
+    dialog-agent bench nlu [--quick] [--model DIR] [--threads N] [--cold-runs N]
     python scripts/bench_nlu.py [same options]
 
 Our model (`--model DIR`: a T5 directory or a MiniLM-encoder one, whatever `load_nlu`
@@ -153,6 +153,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--threads", type=int, default=2, help="torch CPU threads")
     parser.add_argument("--no-large", action="store_true", help="skip the t5-large architecture")
     parser.add_argument("--json", default=None, help="also write the numbers to this JSON file")
+    parser.add_argument("--cold-runs", type=int, default=3, metavar="N",
+                        help="fresh predict processes timed against fresh torch imports (0: skip)")
 
 
 def _load(model: str | None):
@@ -221,13 +223,16 @@ def _verdict(rows: list, ours: dict, ours_beside: dict[str, float], with_large: 
     return verdict
 
 
-def _write_json(path: str, rows: list, ours_beside: dict[str, float]) -> None:
+def _write_json(path: str, rows: list, ours_beside: dict[str, float], cold=None) -> None:
     import json
+    from dataclasses import asdict
 
     report = {name: {"params": count, **{str(k): v for k, v in numbers.items() if k != "params"}}
               for name, count, numbers in rows}
     for name, p95 in ours_beside.items():
         report[name]["ours_beam4_p95_beside"] = p95
+    if cold is not None:
+        report["cold_start"] = {**asdict(cold), "ratio": cold.ratio}
     Path(path).write_text(json.dumps(report, indent=2))
 
 
@@ -235,8 +240,15 @@ def run(args) -> int:
     import torch
     from rich.console import Console
 
-    torch.set_num_threads(args.threads)
+    from dialog_agent.bench.cold_start import cold_start, cold_start_table, cold_start_verdict
+
     console = Console()
+    cold = None
+    if args.cold_runs > 0:  # first, while this process is still small and the machine quiet
+        cold = cold_start(args.model, args.cold_runs)
+        console.print(cold_start_table(cold))
+        console.print(cold_start_verdict(cold))
+    torch.set_num_threads(args.threads)
     nlu = _load(args.model)
     params = nlu.parameter_count()
     console.print(f"threads {torch.get_num_threads()}, {len(SOURCES)} utterances, torch {torch.__version__}")
@@ -258,7 +270,7 @@ def run(args) -> int:
                   "same load of the machine for both)")
     console.print(_verdict(rows, ours, ours_beside, not args.no_large))
     if args.json:
-        _write_json(args.json, rows, ours_beside)
+        _write_json(args.json, rows, ours_beside, cold)
     return 0
 
 
