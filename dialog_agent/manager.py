@@ -135,7 +135,7 @@ class DialogManager:
         clarifier_kind: str = "attribute",
         **options: Any,
     ) -> "DialogManager":
-        """The embedded NLU (`dialog_agent.nlu.t5.load_nlu`) and the attribute clarifier."""
+        """The embedded NLU (`dialog_agent.nlu.loading.load_nlu`) and the attribute clarifier."""
         from dialog_agent.clarifiers import make_clarifier
         from dialog_agent.nlu.loading import load_nlu
 

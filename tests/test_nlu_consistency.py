@@ -152,7 +152,7 @@ def test_the_nlu_mends_a_cut_short_hypothesis_before_taking_a_worse_one(tmp_path
 def test_a_fit_margin_lets_the_checks_overrule_only_an_unsure_model_and_mending_can_be_off(tmp_path):
     """With `fit_margin`, a lower hypothesis that fits replaces a misfitting best one only
     while its beam score is close; with `mend_phrases` off a cut-short argument stays as the
-    model wrote it (the pointer decoder's ranking, see minilm_nlu.POINTER_RANKING)."""
+    model wrote it (the pointer decoder's ranking, see nlu.minilm.model.POINTER_RANKING)."""
     from test_nlu_end_to_end import TINY  # noqa: F401  (same tiny recipe)
     from nlu_tiny_data import write_tiny_dataset
 

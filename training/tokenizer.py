@@ -3,7 +3,7 @@
 Small (a couple of thousand pieces) because the domain is small, BPE (the unigram trainer of
 sentencepiece 0.2 stalls at ~1,250 pieces on this corpus and splits even "yes" and "carry"
 into odd fragments; BPE keeps frequent words whole), lower-cased input
-(see `dialog_agent.nlu.encoding`), every character of the training text covered and
+(see `dialog_agent.nlu.t5.encoding`), every character of the training text covered and
 `byte_fallback` on: a human request with a word or symbol we never generated still
 tokenizes (into smaller pieces or bytes) instead of becoming `<unk>`.
 """

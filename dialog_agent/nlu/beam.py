@@ -1,7 +1,7 @@
 """The bookkeeping of one beam-search step, shared by both decoders.
 
-`FastT5Decoder.beam` (`fast_decode.py`) and the pointer decoder's `beam_search`
-(`minilm_nlu.py`) differ in how they score a step (a T5 vocabulary with span masks, or a
+`FastT5Decoder.beam` (`t5/fast_decode.py`) and the pointer decoder's `beam_search`
+(`minilm/search.py`) differ in how they score a step (a T5 vocabulary with span masks, or a
 pointer over the utterance pieces) but pick the next beams the same way: per input row the
 best `2k` of `k` beams times `width` next tokens; an end token among the best `k` finishes a
 hypothesis, the other candidates continue until `k` are chosen, and a row with fewer live

@@ -97,7 +97,7 @@ class _Block(nn.Module):
 
 def _t(linear: nn.Linear) -> tuple[torch.Tensor, torch.Tensor]:
     """A linear layer as a contiguous (in, out) matrix and its bias: at a few rows per step
-    `x @ W + b` reads the weights faster than `F.linear` (see fast_decode._transposed)."""
+    `x @ W + b` reads the weights faster than `F.linear` (see t5.fast_decode._transposed)."""
     return linear.weight.detach().t().contiguous(), linear.bias.detach()
 
 
