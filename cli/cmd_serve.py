@@ -14,6 +14,7 @@ import sys
 
 from cli.errors import CliError
 from dialog_agent.clarifiers import CLARIFIER_KINDS
+from dialog_agent.flag_ranges import int_in, threads
 from dialog_agent.paths import MODEL_HELP, model_name
 from dialog_agent.serve.settings import DEFAULT_HOST, DEFAULT_PORT, TOKEN_ENV
 
@@ -25,7 +26,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--host", default=DEFAULT_HOST,
                         help=f"address to listen on (default {DEFAULT_HOST}; anything else "
                         "needs --token)")
-    parser.add_argument("--port", type=int, default=DEFAULT_PORT,
+    parser.add_argument("--port", type=int_in(0, 65535), default=DEFAULT_PORT,
                         help=f"port (default {DEFAULT_PORT}; 0 picks a free one)")
     parser.add_argument("--store", metavar="FILE|postgresql://...", default=None,
                         help="where conversations are kept: an SQLite file or a PostgreSQL "
@@ -37,7 +38,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--cors", action="append", default=[], metavar="ORIGIN",
                         help="allow browser requests from ORIGIN (repeatable; default none)")
     parser.add_argument("--clarifier", choices=CLARIFIER_KINDS, default=CLARIFIER_KINDS[0])
-    parser.add_argument("--threads", type=int, default=1, metavar="N",
+    parser.add_argument("--threads", type=threads(), default=1, metavar="N",
                         help="torch CPU threads (default 1)")
     parser.add_argument("--access-log", action="store_true", help="log every request")
     parser.set_defaults(func=run)

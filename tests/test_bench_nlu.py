@@ -6,11 +6,14 @@ import json
 import pytest
 
 from dialog_agent.bench import nlu as bench
-from dialog_agent.nlu import minilm
-from dialog_agent.nlu.encoding import Tokenizer, normalize_source
-from dialog_agent.nlu.minilm_nlu import MiniLmNLU, meaning_tokens
-from dialog_agent.nlu.pointer import SPECIAL
-from dialog_agent.nlu.t5 import T5NLU, load_nlu
+from dialog_agent.nlu.minilm import encoder as minilm
+from dialog_agent.nlu.model_input import normalize_source
+from dialog_agent.nlu.t5.encoding import Tokenizer
+from dialog_agent.nlu.minilm.model import MiniLmNLU
+from dialog_agent.nlu.minilm.spans import meaning_tokens
+from dialog_agent.nlu.minilm.pointer import SPECIAL
+from dialog_agent.nlu.loading import load_nlu
+from dialog_agent.nlu.t5.model import T5NLU
 from dialog_agent.nlu_io import parse_meaning, parse_source
 from tests.minilm_tiny import write_tiny_encoder
 
@@ -22,7 +25,7 @@ SOURCES = ["yes | cup | bring me this cup", "no |  | open the fridge", "yes | ap
 def tiny_t5_dir(tmp_path_factory):
     from transformers import T5Config, T5ForConditionalGeneration
 
-    from dialog_agent.nlu.checkpoint import save_checkpoint
+    from dialog_agent.nlu.t5.checkpoint import save_checkpoint
 
     import torch
 
@@ -46,8 +49,8 @@ def tiny_minilm_files(tmp_path_factory):
 def tiny_minilm_dir(tmp_path, tiny_minilm_files, monkeypatch):
     import torch
 
-    from dialog_agent.nlu.minilm_nlu import save_model
-    from dialog_agent.nlu.pointer import PointerConfig, PointerDecoder
+    from dialog_agent.nlu.minilm.files import save_model
+    from dialog_agent.nlu.minilm.pointer import PointerConfig, PointerDecoder
 
     monkeypatch.setattr(minilm, "package_files", lambda: tiny_minilm_files)  # load_nlu's encoder: the tiny one
     torch.manual_seed(0)
@@ -73,7 +76,7 @@ def test_bench_prints_the_table_for_either_kind_of_model(model_dir, monkeypatch,
     bench.add_arguments(parser)
     out = tmp_path / "bench.json"
     assert bench.run(parser.parse_args(["--model", str(model_dir), "--quick", "--threads", "1",
-                                        "--json", str(out)])) == 0
+                                        "--json", str(out), "--cold-runs", "0"])) == 0
     printed = capsys.readouterr().out
     assert "beam4 p95 ratio" in printed and "x faster than t5-large at beam-4 p95" in printed
     result = json.loads(out.read_text())
@@ -114,3 +117,24 @@ def test_ours_is_timed_after_each_beam4_run_of_a_baseline():
     calls = []
     bench.bench_baseline(TINY_T5, [5, 6, 7], [3, 2, 4], count=3, batch_rows=2, between=lambda: calls.append(1))
     assert len(calls) == 3  # once per timed beam-4 utterance, not for greedy or the batch
+
+
+def test_a_child_run_is_timed_to_its_first_line_with_its_own_peak_memory():
+    import sys
+
+    from dialog_agent.bench.cold_start import child_run
+
+    code = "import sys; data = bytearray(80 << 20); print(sys.stdin.readline().upper(), end='', flush=True)"
+    run = child_run([sys.executable, "-c", code], "yes | cup | take this\n")
+    assert run.first_line == "YES | CUP | TAKE THIS" and run.returncode == 0
+    assert run.peak_rss_mb >= 80 and 0 < run.seconds < 60
+    small = child_run([sys.executable, "-c", "print('x')"])
+    assert small.peak_rss_mb < run.peak_rss_mb - 60  # each child's own peak, not the largest so far
+
+
+def test_a_cold_start_whose_child_fails_is_a_one_line_bench_error(tmp_path):
+    from dialog_agent.bench.cold_start import cold_start
+    from dialog_agent.bench.support import BenchError
+
+    with pytest.raises(BenchError, match="cold start: a child process failed .*does not exist"):
+        cold_start(str(tmp_path / "missing"), runs=1)

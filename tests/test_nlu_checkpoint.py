@@ -6,13 +6,10 @@ import pytest
 from nlu_tiny_data import write_tiny_dataset
 
 from cli.main import main
-from dialog_agent.nlu.checkpoint import CheckpointError, read_card
-from dialog_agent.nlu.encoding import (
-    Tokenizer,
-    model_text_to_output,
-    normalize_source,
-    output_to_model_text,
-)
+from dialog_agent.nlu.errors import CheckpointError
+from dialog_agent.nlu.model_input import normalize_source
+from dialog_agent.nlu.t5.checkpoint import read_card
+from dialog_agent.nlu.t5.encoding import Tokenizer, model_text_to_output, output_to_model_text
 
 
 def test_missing_model_directory_is_a_one_line_error(tmp_path, capsys):
@@ -48,16 +45,18 @@ def test_non_t5_config_is_refused(tmp_path, capsys):
     assert "model_type is 'bert'" in capsys.readouterr().err
 
 
-def test_data_directory_without_dataset(tmp_path, capsys):
-    assert main(["train", "--data", str(tmp_path), "--out", str(tmp_path / "m"), "--no-progress"]) == 2
+@pytest.mark.parametrize("kind", ["minilm", "t5"])
+def test_data_directory_without_dataset(tmp_path, capsys, kind):
+    assert main(["train", "--kind", kind, "--data", str(tmp_path), "--out", str(tmp_path / "m"), "--no-progress"]) == 2
     assert "train.jsonl" in capsys.readouterr().err
 
 
-def test_bad_dataset_line_is_named(tmp_path, capsys):
+@pytest.mark.parametrize("kind", ["minilm", "t5"])
+def test_bad_dataset_line_is_named(tmp_path, capsys, kind):
     data = write_tiny_dataset(tmp_path / "data")
     with (data / "train.jsonl").open("a") as handle:
         handle.write('{"source": "no |  | x", "meaning": ""}\n')
-    assert main(["train", "--data", str(data), "--out", str(tmp_path / "m"), "--no-progress"]) == 2
+    assert main(["train", "--kind", kind, "--data", str(data), "--out", str(tmp_path / "m"), "--no-progress"]) == 2
     assert "train.jsonl:73" in capsys.readouterr().err
 
 
@@ -111,7 +110,7 @@ def _embedded_copy(tmp_path, config_change=None, card_change=None):
 def test_bad_model_configs_are_one_line_errors_before_building(tmp_path, config, card, message):
     import time
 
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
 
     directory = _embedded_copy(tmp_path, config, card)
     start = time.perf_counter()

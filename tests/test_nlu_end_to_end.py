@@ -12,7 +12,7 @@ from nlu_tiny_data import write_tiny_dataset
 
 from cli.main import main
 
-TINY = ["--d-model", "64", "--d-ff", "128", "--heads", "2", "--encoder-layers", "2", "--decoder-layers", "2",
+TINY = ["--kind", "t5", "--d-model", "64", "--d-ff", "128", "--heads", "2", "--encoder-layers", "2", "--decoder-layers", "2",
         "--vocab-size", "450", "--batch-size", "16", "--lr", "3e-3", "--dropout", "0", "--warmup-steps", "30",
         "--threads", "1", "--no-progress"]
 
@@ -46,7 +46,7 @@ def test_training_writes_a_complete_checkpoint(trained):
 
 
 def test_loaded_model_predicts_grammatical_targets(trained, data_dir):
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
     from dialog_agent.nlu_io import parse_target
 
     nlu = load_nlu(trained)
@@ -64,8 +64,8 @@ def test_loaded_model_predicts_grammatical_targets(trained, data_dir):
 def test_fast_decoder_agrees_with_hf_generate(trained, data_dir):
     import torch
 
-    from dialog_agent.nlu.encoding import normalize_source
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.model_input import normalize_source
+    from dialog_agent.nlu.loading import load_nlu
 
     nlu = load_nlu(trained)
     sources = [normalize_source(s["source"]) for s in _lines(data_dir / "train.jsonl")[:24]]
@@ -126,7 +126,7 @@ def test_existing_run_is_not_overwritten_and_resume_continues(tmp_path, data_dir
 
 def test_interrupt_saves_state_and_a_loadable_checkpoint(tmp_path, data_dir, monkeypatch):
     import training.train as train_module
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
 
     real_collate = train_module._collate
     calls = {"n": 0}
@@ -148,20 +148,20 @@ def test_interrupt_saves_state_and_a_loadable_checkpoint(tmp_path, data_dir, mon
 def test_pretrained_init_from_a_local_t5_directory(tmp_path, data_dir):
     from transformers import T5Config, T5ForConditionalGeneration
 
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
     from training.tokenizer import train_tokenizer
 
     pretrained = tmp_path / "tiny-t5"
     texts = [json.loads(line)["source"] for line in (data_dir / "train.jsonl").read_text().splitlines()]
     spiece = train_tokenizer(texts + ["carry # cup", "put cup, sink"], pretrained / "spiece.model", 300)
-    from dialog_agent.nlu.encoding import Tokenizer
+    from dialog_agent.nlu.t5.encoding import Tokenizer
 
     config = T5Config(vocab_size=Tokenizer(spiece).vocab_size, d_model=32, d_ff=64, d_kv=16, num_heads=2,
                       num_layers=2, num_decoder_layers=1, decoder_start_token_id=0, pad_token_id=0,
                       eos_token_id=1)
     T5ForConditionalGeneration(config).save_pretrained(pretrained)
     out = tmp_path / "finetuned"
-    assert main(["train", "--data", str(data_dir), "--out", str(out), "--init", str(pretrained), "--max-steps", "6",
+    assert main(["train", "--kind", "t5", "--data", str(data_dir), "--out", str(out), "--init", str(pretrained), "--max-steps", "6",
                  "--eval-every", "3", "--paper-recipe", "--threads", "1", "--no-progress"]) == 0
     card = json.loads((out / "model_card.json").read_text())
     assert card["init"] == str(pretrained)
@@ -182,7 +182,7 @@ def test_hub_name_without_a_reachable_hub_fails_fast_with_a_clear_error(tmp_path
     for key, value in env.items():
         monkeypatch.setenv(key, value)
     started = time.monotonic()
-    code = main(["train", "--data", str(data_dir), "--out", str(tmp_path / "out"), "--init", "t5-small",
+    code = main(["train", "--data", str(data_dir), "--out", str(tmp_path / "out"), "--kind", "t5", "--init", "t5-small",
                  "--max-steps", "2", "--threads", "1", "--no-progress"])
     assert code != 0
     assert time.monotonic() - started < 30

@@ -2,23 +2,19 @@
 from __future__ import annotations
 
 import importlib.util
+import json
 
 import pytest
 import torch
 
-from dialog_agent.nlu import minilm
-from dialog_agent.nlu.checkpoint import CheckpointError
-from dialog_agent.nlu.minilm import EncoderError, EncoderFiles, MiniLmEncoder, file_sha256
-from dialog_agent.nlu.minilm_nlu import (
-    MiniLmNLU,
-    PieceView,
-    SpanRule,
-    beam_search,
-    load_minilm_nlu,
-    meaning_tokens,
-    render,
-)
-from dialog_agent.nlu.pointer import SPECIAL, PointerConfig, PointerDecoder
+from dialog_agent.nlu.minilm import encoder as minilm
+from dialog_agent.nlu.errors import CheckpointError
+from dialog_agent.nlu.minilm.encoder import EncoderError, EncoderFiles, MiniLmEncoder, file_sha256
+from dialog_agent.nlu.minilm.files import load_minilm_nlu
+from dialog_agent.nlu.minilm.model import MiniLmNLU
+from dialog_agent.nlu.minilm.search import beam_search
+from dialog_agent.nlu.minilm.spans import PieceView, SpanRule, meaning_tokens, render
+from dialog_agent.nlu.minilm.pointer import SPECIAL, PointerConfig, PointerDecoder
 from dialog_agent.nlu_io import parse_meaning, parse_source, verb_classes
 from tests.minilm_tiny import write_tiny_encoder
 from tests.nlu_tiny_data import tiny_samples, write_tiny_dataset
@@ -117,24 +113,28 @@ def test_constrained_beam_writes_only_verbs_and_spans_said(tiny_encoder):
                 assert not arg.lstrip("#") or f" {arg.lstrip('#')} " in f" {utterance} "  # whole words
 
 
-def _train_tiny(tmp_path, encoder, files):
-    from training.train_minilm import _parser, train
+def _train_tiny(tmp_path, files, monkeypatch):
+    """`dialog-agent train --kind minilm` on the tiny set, the encoder from the (tiny) wheel files."""
+    from cli.main import main
 
+    monkeypatch.setattr(minilm, "package_files", lambda: files)
     data = write_tiny_dataset(tmp_path / "data")
-    args = _parser().parse_args([
-        "--data", str(data), "--out", str(tmp_path / "model"), "--cache-dir", str(tmp_path / "cache"),
-        "--max-steps", "150", "--eval-every", "150", "--batch-size", "24", "--d-model", "32", "--d-ff", "64",
-        "--heads", "2", "--warmup-steps", "10", "--dropout", "0", "--lr", "3e-3", "--layers", "1,2"])
-    return train(args, encoder, files.weights, "test")
+    assert main([
+        "train", "--kind", "minilm", "--data", str(data), "--out", str(tmp_path / "model"),
+        "--cache-dir", str(tmp_path / "cache"), "--max-steps", "150", "--eval-every", "150",
+        "--batch-size", "24", "--d-model", "32", "--d-ff", "64", "--heads", "2", "--warmup-steps", "10",
+        "--dropout", "0", "--lr", "3e-3", "--feature-layers", "1,2"]) == 0
+    return json.loads((tmp_path / "model" / "model_card.json").read_text(encoding="utf-8"))
 
 
 def test_trained_decoder_reads_the_tiny_set_and_loads_by_directory(tmp_path, tiny_files, tiny_encoder, monkeypatch):
-    card = _train_tiny(tmp_path, tiny_encoder, tiny_files)
+    card = _train_tiny(tmp_path, tiny_files, monkeypatch)
     assert card["validation_subset_complete"] >= 80.0
+    assert card["train_command"].startswith("dialog-agent train --kind minilm --data ")
+    assert card["options"]["feature_layers"] == "1,2" and card["encoder_layers"] == [1, 2]
     assert (tmp_path / "cache" / "train.l1-2.000.safetensors").is_file()
     # load_nlu picks the loader by the card's kind; the encoder comes from the (here: tiny) wheel files
-    monkeypatch.setattr(minilm, "package_files", lambda: tiny_files)
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
 
     nlu = load_nlu(tmp_path / "model")
     assert isinstance(nlu, MiniLmNLU)
@@ -188,7 +188,7 @@ def test_feature_cache_is_refused_for_another_dataset_and_keeps_chosen_chunks(tm
 
 @pytest.mark.skipif(importlib.util.find_spec(minilm.PACKAGE) is None, reason="MiniLM wheel not installed")
 def test_shipped_minilm_model_reads_requests_through_load_nlu():
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
     from dialog_agent.paths import EMBEDDED_MINILM_NLU_DIR
 
     nlu = load_nlu(EMBEDDED_MINILM_NLU_DIR)
@@ -218,15 +218,77 @@ def test_fast_inference_step_matches_the_module_step():
     assert torch.allclose(slow[finite], fast[finite], atol=1e-5)
 
 
-def test_fast_bert_forward_matches_bert_model(tiny_encoder):
-    encoded = tiny_encoder.tokenize([True, False], ["bring me this cup", "open the fridge please"])
+def _reference_bert(files: EncoderFiles):
+    """`transformers.BertModel` on the same files: the reference the plain forward pass must equal."""
+    from safetensors.torch import load_file
+    from transformers import BertConfig, BertModel
+
+    config = BertConfig.from_dict(json.loads(files.config.read_text(encoding="utf-8")))
+    model = BertModel(config, add_pooling_layer=False)
+    state = {k.removeprefix("bert."): v.float() for k, v in load_file(str(files.weights)).items()}
+    model.load_state_dict({k: v for k, v in state.items() if not k.startswith("pooler.")}, strict=False)
+    return model.eval()
+
+
+def _hidden_states(model, encoded):
     with torch.no_grad():
-        reference = tiny_encoder.model(input_ids=encoded.input_ids, attention_mask=encoded.attention_mask,
-                                       token_type_ids=encoded.token_type_ids, output_hidden_states=True)
-    expected = torch.cat([reference.hidden_states[i] for i in tiny_encoder.layers], dim=-1)
+        return model(input_ids=encoded.input_ids, attention_mask=encoded.attention_mask,
+                     token_type_ids=encoded.token_type_ids, output_hidden_states=True).hidden_states
+
+
+def test_plain_bert_forward_matches_bert_model(tiny_files, tiny_encoder):
+    encoded = tiny_encoder.tokenize([True, False], ["bring me this cup", "open the fridge please"])
+    reference = _hidden_states(_reference_bert(tiny_files), encoded)
+    expected = torch.cat([reference[i] for i in tiny_encoder.layers], dim=-1)
     got = tiny_encoder.features(encoded)
     mask = encoded.attention_mask.bool()
-    assert torch.allclose(got[mask], expected[mask], atol=1e-4)
+    assert torch.allclose(got[mask], expected[mask], atol=1e-5)
+    assert tiny_encoder.parameter_count() == sum(p.numel() for p in _reference_bert(tiny_files).parameters())
+
+
+@pytest.mark.skipif(importlib.util.find_spec(minilm.PACKAGE) is None, reason="MiniLM wheel not installed")
+def test_plain_bert_on_the_real_weights_matches_bert_model_and_its_tokenizer():
+    """The shipped encoder: the same hidden states as BertModel, and the `tokenizers` pieces
+    are the ids transformers' own tokenizer gives for the same pairs."""
+    from transformers import BertTokenizerFast
+
+    files = minilm.package_files()
+    encoder = MiniLmEncoder.from_files(files, layers=(3, 6))
+    pairs = [("yes", "could you bring me that cup, please?"), ("no", "opne the frigde for maria")]
+    encoded = encoder.tokenize([flag == "yes" for flag, _ in pairs], [u for _, u in pairs])
+    reference_ids = BertTokenizerFast.from_pretrained(str(files.directory), local_files_only=True)(
+        [flag for flag, _ in pairs], [u for _, u in pairs], padding=True, return_tensors="pt")
+    assert torch.equal(encoded.input_ids, reference_ids["input_ids"])
+    assert torch.equal(encoded.token_type_ids, reference_ids["token_type_ids"])
+    reference = _hidden_states(_reference_bert(files), encoded)
+    mask = encoded.attention_mask.bool()
+    got = encoder.features(encoded)
+    assert torch.allclose(got[mask], torch.cat([reference[3], reference[6]], dim=-1)[mask], atol=1e-5)
+
+
+def test_a_config_or_weights_of_another_shape_is_a_one_line_error(tiny_files, tmp_path):
+    for name in ("model.safetensors", "tokenizer.json"):
+        (tmp_path / name).write_bytes((tiny_files.directory / name).read_bytes())
+    config = json.loads(tiny_files.config.read_text(encoding="utf-8"))
+    (tmp_path / "config.json").write_text(json.dumps({**config, "num_hidden_layers": 3}))
+    with pytest.raises(EncoderError, match="weights do not fit the config .missing .'encoder.layer.2"):
+        minilm.load_bert(EncoderFiles(tmp_path, tiny_files.sha256))
+    (tmp_path / "config.json").write_text(json.dumps({**config, "hidden_act": "relu"}))
+    with pytest.raises(EncoderError, match="unsupported BERT variant"):
+        minilm.load_bert(EncoderFiles(tmp_path, tiny_files.sha256))
+
+
+def test_predict_runs_without_importing_transformers():
+    """The cold start of every command: the encoder needs no `transformers` at run time."""
+    import subprocess
+    import sys
+
+    code = ("import sys\nfrom dialog_agent.nlu.loading import load_nlu\n"
+            "print(load_nlu().predict(['yes | cup, cup | bring me that'])[0])\n"
+            "print('transformers' in sys.modules)")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.split("\n")[:2] == ["Which cup do you mean?", "False"]
 
 
 def test_an_encoder_that_reads_lower_layers_stops_there_with_the_same_values(tiny_files):
@@ -234,13 +296,11 @@ def test_an_encoder_that_reads_lower_layers_stops_there_with_the_same_values(tin
     numbers as the full forward pass gives for its layers."""
     reference_encoder = MiniLmEncoder.from_files(tiny_files, layers=(-1,))
     encoded = reference_encoder.tokenize([True], ["bring me this cup"])
-    with torch.no_grad():
-        reference = reference_encoder.model(input_ids=encoded.input_ids, attention_mask=encoded.attention_mask,
-                                            token_type_ids=encoded.token_type_ids, output_hidden_states=True)
-    depth = len(reference.hidden_states) - 1
+    reference = _hidden_states(_reference_bert(tiny_files), encoded)
+    depth = len(reference) - 1
     for layers in [(1,), (0, 1), (-1,), (1, depth)]:
         encoder = MiniLmEncoder.from_files(tiny_files, layers=layers)
-        expected = torch.cat([reference.hidden_states[i] for i in layers], dim=-1)
-        assert torch.allclose(encoder.features(encoded), expected, atol=1e-4)
-    computed = encoder._fast(encoded.input_ids, encoded.attention_mask, encoded.token_type_ids, depth=1)
+        expected = torch.cat([reference[i] for i in layers], dim=-1)
+        assert torch.allclose(encoder.features(encoded), expected, atol=1e-5)
+    computed = encoder.bert(encoded.input_ids, encoded.attention_mask, encoded.token_type_ids, depth=1)
     assert len(computed) == 2  # the embeddings and layer 1 only

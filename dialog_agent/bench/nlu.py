@@ -1,6 +1,6 @@
 """Benchmark: NLU latency per utterance and batch throughput, our NLU model vs T5 baselines.
 
-    dialog-agent bench nlu [--quick] [--model DIR] [--threads N]
+    dialog-agent bench nlu [--quick] [--model DIR] [--threads N] [--cold-runs N]
     python scripts/bench_nlu.py [same options]
 
 Our model (`--model DIR`: a T5 directory or a MiniLM-encoder one, whatever `load_nlu`
@@ -28,9 +28,10 @@ from pathlib import Path
 from typing import Callable
 
 from dialog_agent.bench.support import BenchError, script_main
-from dialog_agent.flag_ranges import threads
+from dialog_agent.flag_ranges import count, threads
 from dialog_agent.nlu.base import NluPrediction
-from dialog_agent.nlu.encoding import SPIECE_FILE, Tokenizer, normalize_source, output_to_model_text
+from dialog_agent.nlu.model_input import normalize_source
+from dialog_agent.nlu.t5.encoding import SPIECE_FILE, Tokenizer, output_to_model_text
 from dialog_agent.paths import EMBEDDED_NLU_DIR, MODEL_HELP
 
 # The scratch T5 model's SentencePiece vocabulary counts the baselines' tokens, whichever
@@ -153,34 +154,24 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--threads", type=threads(), default=2, help="torch CPU threads")
     parser.add_argument("--no-large", action="store_true", help="skip the t5-large architecture")
     parser.add_argument("--json", default=None, help="also write the numbers to this JSON file")
+    parser.add_argument("--cold-runs", type=count(0, 100), default=3, metavar="N",
+                        help="fresh predict processes timed against fresh torch imports (0: skip)")
 
 
-def run(args) -> int:
-    import json
+def _load(model: str | None):
+    from dialog_agent.nlu.errors import CheckpointError
+    from dialog_agent.nlu.loading import load_nlu
 
-    import torch
-    from rich.console import Console
-    from rich.table import Table
-
-    from dialog_agent.nlu.checkpoint import CheckpointError
-    from dialog_agent.nlu.t5 import load_nlu
-
-    torch.set_num_threads(args.threads)
-    console = Console()
     try:
-        nlu = load_nlu(args.model)
+        return load_nlu(model)
     except CheckpointError as error:
         raise BenchError(str(error)) from None
-    params = nlu.parameter_count()
-    console.print(f"threads {torch.get_num_threads()}, {len(SOURCES)} utterances, torch {torch.__version__}")
-    ours, predictions = bench_embedded(nlu, SOURCES, repeats=2 if args.quick else 5)
-    own_in, own_out = nlu.lengths(SOURCES, num_beams=4)
-    in_lengths, out_lengths, target_lengths = t5_lengths(SOURCES, predictions)
-    console.print(f"{type(nlu).__name__} done: its own input tokens mean {statistics.mean(own_in):.1f}, "
-                  f"output tokens mean {statistics.mean(own_out):.1f}; T5 baselines: input "
-                  f"{statistics.mean(in_lengths):.1f}, output {statistics.mean(out_lengths):.1f}, "
-                  f"full target {statistics.mean(target_lengths):.1f}")
-    rows = [("ours" if args.model is None else Path(args.model).name, params, ours)]
+
+
+def _baselines(args, nlu, lengths: tuple[list[int], list[int], list[int]], console) -> tuple[list, dict[str, float]]:
+    """The t5 architectures' rows, and ours' beam-4 p95 timed beside each of them."""
+    in_lengths, out_lengths, target_lengths = lengths
+    rows = []
     beside: dict[str, list[float]] = {}  # ours' beam-4 times taken between a baseline's runs
 
     def timer(name: str) -> Callable[[], None]:
@@ -200,7 +191,11 @@ def run(args) -> int:
                               between=timer("t5-large full"))
         rows.append(("t5-large full", full["params"], full))
         console.print("t5-large done")
-    ours_beside = {name: _percentile(times, 0.95) for name, times in beside.items()}
+    return rows, {name: _percentile(times, 0.95) for name, times in beside.items()}
+
+
+def _latency_table(rows: list, ours: dict, ours_beside: dict[str, float]):
+    from rich.table import Table
 
     table = Table(title="NLU latency per utterance (ms) and batch throughput (utterances/s)")
     for column in ("model", "params", "greedy p50", "greedy p95", "beam4 p50", "beam4 p95",
@@ -215,27 +210,68 @@ def run(args) -> int:
             f"{numbers[1]['throughput']:.1f}", f"{numbers[4]['throughput']:.1f}",
             f"{numbers[4]['p95'] / base:.1f}x",
         )
-    console.print(table)
+    return table
+
+
+def _verdict(rows: list, ours: dict, ours_beside: dict[str, float], with_large: bool) -> str:
+    target_ok = ours[4]["p95"] <= 0.030
+    verdict = f"beam-4 p95 {ours[4]['p95'] * 1e3:.1f} ms ({'meets' if target_ok else 'misses'} <= 30 ms)"
+    if with_large:
+        for name, _, numbers in rows[-2:]:
+            ratio = numbers[4]["p95"] / ours_beside[name]
+            verdict += (f"; {ratio:.0f}x faster than {name} at beam-4 p95 (ours {ours_beside[name] * 1e3:.1f} ms "
+                        f"beside it; {'meets' if ratio >= 50 else 'misses'} >= 50x)")
+    return verdict
+
+
+def _write_json(path: str, rows: list, ours_beside: dict[str, float], cold=None) -> None:
+    import json
+    from dataclasses import asdict
+
+    report = {name: {"params": count, **{str(k): v for k, v in numbers.items() if k != "params"}}
+              for name, count, numbers in rows}
+    for name, p95 in ours_beside.items():
+        report[name]["ours_beam4_p95_beside"] = p95
+    if cold is not None:
+        report["cold_start"] = {**asdict(cold), "ratio": cold.ratio}
+    Path(path).write_text(json.dumps(report, indent=2))
+
+
+def run(args) -> int:
+    import torch
+    from rich.console import Console
+
+    from dialog_agent.bench.cold_start import cold_start, cold_start_table, cold_start_verdict
+
+    console = Console()
+    cold = None
+    if args.cold_runs > 0:  # first, while this process is still small and the machine quiet
+        cold = cold_start(args.model, args.cold_runs)
+        console.print(cold_start_table(cold))
+        console.print(cold_start_verdict(cold))
+    torch.set_num_threads(args.threads)
+    nlu = _load(args.model)
+    params = nlu.parameter_count()
+    console.print(f"threads {torch.get_num_threads()}, {len(SOURCES)} utterances, torch {torch.__version__}")
+    ours, predictions = bench_embedded(nlu, SOURCES, repeats=2 if args.quick else 5)
+    own_in, own_out = nlu.lengths(SOURCES, num_beams=4)
+    lengths = t5_lengths(SOURCES, predictions)
+    console.print(f"{type(nlu).__name__} done: its own input tokens mean {statistics.mean(own_in):.1f}, "
+                  f"output tokens mean {statistics.mean(own_out):.1f}; T5 baselines: input "
+                  f"{statistics.mean(lengths[0]):.1f}, output {statistics.mean(lengths[1]):.1f}, "
+                  f"full target {statistics.mean(lengths[2]):.1f}")
+    baseline_rows, ours_beside = _baselines(args, nlu, lengths, console)
+    rows = [("ours" if args.model is None else Path(args.model).name, params, ours), *baseline_rows]
+    console.print(_latency_table(rows, ours, ours_beside))
     console.print(f"ours: {type(nlu).__name__}.predict_detailed (full pipeline); t5-small / t5-large: "
                   "random-weight architectures, HF generate, the T5 tokens of the same inputs and of the meaning "
                   "ours chose; 't5-large full': as many output tokens as the final target text has (what the "
                   "model of Constantin et al., trained on full targets, writes); ratio = model / ours, both "
                   "at beam-4 p95, ours timed on all utterances after each of that model's beam-4 runs (the "
                   "same load of the machine for both)")
-    target_ok = ours[4]["p95"] <= 0.030
-    verdict = f"beam-4 p95 {ours[4]['p95'] * 1e3:.1f} ms ({'meets' if target_ok else 'misses'} <= 30 ms)"
-    if not args.no_large:
-        for name, _, numbers in rows[-2:]:
-            ratio = numbers[4]["p95"] / ours_beside[name]
-            verdict += (f"; {ratio:.0f}x faster than {name} at beam-4 p95 (ours {ours_beside[name] * 1e3:.1f} ms "
-                        f"beside it; {'meets' if ratio >= 50 else 'misses'} >= 50x)")
-    console.print(verdict)
+    console.print(_verdict(rows, ours, ours_beside, not args.no_large))
     if args.json:
-        report = {name: {"params": count, **{str(k): v for k, v in numbers.items() if k != "params"}}
-                  for name, count, numbers in rows}
-        for name, p95 in ours_beside.items():
-            report[name]["ours_beam4_p95_beside"] = p95
-        Path(args.json).write_text(json.dumps(report, indent=2))
+        _write_json(args.json, rows, ours_beside, cold)
     return 0
 
 

@@ -25,6 +25,7 @@ from typing import Any
 
 from dialog_agent.bench.dialog import CLARIFICATIONS, QUERIES, percentile
 from dialog_agent.bench.support import BenchError, script_main
+from dialog_agent.flag_ranges import count, threads
 from dialog_agent.paths import MODEL_HELP
 
 TARGET_RATIO = 3.0
@@ -42,13 +43,13 @@ class ClientRun:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--clients", type=int, default=16, help="concurrent clients (default 16)")
-    parser.add_argument("--turns", type=int, default=20, help="turns per client (default 20)")
-    parser.add_argument("--warmup", type=int, default=6, help="untimed turns first (default 6)")
+    parser.add_argument("--clients", type=count(1, 256), default=16, help="concurrent clients (default 16)")
+    parser.add_argument("--turns", type=count(1, 100_000), default=20, help="turns per client (default 20)")
+    parser.add_argument("--warmup", type=count(0, 10_000), default=6, help="untimed turns first (default 6)")
     parser.add_argument("--scene", default="kitchen_table", help="demo scene (default kitchen_table)")
     parser.add_argument("--point", default="3,4", help="ids pointed at (default 3,4: the two cups)")
     parser.add_argument("--model", default=None, metavar="NAME|DIR", help=MODEL_HELP)
-    parser.add_argument("--threads", type=int, default=1, help="the server's torch threads (default 1)")
+    parser.add_argument("--threads", type=threads(), default=1, help="the server's torch threads (default 1)")
 
 
 def _client(url: str, scene: str, pointed: list[int], turns: int, offset: int,

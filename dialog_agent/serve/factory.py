@@ -34,7 +34,7 @@ def load_service_nlu(model: str | None, threads: int = 1) -> BatchingNLU:
     """The NLU a server runs on, micro-batched. Raises CheckpointError / OSError / ValueError."""
     import torch
 
-    from dialog_agent.nlu.t5 import load_nlu
+    from dialog_agent.nlu.loading import load_nlu
 
     torch.set_num_threads(max(1, threads))
     return BatchingNLU(load_nlu(model))

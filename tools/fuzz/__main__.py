@@ -68,7 +68,7 @@ def _run_chat(count: int, seed: int, model: str | None) -> int:
     if model:
         import torch
 
-        from dialog_agent.nlu.t5 import load_nlu
+        from dialog_agent.nlu.loading import load_nlu
 
         torch.set_num_threads(1)
         nlu = load_nlu() if model == "embedded" else load_nlu(model)
