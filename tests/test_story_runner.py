@@ -131,6 +131,29 @@ turns:
     assert result.outcomes[-1].at == pytest.approx(after)
 
 
+def test_turns_at_one_clock_time_apply_in_the_story_order(tmp_path):
+    """Both gestures are at t = 0: each utterance must see the gesture written before it,
+    not a later one at the same time."""
+    text = """\
+scene: kitchen_table
+turns:
+  - point: [3]
+  - user: "bring me that"
+    expect_call: "carry #cup"
+    expect_grounded: 3
+  - point: [1]
+    expect_kind: none
+  - user: "bring me that"
+    expect_call: "carry #apple"
+    expect_grounded: 1
+"""
+    nlu = FakeNLU()
+    result = run_story(load_story(write(tmp_path, "order.yaml", text)), nlu, fake_factory)
+    assert result.passed, result.message()
+    assert [o.at for o in result.outcomes] == [0.0, 0.0, 0.0, 0.0]
+    assert nlu.sources == ["yes | cup | bring me that", "yes | apple | bring me that"]
+
+
 def test_no_gesture_and_two_entity_calls(tmp_path):
     text = """\
 scene: fruit_bowl

@@ -1,7 +1,9 @@
 """Run a story against the real dialog manager, on a fake clock, and check every turn.
 
-The story's point events become a scripted perception timeline (TimelineProvider) at the
-times the `after:` fields add up to; the scene's own pointing is the event at t = 0. The
+The scene's own pointing is the perception event at t = 0; each `point:` turn is handed to
+the scripted timeline (TimelineProvider) when the runner reaches it, at the time the
+`after:` fields add up to. Events therefore apply in the story's order even when several
+turns share one clock time: a later gesture never reaches an earlier utterance. The
 manager's clock is a FakeClock the runner advances, so "1.5 s after the question" is exact
 and a story runs in milliseconds. Only the NLU is injected: tests pass a fake one, the
 `dialog-agent test` command and tests/test_stories.py the embedded model.
@@ -56,7 +58,8 @@ def default_clarifier_factory() -> ClarifierFactory:
 
 
 def build_perception(story: Story) -> Any:
-    """The story's scene (with its overrides) plus its point events, as a timeline."""
+    """The story's scene (with its overrides) as a timeline holding only the scene's own
+    pointing; the runner adds each point event when its turn comes (see `run_story`)."""
     from dialog_agent.perception.scene_file import load_scene
     from dialog_agent.perception.timeline import TimelineProvider
 
@@ -65,13 +68,7 @@ def build_perception(story: Story) -> Any:
         pointed = story.scene.pointed if story.scene.pointed is not None else scene.pointed
         pointing = story.scene.pointing if story.scene.pointing is not None else bool(pointed)
         scene = dataclasses.replace(scene, pointed=tuple(pointed), pointing=pointing)
-    provider = TimelineProvider.from_scene(scene, initial_at=0.0)
-    at = 0.0
-    for turn in story.turns:
-        at += turn.after
-        if turn.point is not None:
-            provider.add(at, turn.point.ids, turn.point.pointing)
-    return provider
+    return TimelineProvider.from_scene(scene, initial_at=0.0)
 
 
 def run_story(
@@ -88,8 +85,9 @@ def run_story(
     try:
         clarifier = (clarifier_factory or default_clarifier_factory())(story.config.clarifier)
         clock = FakeClock()
+        perception = build_perception(story)
         manager = DialogManager(
-            nlu, clarifier, build_perception(story), clock=clock,
+            nlu, clarifier, perception, clock=clock,
             max_rounds=story.config.max_rounds,
             pointing_window_s=story.config.pointing_window_s,
             confirm=story.config.confirm,
@@ -100,6 +98,8 @@ def run_story(
             if turn.user is not None:
                 reply_turn = manager.say(cid, turn.user)
             else:
+                assert turn.point is not None
+                perception.add(clock(), turn.point.ids, turn.point.pointing)
                 reply_turn = manager.poll(cid)
             reply = Reply.from_turn(reply_turn) if reply_turn is not None else None
             state = manager.state(cid).state
