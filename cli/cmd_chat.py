@@ -53,6 +53,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--threads", type=int, default=ChatOptions.threads, metavar="N",
                         help="torch CPU threads for the NLU (default 1: fastest for one "
                         "sentence at a time)")
+    parser.add_argument("--debug", action="store_true",
+                        help="after each turn, show the NLU source line, the meaning, the ranked "
+                        "beam hypotheses with scores and how one was chosen, the cache before "
+                        "and after the clarifier and the state transition")
     add_picture_and_video_options(parser)
     parser.set_defaults(func=run)
 

@@ -82,7 +82,7 @@ def build_session(console: Console, options: ChatOptions, scene_path: Path,
         session = ChatSession(
             console, scene_path, nlu, clarifier, max_rounds=options.max_rounds,
             pointing_window_s=options.pointing_window, confirm=options.confirm, store=store,
-            conversation_id=options.conversation,
+            conversation_id=options.conversation, debug=options.debug,
         )
     except StoreError as error:
         raise ChatError(f"--store: {error}") from None

@@ -30,6 +30,7 @@ class ChatOptions:
     max_rounds: int = _DIALOG.max_rounds
     pointing_window: float = _DIALOG.pointing_window_s  # seconds
     threads: int = 1  # torch CPU threads for the NLU
+    debug: bool = False  # after each turn, the NLU's hypotheses, the cache and the state
     # the scene picture and video perception (dialog_agent/chat/media.py)
     image_protocol: str = "auto"  # a terminal_image.CHOICES value; auto guesses from TERM
     picture_dir: str | None = None  # where the picture PNG goes; None: a new temporary folder

@@ -109,8 +109,10 @@ class ChatSession:
         confirm: bool = _DEFAULTS.confirm,
         store: Any = None,
         conversation_id: str | None = None,
+        debug: bool = False,
     ) -> None:
         self.console = console
+        self.debug = debug  # after each turn, what the NLU and the manager did (chat --debug)
         self.nlu = nlu
         self.clarifier = clarifier
         self.clock = clock
@@ -178,11 +180,12 @@ class ChatSession:
                 self.tell("loading_model", "dim", where=self.nlu.description)
                 self.nlu.wait()
                 self.tell("model_ready", "dim", seconds=f"{self.nlu.seconds:.1f}")
+            before = self._mark()
             turn = self.manager.say(self.cid, line)
         except RuntimeError as error:  # the NLU could not be loaded
             self.console.print(plain(error, "bold red"))
             return True
-        self._show_turn(turn)
+        self._show_turn(turn, before)
         return True
 
     def _command(self, line: str) -> bool:
@@ -246,24 +249,38 @@ class ChatSession:
         self.pointing, self.pointed = command.pointing, command.ids
         self.console.print(render.pointing_text(self.scene.objects, self.pointing, self.pointed))
         try:
+            before = self._mark()
             turn = self.manager.poll(self.cid)
         except RuntimeError as error:
             self.console.print(plain(error, "bold red"))
             return True
         if turn is not None:
-            self._show_turn(turn)
+            self._show_turn(turn, before)
         elif (note := self.manager.gesture_note(self.cid)) is not None:
             self.console.print(plain(note, "dim"))
         return True
 
     # ----------------------------------------------------------------- output
 
-    def _show_turn(self, turn: Any) -> None:
+    def _mark(self) -> Any:
+        """With --debug, the conversation before a turn (see `debug_view.mark`)."""
+        if not self.debug:
+            return None
+        from dialog_agent.chat.debug_view import mark
+
+        return mark(self.manager.state(self.cid))
+
+    def _show_turn(self, turn: Any, before: Any = None) -> None:
         self.console.print(render.turn_view(turn))
         state = self.manager.state(self.cid)
         value = state.state.value
         rounds = f", round {state.rounds}/{self.options['max_rounds']}" if state.rounds else ""
         self.console.print(plain(f"[{value}{rounds}]", "dim"))
+        if before is not None:
+            from dialog_agent.chat.debug_view import debug_view
+
+            self.console.print(debug_view(before, state, self.scene.objects,
+                                          self.options["max_rounds"]))
 
     # ----------------------------------------------------------------- saving
 

@@ -95,7 +95,8 @@ class StepContext:
 
 
 def prediction_details(prediction: NluPrediction) -> dict[str, Any]:
-    """What the event log keeps of a prediction besides its text (only what is set)."""
+    """What the event log keeps of a prediction besides its text (only what is set),
+    including the ranked beam hypotheses, so a debug view reads them from the turn's events."""
     details: dict[str, Any] = {}
     if prediction.meaning is not None:
         details["meaning"] = prediction.meaning.format()
@@ -105,4 +106,8 @@ def prediction_details(prediction: NluPrediction) -> dict[str, Any]:
         value = getattr(prediction, key)
         if value:
             details[key] = value
+    if prediction.choice is not None:  # how the beam was ranked, for `chat --debug`
+        details["choice"] = prediction.choice.value
+    if prediction.hypotheses:
+        details["hypotheses"] = [check.to_dict() for check in prediction.hypotheses]
     return details

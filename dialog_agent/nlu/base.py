@@ -8,7 +8,9 @@ as the T5 model does.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+from enum import Enum
 from typing import Protocol, Sequence
 
 from dialog_agent.decision import Decision, decide
@@ -23,6 +25,45 @@ from dialog_agent.nlu_io import (
 )
 
 
+class Verdict(str, Enum):
+    """What the ranking said of one beam hypothesis (`HypothesisCheck.verdict`)."""
+
+    FITS = "fits"  # parses and fits the words
+    MISFIT = "misfit"  # parses but breaks a fit rule (`detail` names it)
+    MENDED = "mended"  # broke a rule, fits once grown to the whole phrase (`detail`: the grown meaning)
+    GRAMMAR = "grammar"  # outside the meaning grammar (`detail`: why)
+    UNCHECKED = "unchecked"  # not looked at: a hypothesis before it was taken
+
+
+class Choice(str, Enum):
+    """How the used hypothesis was picked among the beam (`NluPrediction.choice`)."""
+
+    FIRST_FIT = "first_fit"  # the best hypothesis that parses and fits the words
+    MENDED = "mended"  # the best one that fits once its cut-short argument is grown
+    MARGIN = "margin"  # the model's best parsing one: the others are beyond the fit margin
+    BEST_PARSING = "best_parsing"  # none fits: the best one that parses
+    NO_CHECKS = "no_checks"  # fit checks off: the best one that parses
+    NONE_PARSES = "none_parses"  # no hypothesis parses: malformed
+    GIVEN = "given"  # a stand-in NLU that knows the meaning (no beam)
+
+
+@dataclass(frozen=True)
+class HypothesisCheck:
+    """One beam hypothesis, its score and the ranking's verdict on it: what a debug view
+    shows so a user sees why the NLU read a request the way it did."""
+
+    rank: int
+    text: str
+    score: float | None
+    verdict: Verdict
+    detail: str = ""
+
+    def to_dict(self) -> dict:
+        score = self.score if self.score is None or math.isfinite(self.score) else None
+        return {"rank": self.rank, "text": self.text, "score": score,
+                "verdict": self.verdict.value, "detail": self.detail}
+
+
 @dataclass(frozen=True)
 class NluPrediction:
     """Everything about one prediction.
@@ -35,6 +76,8 @@ class NluPrediction:
     argument was grown to its whole phrase ("carry lid" -> "carry pot lid" for "bring the
     pot lid"). `misfit` names the fit rule (`consistency.misfit`) the used hypothesis still
     breaks, when no hypothesis fitted and the best one that parses was taken.
+    `hypotheses` are the beam, best first, each with the ranking's verdict, and `choice`
+    how the used one was picked (empty / None where the NLU does not say).
     """
 
     source: str
@@ -46,6 +89,8 @@ class NluPrediction:
     rank: int = 0
     mended_from: str | None = None
     misfit: str | None = None
+    hypotheses: tuple[HypothesisCheck, ...] = ()
+    choice: Choice | None = None
 
     @property
     def text(self) -> str:
@@ -99,4 +144,6 @@ class MeaningNLU:
             decision = decide(source.pointing, source.labels, meaning, resolve_hint)
         else:
             decision = decide(source.pointing, source.labels, meaning)
-        return NluPrediction(source=text, decision=decision, meaning=meaning, raw=raw)
+        return NluPrediction(source=text, decision=decision, meaning=meaning, raw=raw,
+                             hypotheses=(HypothesisCheck(0, raw, None, Verdict.UNCHECKED),),
+                             choice=Choice.GIVEN)

@@ -10,12 +10,13 @@ malformed (never passed on as if it were valid).
 """
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 from typing import Sequence
 
 from dialog_agent.decision import Decision, decide
 from dialog_agent.lexicon import resolve_hint
-from dialog_agent.nlu.base import NluPrediction
+from dialog_agent.nlu.base import Choice, HypothesisCheck, NluPrediction, Verdict
 from dialog_agent.nlu.beam import Hypothesis, ScoredText
 from dialog_agent.nlu.checkpoint import CheckpointError, load_t5, read_card
 from dialog_agent.nlu.consistency import MENDABLE, misfit, whole_phrases
@@ -158,36 +159,56 @@ class T5NLU:
         first_error = None
         parsed: list[NluPrediction] = []
         best_score: float | None = None
+        checks: list[HypothesisCheck] = []  # one per hypothesis looked at, in beam order
+        chosen: NluPrediction | None = None
+        choice: Choice | None = None
         for rank, hypothesis in enumerate(hypotheses):
             hyp, score = (hypothesis.text, hypothesis.score) if isinstance(hypothesis, ScoredText) else (hypothesis, None)
             try:
                 meaning, decision = self._decide(source, hyp)
             except TargetGrammarError as error:
                 first_error = first_error or str(error)
+                checks.append(HypothesisCheck(rank, hyp, score, Verdict.GRAMMAR, str(error)))
                 continue
             prediction = NluPrediction(source=text, decision=decision, meaning=meaning, raw=hyp,
                                        rank=rank)
             if not self.fit_checks:
-                return prediction
+                checks.append(HypothesisCheck(rank, hyp, score, Verdict.UNCHECKED))
+                chosen, choice = prediction, Choice.NO_CHECKS
+                break
             if parsed and None not in (self.fit_margin, score, best_score) and score < best_score - self.fit_margin:
-                break  # the model is sure enough of the best one: the checks do not overrule it
+                choice = Choice.MARGIN  # the model is sure enough of the best one: the checks do not overrule it
+                break
             rule = self._misfit(meaning, decision, source.utterance)
             if rule is None:
-                return prediction
+                checks.append(HypothesisCheck(rank, hyp, score, Verdict.FITS))
+                chosen, choice = prediction, Choice.FIRST_FIT
+                break
             mended = self._mended(source, meaning) if self.mend_phrases and rule in MENDABLE else None
             if mended is not None:
                 grown, decision = mended
-                return NluPrediction(source=text, decision=decision, meaning=grown, raw=hyp,
-                                     rank=rank, mended_from=hyp)
+                checks.append(HypothesisCheck(rank, hyp, score, Verdict.MENDED, grown.format()))
+                chosen = NluPrediction(source=text, decision=decision, meaning=grown, raw=hyp,
+                                       rank=rank, mended_from=hyp)
+                choice = Choice.MENDED
+                break
+            checks.append(HypothesisCheck(rank, hyp, score, Verdict.MISFIT, rule))
             if not parsed:
                 best_score = score
             parsed.append(NluPrediction(source=text, decision=decision, meaning=meaning,
                                         raw=hyp, rank=rank, misfit=rule))
-        if parsed:
-            return parsed[0]
-        top = hypotheses[0] if hypotheses else ""
-        top = top.text if isinstance(top, ScoredText) else top
-        return NluPrediction(source=text, raw=top, malformed=first_error or "no output")
+        if chosen is None and parsed:
+            chosen, choice = parsed[0], choice or Choice.BEST_PARSING
+        if chosen is None:
+            top = hypotheses[0] if hypotheses else ""
+            top = top.text if isinstance(top, ScoredText) else top
+            chosen = NluPrediction(source=text, raw=top, malformed=first_error or "no output")
+            choice = Choice.NONE_PARSES
+        for rank in range(len(checks), len(hypotheses)):
+            hypothesis = hypotheses[rank]
+            hyp, score = (hypothesis.text, hypothesis.score) if isinstance(hypothesis, ScoredText) else (hypothesis, None)
+            checks.append(HypothesisCheck(rank, hyp, score, Verdict.UNCHECKED))
+        return replace(chosen, hypotheses=tuple(checks), choice=choice)
 
     def _mended(self, source: Source, meaning: ApiCall) -> tuple[ApiCall, Decision] | None:
         """`meaning` with its short-copied arguments grown to the whole phrase said
