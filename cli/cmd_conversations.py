@@ -3,8 +3,11 @@
     dialog-agent conversations list --store chats.db
     dialog-agent conversations show --store chats.db ID        # the transcript
     dialog-agent conversations export --store chats.db [ID] [--out FILE]   # JSON, all without ID
+    dialog-agent conversations export --store chats.db --stories ID... [--out DIR]   # story YAML
 
-The export is `ConversationState.to_dict()`: the data `chat --conversation ID` continues from.
+The JSON export is `ConversationState.to_dict()`: the data `chat --conversation ID` continues
+from. `--stories` writes one story file per conversation (`dialog_agent/stories/export.py`)
+that `dialog-agent test` replays.
 """
 from __future__ import annotations
 
@@ -26,7 +29,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     show.add_argument("id", help="the conversation id (as the chat printed it)")
     export = actions.add_parser("export", help="one conversation (or all) as JSON")
     export.add_argument("id", nargs="?", help="the conversation id (default: all of them)")
-    export.add_argument("--out", metavar="FILE", help="write the JSON here instead of stdout")
+    export.add_argument("--out", metavar="FILE|DIR", help="write the JSON here instead of "
+                        "stdout; with --stories the folder for the story files (default: .)")
+    export.add_argument("--stories", nargs="+", metavar="ID",
+                        help="write each of these conversations as a story YAML "
+                        "(conversation-ID.yaml) that dialog-agent test replays")
+    export.add_argument("--scene", metavar="NAME|FILE",
+                        help="with --stories: the scene for a conversation that kept none")
     for action in (listing, show, export):
         action.add_argument("--store", metavar="FILE", required=True,
                             help="the SQLite store, as given to chat --store")
@@ -62,6 +71,44 @@ def transcript(conversation) -> list[str]:
     return lines
 
 
+def _export_stories(store, args: argparse.Namespace) -> None:
+    """Each conversation of --stories as a story file in --out (all checked first, so a
+    bad id writes nothing)."""
+    from pathlib import Path
+
+    from dialog_agent.chat.safe_text import clean
+    from dialog_agent.dialog.store import StoreError
+    from dialog_agent.stories.export import ExportError, story_file_name, story_of, write_story
+
+    if args.id:
+        raise CliError(f"export --stories takes the ids after --stories, not {clean(args.id)!r} "
+                       "before it")
+    out = Path(args.out or ".")
+    scene = None
+    if args.scene:
+        from dialog_agent.dialog.held_in import scene_reference
+        from dialog_agent.scenes import resolve_scene
+
+        try:
+            scene = scene_reference(resolve_scene(args.scene))
+        except ValueError as error:
+            raise CliError(f"--scene {clean(error, limit=300)}") from None
+    stories = []
+    for cid in dict.fromkeys(args.stories):
+        conversation = store.load(cid)
+        if conversation is None:
+            raise StoreError(f"{args.store}: no conversation {cid!r}")
+        try:
+            stories.append((story_of(conversation, scene), out / story_file_name(cid)))
+        except ExportError as error:
+            raise CliError(clean(error, limit=300)) from None
+    for story, path in stories:
+        try:
+            print(f"wrote {clean(write_story(story, path))}")
+        except ExportError as error:
+            raise CliError(clean(error, limit=300)) from None
+
+
 def run(args: argparse.Namespace) -> int:
     from dialog_agent.chat.safe_text import clean
     from dialog_agent.dialog.store import ConversationStore, StoreError
@@ -83,6 +130,8 @@ def run(args: argparse.Namespace) -> int:
                       f"{len(conversation.turns)} turns)")
                 for line in transcript(conversation):
                     print(line)
+            elif args.stories:
+                _export_stories(store, args)
             elif args.out:
                 store.write_json(args.out, args.id)
                 print(f"wrote {clean(args.out)}")

@@ -43,6 +43,7 @@ chat:
   invalid_utf8: "That line is not valid UTF-8 text (check the terminal's encoding); nothing was done."
   interrupted: "Interrupted: the last request was not finished."
   resumed: "Continuing conversation {cid} ({state}); the robot last said: {last}"
+  resumed_other_scene: "Warning: conversation {cid} was held in scene {then}, and continues in {now}: its gestures and object ids belonged to the other scene."
   scene_loaded: "Scene {scene}: {count} objects."
   api_call: "API call"
   grounded: "grounded object"

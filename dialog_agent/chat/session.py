@@ -139,6 +139,20 @@ class ChatSession:
         self.pointing, self.pointed = scene.pointing, tuple(scene.pointed)
         self.cid = manager.start(self.conversation_id)
         self.conversation_id = None  # only the first scene resumes a stored conversation
+        self._record_scene(scene_path)
+
+    def _record_scene(self, scene_path: str | Path) -> None:
+        """Keep the scene in the conversation (for `conversations export --stories`); a
+        stored conversation held in another scene is resumed with a warning, since its
+        gestures and object ids belong to that scene."""
+        from dialog_agent.dialog.held_in import held_in, scene_reference
+
+        here = scene_reference(scene_path)
+        records = held_in(self.manager.state(self.cid))
+        if records and records[-1].scene != here:
+            self.tell("resumed_other_scene", "yellow", cid=self.cid, then=records[-1].scene,
+                      now=here)
+        self.manager.record_held_in(self.cid, here)
 
     def tell(self, key: str, style: str | None = None, **fields: Any) -> None:
         """Print a chat sentence; the fields (user, scene or file text) shown literally."""

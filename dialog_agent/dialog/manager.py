@@ -44,6 +44,7 @@ from typing import Any, Callable
 from dialog_agent.cache import PointingCache
 from dialog_agent.clarifiers.base import Clarifier
 from dialog_agent.dialog.context import StepContext
+from dialog_agent.dialog.held_in import HeldIn
 from dialog_agent.dialog.pointing_window import in_window, why_no_answer
 from dialog_agent.dialog.scope import Scope, classify
 from dialog_agent.dialog.state import (
@@ -153,6 +154,18 @@ class DialogManager:
             conv.forget()
             self._log(conv, EventKind.RESET)
             self._save(conv)
+
+    def record_held_in(self, conversation_id: str, scene: str) -> HeldIn:
+        """Log the scene (`held_in.scene_reference`) and this manager's settings in the
+        conversation, so it can be replayed as a story and a resume elsewhere noticed."""
+        with self._lock:
+            conv = self._get(conversation_id)
+            settings = self.settings
+            record = HeldIn(scene, settings.max_rounds, settings.confirm,
+                            settings.pointing_window_s, getattr(self.steps.clarifier, "name", None))
+            self._log(conv, EventKind.SESSION, **record.to_dict())
+            self._save(conv)
+            return record
 
     def export_json(self, conversation_id: str) -> dict[str, Any]:
         """The whole conversation (state, cache, events, turns) as JSON-ready data."""

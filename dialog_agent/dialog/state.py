@@ -61,6 +61,7 @@ class EventKind(_Names):
     SYSTEM_SAID = "system_said"
     RESET = "reset"
     OUT_OF_SCOPE = "out_of_scope"  # no request in the utterance: not sent to the NLU
+    SESSION = "session"  # the scene and settings it is held in (dialog.held_in)
 
 
 USER_SAID = EventKind.USER_SAID

@@ -1,0 +1,4 @@
+# What `dialog-agent conversations export --stories` writes into a story file besides the
+# turns (dialog_agent/stories/export.py). Placeholders are in {braces}.
+stories:
+  exported_description: "Conversation {cid} as it was held in a chat, exported from the store: every utterance and gesture with its time, and the reply the robot gave then."
