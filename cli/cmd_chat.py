@@ -18,17 +18,26 @@ from dialog_agent.dialog.state import DialogSettings
 from dialog_agent.paths import MODEL_HELP
 
 
+CHAT_EPILOG = ("With --store every turn is saved as it happens; what cannot be saved is "
+               "said on that turn and written to FILE.unsaved-ID.json at the end (exit code 1). "
+               "An internal error's traceback goes to $DIALOG_AGENT_LOG_DIR/chat-errors.log "
+               "(default ~/.local/state/dialog-agent/chat-errors.log).")
+
+
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "chat",
         help="interactive terminal dialog on a scene (the demo kitchen table by default)",
         description="Talk to the robot. Type requests; simulate pointing with /point ID..., "
         "see /help for the other commands.",
-        epilog="With --store every turn is saved as it happens; what cannot be saved is "
-        "said on that turn and written to FILE.unsaved-ID.json at the end (exit code 1). "
-        "An internal error's traceback goes to $DIALOG_AGENT_LOG_DIR/chat-errors.log "
-        "(default ~/.local/state/dialog-agent/chat-errors.log).",
+        epilog=CHAT_EPILOG,
     )
+    add_chat_arguments(parser)
+    parser.set_defaults(func=run, corrections_dir=None)
+
+
+def add_chat_arguments(parser: argparse.ArgumentParser) -> None:
+    """The chat's flags (shared with `dialog-agent interactive`)."""
     parser.add_argument("--scene", metavar="FILE|NAME", default=DEFAULT_SCENE,
                         help="scene JSON file or demo scene name (default: %(default)s)")
     parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
@@ -58,7 +67,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         "beam hypotheses with scores and how one was chosen, the cache before "
                         "and after the clarifier and the state transition")
     add_picture_and_video_options(parser)
-    parser.set_defaults(func=run)
 
 
 def resolve_scene(value: str) -> Path:

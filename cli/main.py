@@ -18,6 +18,7 @@ from dialog_agent import __version__
 # Order here is the order in `dialog-agent --help`.
 COMMAND_MODULES = (
     "cli.cmd_chat",
+    "cli.cmd_interactive",
     "cli.cmd_conversations",
     "cli.cmd_data",
     "cli.cmd_train",

@@ -92,7 +92,7 @@ def test_without_debug_nothing_extra_is_shown_and_no_request_runs_no_nlu():
 def test_chat_debug_on_the_command_line(tmp_path):
     """The real `dialog-agent chat --debug` reading piped lines (a stand-in NLU that gives
     its meaning without a beam)."""
-    env = dict(os.environ, PYTHONPATH=str(ROOT), OMP_NUM_THREADS="1")
+    env = dict(os.environ, PYTHONPATH=str(ROOT), OMP_NUM_THREADS="1", COLUMNS="200")
     done = subprocess.run(
         [sys.executable, str(CHILD), "5", "chat", "--debug", "--image-protocol", "none",
          "--picture-dir", str(tmp_path)],

@@ -78,12 +78,18 @@ def build_session(console: Console, options: ChatOptions, scene_path: Path,
     nlu = LazyNLU(lambda: _load_nlu(options.model, options.threads), model_description).start()
     clarifier = build_clarifier(console, options)
     store = open_store(options)
+    settings = dict(max_rounds=options.max_rounds, pointing_window_s=options.pointing_window,
+                    confirm=options.confirm, store=store, conversation_id=options.conversation,
+                    debug=options.debug)
     try:
-        session = ChatSession(
-            console, scene_path, nlu, clarifier, max_rounds=options.max_rounds,
-            pointing_window_s=options.pointing_window, confirm=options.confirm, store=store,
-            conversation_id=options.conversation, debug=options.debug,
-        )
+        if options.corrections_dir is not None:  # dialog-agent interactive
+            from dialog_agent.chat.interactive import InteractiveSession
+
+            session: ChatSession = InteractiveSession(
+                console, scene_path, nlu, clarifier, corrections_dir=options.corrections_dir,
+                **settings)
+        else:
+            session = ChatSession(console, scene_path, nlu, clarifier, **settings)
     except StoreError as error:
         raise ChatError(f"--store: {error}") from None
     if session.saver is not None:
@@ -91,6 +97,8 @@ def build_session(console: Console, options: ChatOptions, scene_path: Path,
         if failure is not None:  # the very first save failed: nothing could be kept
             raise ChatError(f"--store: {failure}")
     console.print(plain(chat_sentence("welcome"), "bold"))
+    if options.corrections_dir is not None:
+        session.tell("interactive_help", "bold", folder=options.corrections_dir)
     state = session.manager.state(session.cid)
     if state.turns:  # a conversation resumed from the store
         session.tell("resumed", "dim", cid=session.cid, state=state.state.value,

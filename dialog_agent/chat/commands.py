@@ -13,6 +13,9 @@ import prompts
 from dialog_agent.chat.safe_text import quote
 
 COMMANDS = ("/point", "/scene", "/show", "/state", "/reset", "/help", "/quit")
+# Commands only some front ends offer (`dialog-agent interactive`: /correct); each takes the
+# rest of the line as its argument.
+CORRECT = "/correct"
 ALIASES = {"/exit": "/quit", "/q": "/quit", "/?": "/help", "/h": "/help"}
 MAX_ID_DIGITS = 9  # an object id is a plain decimal number of at most this many digits
 NO_GESTURE_WORDS = ("none", "off", "no")
@@ -49,16 +52,23 @@ def _id_list(ids: Iterable[int], shown: int = 20) -> str:
     return ", ".join(map(str, ordered)) or "none (the scene is empty)"
 
 
-def parse_command(line: str, valid_ids: Iterable[int], demo_scenes: Iterable[str] = ()) -> Command:
-    """Parse one slash-command line. Raises CommandError with a one-line message, which
-    quotes at most about 80 characters of the line."""
+def parse_command(line: str, valid_ids: Iterable[int], demo_scenes: Iterable[str] = (),
+                  extra: tuple[str, ...] = ()) -> Command:
+    """Parse one slash-command line (`extra`: the front end's own commands, e.g. CORRECT).
+    Raises CommandError with a one-line message, which quotes at most about 80 characters
+    of the line."""
     words = line.strip().split()
     name = ALIASES.get(words[0].lower(), words[0].lower()) if words else "/"
     args = words[1:]
     valid_ids = set(valid_ids)
-    if name not in COMMANDS:
+    known = COMMANDS + tuple(extra)
+    if name not in known:
         raise CommandError(_say("unknown_command", command=quote(words[0]) if words else "/",
-                                valid=", ".join(COMMANDS)))
+                                valid=", ".join(known)))
+    if name == CORRECT:
+        if not args:
+            raise CommandError(_say("correct_usage"))
+        return Command(name=name, argument=line.strip().split(None, 1)[1])
     if name == "/point":
         return _parse_point(args, valid_ids)
     if name == "/scene":

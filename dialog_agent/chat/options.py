@@ -31,6 +31,7 @@ class ChatOptions:
     pointing_window: float = _DIALOG.pointing_window_s  # seconds
     threads: int = 1  # torch CPU threads for the NLU
     debug: bool = False  # after each turn, the NLU's hypotheses, the cache and the state
+    corrections_dir: str | None = None  # `interactive`: where /correct saves; None: a plain chat
     # the scene picture and video perception (dialog_agent/chat/media.py)
     image_protocol: str = "auto"  # a terminal_image.CHOICES value; auto guesses from TERM
     picture_dir: str | None = None  # where the picture PNG goes; None: a new temporary folder

@@ -96,6 +96,8 @@ def _one_line(error: BaseException) -> str:
 class ChatSession:
     """The state of one `dialog-agent chat`: scene, provider, manager and conversation id."""
 
+    extra_commands: tuple[str, ...] = ()  # slash commands a front end adds (`_cmd_NAME`)
+
     def __init__(
         self,
         console: Console,
@@ -206,7 +208,8 @@ class ChatSession:
         from dialog_agent.scenes import list_demo_scenes
 
         try:
-            command = parse_command(line, self.scene.ids, list_demo_scenes())
+            command = parse_command(line, self.scene.ids, list_demo_scenes(),
+                                    self.extra_commands)
         except CommandError as error:
             self.console.print(plain(error, "bold red"))
             return True
