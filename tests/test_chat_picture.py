@@ -5,6 +5,7 @@ from __future__ import annotations
 import base64
 import io
 import re
+import sys
 
 import numpy as np
 import pytest
@@ -188,16 +189,16 @@ def session_with_view(tmp_path, protocol, opened=False):
     session, console, clock = make_session("two_cups")
     written = io.StringIO()
     view = attach(session, SceneView(console, lambda: file_scene_snapshot(session), protocol,
-                                     tmp_path / "pictures", opener=lambda path: opened,
+                                     tmp_path / "pictures", opener=lambda path: None if opened else "no desktop",
                                      write=written.write))
     return session, console, view, written
 
 
-def test_show_without_image_support_prints_the_png_path(tmp_path):
+def test_show_without_image_support_or_viewer_says_why_and_where_the_png_is(tmp_path):
     session, console, view, written = session_with_view(tmp_path, "none")
     session.handle("/show")
     text = console.export_text()
-    assert f"Scene picture with the ids and the pointing: {view.path}" in text
+    assert f"Cannot open the scene picture here: no desktop. The picture is {view.path}" in text
     assert view.path == tmp_path / "pictures" / "two_cups.png" and view.path.is_file()
     assert written.getvalue() == ""
 
@@ -243,3 +244,41 @@ def test_a_new_scene_gets_its_own_picture_shown_again(tmp_path):
     assert view.refresh() is True
     assert written.getvalue().count("\x1b_Gf=100") == 2
     assert (tmp_path / "pictures" / "three_bowls.png").is_file()
+
+
+@pytest.mark.parametrize("env, command, why", [
+    ({"DIALOG_AGENT_VIEWER": f"{sys.executable} -c pass"}, [sys.executable, "-c", "pass"], None),
+    ({"DIALOG_AGENT_VIEWER": "no-such-viewer-x", "DISPLAY": ":0"}, None,
+     "DIALOG_AGENT_VIEWER names no-such-viewer-x, which is not installed"),
+    ({"DIALOG_AGENT_VIEWER": "'unclosed"}, None, "DIALOG_AGENT_VIEWER is not a command line"),
+    ({}, None, "no desktop (DISPLAY and WAYLAND_DISPLAY are unset)"),
+])
+def test_the_viewer_is_the_env_command_or_the_desktop_or_a_reason(env, command, why):
+    from dialog_agent.chat.scene_view import viewer_command
+
+    found, reason = viewer_command(env, platform="linux")
+    assert found == command
+    assert (reason is None) if why is None else why in reason
+
+
+def test_show_runs_the_viewer_of_the_env_variable(tmp_path, monkeypatch):
+    """$DIALOG_AGENT_VIEWER is run with the PNG path (here a script that records it)."""
+    import time
+
+    from dialog_agent.chat.scene_view import SceneView, attach, file_scene_snapshot
+
+    record = tmp_path / "opened.txt"
+    script = tmp_path / "viewer.py"
+    script.write_text("import sys, pathlib\n"
+                      f"pathlib.Path({str(record)!r}).write_text(sys.argv[1])\n")
+    monkeypatch.setenv("DIALOG_AGENT_VIEWER", f"{sys.executable} {script}")
+    session, console, clock = make_session("two_cups")
+    view = attach(session, SceneView(console, lambda: file_scene_snapshot(session), "none",
+                                     tmp_path / "pictures"))
+    session.handle("/show")
+    assert f"Opened the scene picture in the image viewer: {view.path}" in console.export_text()
+    for _ in range(200):  # the viewer runs on its own; wait for it to have started
+        if record.exists() and record.read_text():
+            break
+        time.sleep(0.05)
+    assert record.read_text() == str(view.path)

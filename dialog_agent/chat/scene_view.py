@@ -4,11 +4,13 @@ The picture (dialog_agent/chat/picture.py) is rewritten to one PNG file whenever
 shows changes (a /point, a /scene, a new video frame), so an image viewer left open on it
 follows the conversation. On a terminal that shows images (terminal_image.py) the picture
 is drawn inline at the start, after /scene and on /show; otherwise the chat prints the
-PNG's path, and /show opens it in the desktop's viewer when there is a desktop.
+PNG's path, and /show opens it in $DIALOG_AGENT_VIEWER or the desktop's viewer, or says
+why it cannot (no desktop, no xdg-open, a viewer that is not installed).
 """
 from __future__ import annotations
 
 import os
+import shlex
 import shutil
 import subprocess
 import sys
@@ -35,23 +37,40 @@ def file_scene_snapshot(session: Any) -> Snapshot:
     return snapshot_of(scene.name, scene.image, scene.objects, session.pointing, session.pointed)
 
 
-def viewer_command(env: dict[str, str] | None = None, platform: str = sys.platform) -> list[str] | None:
-    """How to open a file in the desktop's image viewer, or None without a desktop."""
+VIEWER_ENV = "DIALOG_AGENT_VIEWER"  # an image viewer command that /show runs with the PNG path
+
+
+def viewer_command(env: dict[str, str] | None = None,
+                   platform: str = sys.platform) -> tuple[list[str] | None, str | None]:
+    """(how to open a file in an image viewer, None), or (None, why there is none here):
+    $DIALOG_AGENT_VIEWER when set, else the desktop's opener (open, xdg-open)."""
     env = dict(os.environ) if env is None else env
+    custom = env.get(VIEWER_ENV, "").strip()
+    if custom:
+        try:
+            command = shlex.split(custom)
+        except ValueError as error:
+            return None, _say("viewer_bad_env", env=VIEWER_ENV, error=error)
+        if not command or shutil.which(command[0]) is None:
+            return None, _say("viewer_missing", env=VIEWER_ENV, program=command[0] if command else custom)
+        return command, None
     if platform == "darwin":
-        return ["open"]
+        return ["open"], None
     if platform.startswith("win"):
-        return None  # os.startfile, not a command
-    if (env.get("DISPLAY") or env.get("WAYLAND_DISPLAY")) and shutil.which("xdg-open"):
-        return ["xdg-open"]
-    return None
+        return None, None  # os.startfile, not a command
+    if not (env.get("DISPLAY") or env.get("WAYLAND_DISPLAY")):
+        return None, _say("viewer_no_desktop", env=VIEWER_ENV)
+    if shutil.which("xdg-open") is None:
+        return None, _say("viewer_no_xdg_open", env=VIEWER_ENV)
+    return ["xdg-open"], None
 
 
 class SceneView:
     """Keeps the PNG in step with a session and shows it the way the terminal can."""
 
     def __init__(self, console: Console, snapshot: Callable[[], Snapshot], protocol: str,
-                 directory: str | Path | None = None, opener: Callable[[Path], bool] | None = None,
+                 directory: str | Path | None = None,
+                 opener: Callable[[Path], str | None] | None = None,
                  write: Callable[[str], None] | None = None) -> None:
         self.console = console
         self.snapshot = snapshot
@@ -59,7 +78,7 @@ class SceneView:
         self.directory = Path(directory) if directory else Path(
             tempfile.mkdtemp(prefix="dialog-agent-chat-"))
         self.directory.mkdir(parents=True, exist_ok=True)  # OSError: the caller says where
-        self.opener = opener or _open_in_viewer
+        self.opener = opener or _open_in_viewer  # None when opened, else why it could not be
         self._write = write or _raw_writer(console)
         self._last: Snapshot | None = None
         self.path: Path | None = None
@@ -95,8 +114,10 @@ class SceneView:
             self.console.print(_say("picture_inline", path=self.path), style="dim",
                                highlight=False, markup=False, soft_wrap=True)
             return
-        if explicit and self.opener(self.path):
-            self.console.print(_say("picture_opened", path=self.path), style="dim",
+        if explicit:
+            why_not = self.opener(self.path)
+            key = "picture_opened" if why_not is None else "picture_not_opened"
+            self.console.print(_say(key, path=self.path, reason=why_not), style="dim",
                                highlight=False, markup=False, soft_wrap=True)
             return
         self.console.print(_say("picture_path", path=self.path), style="dim",
@@ -115,19 +136,21 @@ def _raw_writer(console: Console) -> Callable[[str], None]:
     return write
 
 
-def _open_in_viewer(path: Path) -> bool:
-    command = viewer_command()
+def _open_in_viewer(path: Path) -> str | None:
+    """Open the picture in the viewer; None when it was started, else why not."""
+    command, why_not = viewer_command()
     try:
-        if command is None and sys.platform.startswith("win"):
+        if command is None and why_not is None:  # Windows
             os.startfile(str(path))  # type: ignore[attr-defined]
-            return True
+            return None
         if command is None:
-            return False
+            return why_not
         subprocess.Popen([*command, str(path)], stdout=subprocess.DEVNULL,
                          stderr=subprocess.DEVNULL, start_new_session=True)
-        return True
-    except OSError:
-        return False
+        return None
+    except OSError as error:
+        return _say("viewer_failed", command=" ".join(command or ["startfile"]),
+                    error=error.strerror or error)
 
 
 def attach(session: Any, view: SceneView) -> SceneView:
