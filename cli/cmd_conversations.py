@@ -58,7 +58,8 @@ def transcript(conversation) -> list[str]:
             lines.append(f"you> {clean(data.get('text', ''))}")
         elif event.kind == SYSTEM_SAID:
             turn = data.get("turn") or {}
-            lines.append(f"robot> {clean(turn.get('text', ''))}  [{clean(turn.get('kind', ''))}]")
+            lines.append(f"robot> {clean(turn.get('text', ''))}  [{clean(turn.get('kind', ''))}]"
+                         + _grounding(turn))
         elif event.kind == PERCEPTION:
             if not data.get("pointing"):
                 lines.append("(no pointing gesture)")
@@ -107,6 +108,29 @@ def _export_stories(store, args: argparse.Namespace) -> None:
             print(f"wrote {clean(write_story(story, path))}")
         except ExportError as error:
             raise CliError(clean(error, limit=300)) from None
+
+
+def _grounding(turn: dict) -> str:
+    """`  grounded object: #4 cup (green) box [...]` for a call: which object it acts on, so
+    a correction ("no, the other one") shows as the other object."""
+    from dialog_agent.cache import SeenObject
+    from dialog_agent.chat.render import describe_entry, format_bbox
+    from dialog_agent.chat.session import chat_sentence
+
+    if turn.get("kind") != "api_call":
+        return ""
+    parts = []
+    for key, name in (("grounded", "grounded"), ("second", "second_grounded")):
+        if not turn.get(key):
+            continue
+        try:
+            entry = SeenObject.from_dict(turn[key])
+        except (KeyError, TypeError, ValueError):
+            continue
+        parts.append(f"{chat_sentence(name)}: {describe_entry(entry)} box {format_bbox(entry.bbox)}")
+    if not parts and turn.get("api_call") and "#" not in str(turn.get("api_call")):
+        parts.append(chat_sentence("no_grounded"))
+    return "".join(f"  {part}" for part in parts)
 
 
 def run(args: argparse.Namespace) -> int:

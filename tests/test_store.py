@@ -128,6 +128,9 @@ def test_conversations_command_lists_shows_and_exports(tmp_path, capsys):
     assert [c["id"] for c in json.loads(capsys.readouterr().out)["conversations"]] == ["k1"]
     assert main(["conversations", "show", "--store", str(path), "zz"]) == 2
     assert "no conversation 'zz'" in capsys.readouterr().err
+    manager.say("k1", "the red one")  # a call: show says which object it grounded
+    assert main(["conversations", "show", "--store", str(path), "k1"]) == 0
+    assert "robot> wash #cup  [api_call]  grounded object: #1 cup (red) box [" in capsys.readouterr().out
     assert main(["conversations", "list", "--store", str(tmp_path / "none.db")]) == 2
     assert "no such store file" in capsys.readouterr().err
     assert not (tmp_path / "none.db").exists()  # reading never creates a store
