@@ -27,6 +27,7 @@ COMMAND_MODULES = (
     "cli.cmd_test",
     "cli.cmd_bench",
     "cli.cmd_point",
+    "cli.cmd_demo_video",
     "cli.cmd_eval_pointing",
 )
 

@@ -18,6 +18,7 @@ chat_ui:
   picture_inline: "(scene picture: {path})"
   picture_opened: "Opened the scene picture in the image viewer: {path}"
   live_source: "Perception: {source} (pointing is recognised in the video; /point and /scene are off)."
+  live_no_detector: "Warning: {option} without --detections FILE or --weights FILE finds no objects, so no pointing gesture can hit one (nothing to ground a request in). Give per-frame detections or YOLO weights."
   live_holding: "pointing..."
   live_pointing: "pointing at: {candidates}"
   live_pointing_nothing: "pointing at: nothing (no object on the line)"

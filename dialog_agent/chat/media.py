@@ -50,6 +50,9 @@ def open_live(console: Console, options: ChatOptions) -> Any:
     what = f"camera {camera}" if camera is not None else f"video {video}"
     console.print(prompts.sentence("chat_ui", "live_source", source=what), style="dim",
                   highlight=False, markup=False, soft_wrap=True)
+    if not options.detections and not options.weights:  # the video shows no objects
+        console.print(prompts.sentence("chat_ui", "live_no_detector", option=option.split()[0]),
+                      style="yellow", highlight=False, markup=False, soft_wrap=True)
     return provider
 
 
