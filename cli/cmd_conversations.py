@@ -156,6 +156,8 @@ def run(args: argparse.Namespace) -> int:
                     print(line)
             elif args.stories:
                 _export_stories(store, args)
+            elif args.scene:
+                raise CliError("--scene goes with --stories (the scene of a story export)")
             elif args.out:
                 store.write_json(args.out, args.id)
                 print(f"wrote {clean(args.out)}")
