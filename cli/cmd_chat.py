@@ -20,18 +20,27 @@ from dialog_agent.paths import MODEL_HELP
 from dialog_agent.stories.schema import MAX_ROUNDS, MAX_WINDOW_S
 
 
+CHAT_EPILOG = ("With --store every turn is saved as it happens; what cannot be saved is "
+               "said on that turn and written to FILE.unsaved-ID.json at the end (exit code 1; "
+               "for a postgresql:// store, conversations.unsaved-ID.json in the temp folder). "
+               "An internal error's traceback goes to $DIALOG_AGENT_LOG_DIR/chat-errors.log "
+               "(default ~/.local/state/dialog-agent/chat-errors.log).")
+
+
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "chat",
         help="interactive terminal dialog on a scene (the demo kitchen table by default)",
         description="Talk to the robot. Type requests; simulate pointing with /point ID..., "
         "see /help for the other commands.",
-        epilog="With --store every turn is saved as it happens; what cannot be saved is "
-        "said on that turn and written to FILE.unsaved-ID.json at the end (exit code 1; "
-        "for a postgresql:// store, conversations.unsaved-ID.json in the temp folder). "
-        "An internal error's traceback goes to $DIALOG_AGENT_LOG_DIR/chat-errors.log "
-        "(default ~/.local/state/dialog-agent/chat-errors.log).",
+        epilog=CHAT_EPILOG,
     )
+    add_chat_arguments(parser)
+    parser.set_defaults(func=run, corrections_dir=None)
+
+
+def add_chat_arguments(parser: argparse.ArgumentParser) -> None:
+    """The chat's flags (shared with `dialog-agent interactive`)."""
     parser.add_argument("--scene", metavar="FILE|NAME", default=DEFAULT_SCENE,
                         help="scene JSON file or demo scene name (default: %(default)s)")
     parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
@@ -57,8 +66,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--threads", type=threads(), default=ChatOptions.threads, metavar="N",
                         help="torch CPU threads for the NLU (default 1: fastest for one "
                         "sentence at a time)")
+    parser.add_argument("--debug", action="store_true",
+                        help="after each turn, show the NLU source line, the meaning, the ranked "
+                        "beam hypotheses with scores and how one was chosen, the cache before "
+                        "and after the clarifier and the state transition")
     add_picture_and_video_options(parser)
-    parser.set_defaults(func=run)
 
 
 def resolve_scene(value: str) -> Path:

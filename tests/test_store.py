@@ -139,6 +139,9 @@ def test_conversations_command_lists_shows_and_exports(tmp_path, capsys, backend
     assert [c["id"] for c in json.loads(capsys.readouterr().out)["conversations"]] == ["k1"]
     assert main(["conversations", "show", "--store", str(path), "zz"]) == 2
     assert "no conversation 'zz'" in capsys.readouterr().err
+    manager.say("k1", "the red one")  # a call: show says which object it grounded
+    assert main(["conversations", "show", "--store", str(path), "k1"]) == 0
+    assert "robot> wash #cup  [api_call]  grounded object: #1 cup (red) box [" in capsys.readouterr().out
 
 
 def test_listing_a_missing_store_creates_nothing(tmp_path, capsys):

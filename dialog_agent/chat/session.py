@@ -96,6 +96,8 @@ def _one_line(error: BaseException) -> str:
 class ChatSession:
     """The state of one `dialog-agent chat`: scene, provider, manager and conversation id."""
 
+    extra_commands: tuple[str, ...] = ()  # slash commands a front end adds (`_cmd_NAME`)
+
     def __init__(
         self,
         console: Console,
@@ -109,8 +111,10 @@ class ChatSession:
         confirm: bool = _DEFAULTS.confirm,
         store: Any = None,
         conversation_id: str | None = None,
+        debug: bool = False,
     ) -> None:
         self.console = console
+        self.debug = debug  # after each turn, what the NLU and the manager did (chat --debug)
         self.nlu = nlu
         self.clarifier = clarifier
         self.clock = clock
@@ -137,6 +141,20 @@ class ChatSession:
         self.pointing, self.pointed = scene.pointing, tuple(scene.pointed)
         self.cid = manager.start(self.conversation_id)
         self.conversation_id = None  # only the first scene resumes a stored conversation
+        self._record_scene(scene_path)
+
+    def _record_scene(self, scene_path: str | Path) -> None:
+        """Keep the scene in the conversation (for `conversations export --stories`); a
+        stored conversation held in another scene is resumed with a warning, since its
+        gestures and object ids belong to that scene."""
+        from dialog_agent.dialog.held_in import held_in, scene_reference
+
+        here = scene_reference(scene_path)
+        records = held_in(self.manager.state(self.cid))
+        if records and records[-1].scene != here:
+            self.tell("resumed_other_scene", "yellow", cid=self.cid, then=records[-1].scene,
+                      now=here)
+        self.manager.record_held_in(self.cid, here)
 
     def tell(self, key: str, style: str | None = None, **fields: Any) -> None:
         """Print a chat sentence; the fields (user, scene or file text) shown literally."""
@@ -178,18 +196,20 @@ class ChatSession:
                 self.tell("loading_model", "dim", where=self.nlu.description)
                 self.nlu.wait()
                 self.tell("model_ready", "dim", seconds=f"{self.nlu.seconds:.1f}")
+            before = self._mark()
             turn = self.manager.say(self.cid, line)
         except RuntimeError as error:  # the NLU could not be loaded
             self.console.print(plain(error, "bold red"))
             return True
-        self._show_turn(turn)
+        self._show_turn(turn, before)
         return True
 
     def _command(self, line: str) -> bool:
         from dialog_agent.scenes import list_demo_scenes
 
         try:
-            command = parse_command(line, self.scene.ids, list_demo_scenes())
+            command = parse_command(line, self.scene.ids, list_demo_scenes(),
+                                    self.extra_commands)
         except CommandError as error:
             self.console.print(plain(error, "bold red"))
             return True
@@ -246,24 +266,38 @@ class ChatSession:
         self.pointing, self.pointed = command.pointing, command.ids
         self.console.print(render.pointing_text(self.scene.objects, self.pointing, self.pointed))
         try:
+            before = self._mark()
             turn = self.manager.poll(self.cid)
         except RuntimeError as error:
             self.console.print(plain(error, "bold red"))
             return True
         if turn is not None:
-            self._show_turn(turn)
+            self._show_turn(turn, before)
         elif (note := self.manager.gesture_note(self.cid)) is not None:
             self.console.print(plain(note, "dim"))
         return True
 
     # ----------------------------------------------------------------- output
 
-    def _show_turn(self, turn: Any) -> None:
+    def _mark(self) -> Any:
+        """With --debug, the conversation before a turn (see `debug_view.mark`)."""
+        if not self.debug:
+            return None
+        from dialog_agent.chat.debug_view import mark
+
+        return mark(self.manager.state(self.cid))
+
+    def _show_turn(self, turn: Any, before: Any = None) -> None:
         self.console.print(render.turn_view(turn))
         state = self.manager.state(self.cid)
         value = state.state.value
         rounds = f", round {state.rounds}/{self.options['max_rounds']}" if state.rounds else ""
         self.console.print(plain(f"[{value}{rounds}]", "dim"))
+        if before is not None:
+            from dialog_agent.chat.debug_view import debug_view
+
+            self.console.print(debug_view(before, state, self.scene.objects,
+                                          self.options["max_rounds"]))
 
     # ----------------------------------------------------------------- saving
 
