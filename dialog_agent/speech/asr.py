@@ -1,0 +1,99 @@
+"""Speech recognition: pocketsphinx with the domain language model (domain_lm) and the
+labels the perception reports, added as words at run time.
+
+Why the quiet padding: a recording (or a synthesised request) that starts right at its
+first word loses that word, because the decoder's noise and cepstral-mean estimates need
+some frames before speech; 0.3 s of faint noise on each side gives them those frames.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Iterable
+
+import numpy as np
+
+from dialog_agent.speech.audio import RATE, Audio, to_pcm16
+from dialog_agent.speech.domain_lm import DomainModel, domain_model, model_paths, read_cmu, words_of
+from dialog_agent.speech.errors import SpeechUnavailable
+
+PAD_SECONDS = 0.3
+PAD_NOISE = 1e-4  # the padding's (and dither's) level: about -80 dBFS
+MIN_SPEECH_RMS = 1e-3  # quieter than this (-60 dBFS) is silence: nothing to decode
+
+
+@dataclass(frozen=True)
+class Transcript:
+    """What was heard: the words ("" when nothing), the audio length and decoding time."""
+
+    text: str
+    audio_seconds: float
+    decode_seconds: float
+
+    @property
+    def heard(self) -> bool:
+        return bool(self.text)
+
+
+class Recognizer:
+    """One pocketsphinx decoder with the domain model; `add_labels` teaches it the words of
+    the objects in view, `transcribe(audio)` decodes one utterance."""
+
+    def __init__(self, model: DomainModel | None = None, announce=None) -> None:
+        try:
+            from pocketsphinx import Decoder
+        except ImportError:
+            raise SpeechUnavailable("pocketsphinx is not installed (pip install pocketsphinx)") from None
+        model = model or domain_model(announce=announce)
+        acoustic, cmu_file = model_paths()
+        self._decoder = Decoder(hmm=str(acoustic), lm=str(model.arpa),
+                                dict=str(model.dictionary), loglevel="FATAL")
+        self._cmu_file = cmu_file
+        self._cmu: dict[str, list[str]] | None = None
+        self._rng = np.random.default_rng(0)
+
+    def knows(self, word: str) -> bool:
+        return self._decoder.lookup_word(word) is not None
+
+    def add_labels(self, labels: Iterable[str]) -> list[str]:
+        """Add the words of these object labels that the recognizer does not know (CMU
+        pronunciation, else eSpeak's); returns the words added."""
+        added = []
+        for label in labels:
+            for word in words_of(label):
+                if self.knows(word):
+                    continue
+                if self._cmu is None:
+                    self._cmu = read_cmu(self._cmu_file)
+                phones = (self._cmu.get(word) or [""])[0] or _espeak_phones(word)
+                if phones:
+                    self._decoder.add_word(word, phones, True)
+                    added.append(word)
+        return added
+
+    def transcribe(self, audio: Audio) -> Transcript:
+        """The words in `audio` (16 kHz mono); "" for silence or noise without words."""
+        if audio.rate != RATE:
+            raise ValueError(f"the recognizer takes {RATE} Hz audio, not {audio.rate} Hz")
+        started = time.perf_counter()
+        samples = audio.samples
+        if len(samples) == 0 or float(np.sqrt(np.mean(samples.astype(np.float64) ** 2))) < MIN_SPEECH_RMS:
+            return Transcript("", audio.seconds, time.perf_counter() - started)
+        pad = np.zeros(int(PAD_SECONDS * RATE), np.float32)
+        padded = np.concatenate([pad, samples, pad])
+        padded = padded + self._rng.normal(0.0, PAD_NOISE, len(padded)).astype(np.float32)
+        self._decoder.start_utt()
+        self._decoder.process_raw(to_pcm16(padded), False, True)
+        self._decoder.end_utt()
+        hypothesis = self._decoder.hyp()
+        text = " ".join(words_of(hypothesis.hypstr)) if hypothesis is not None else ""
+        return Transcript(text, audio.seconds, time.perf_counter() - started)
+
+
+def _espeak_phones(word: str) -> str:
+    from dialog_agent.speech.pronounce import pronounce
+
+    try:
+        return pronounce(word)
+    except SpeechUnavailable:
+        return ""

@@ -1,0 +1,168 @@
+"""The domain language model: what people say to the robot, as the NLU data generator
+writes it, turned into a trigram ARPA model and a dictionary cut to its words.
+
+Why: pocketsphinx's general en-us model spreads its probability over all of English and
+gets most words of a short robot request wrong; the requests our generator writes (frames,
+verbs, EPIC nouns, COCO labels) cover what is said to the robot. Built once (a few
+seconds) and cached under the cache directory, keyed by everything it is built from.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterable
+
+from dialog_agent.labels import COCO_LABELS
+
+CORPUS_SIZE = 20_000  # generated requests; more adds little (the vocabulary stops growing)
+CORPUS_SEED = 0
+FORMAT_VERSION = "1"  # bump when the corpus or the files change
+ARPA_FILE, DICT_FILE, META_FILE = "domain.arpa", "domain.dict", "meta.json"
+WORD = re.compile(r"[a-z]+(?:'[a-z]+)?")
+
+
+@dataclass(frozen=True)
+class DomainModel:
+    """Where a built model lies: the ARPA language model and its pronunciation dictionary."""
+
+    directory: Path
+
+    @property
+    def arpa(self) -> Path:
+        return self.directory / ARPA_FILE
+
+    @property
+    def dictionary(self) -> Path:
+        return self.directory / DICT_FILE
+
+
+def words_of(text: str) -> list[str]:
+    """The words of a request as the recognizer spells them: lower case, no punctuation."""
+    return WORD.findall(text.lower())
+
+
+def cache_root() -> Path:
+    """$DIALOG_AGENT_CACHE_DIR, else ~/.cache/dialog-agent."""
+    return Path(os.environ.get("DIALOG_AGENT_CACHE_DIR") or Path.home() / ".cache" / "dialog-agent")
+
+
+def model_paths():
+    """The pocketsphinx en-us acoustic model directory and CMU dictionary file."""
+    import pocketsphinx
+
+    root = Path(pocketsphinx.get_model_path()) / "en-us"
+    return root / "en-us", root / "cmudict-en-us.dict"
+
+
+def read_cmu(path: Path) -> dict[str, list[str]]:
+    """word -> its pronunciations (the first one first) of a CMU-format dictionary."""
+    table: dict[str, list[str]] = {}
+    with path.open(encoding="utf-8") as handle:
+        for line in handle:
+            parts = line.split()
+            if len(parts) < 2:
+                continue
+            word = re.sub(r"\(\d+\)$", "", parts[0])
+            table.setdefault(word, []).append(" ".join(parts[1:]))
+    return table
+
+
+def _generator_requests(size: int, seed: int) -> tuple[list[str], set[str]]:
+    """Utterances of `size` generated training requests, and the real words behind them
+    (narrations, nouns, the language file): words a typo made are not among those."""
+    from dialog_agent.paths import epic_dir
+    from nlu_data.generate import generate_split
+
+    samples = generate_split(epic_dir(), "train", size, seed)
+    utterances = [sample.source.split("|", 2)[2] for sample in samples]
+    real: set[str] = set()
+    for sample in samples:
+        real.update(words_of(sample.narration))
+        for noun in sample.nouns:
+            real.update(words_of(noun))
+    return utterances, real
+
+
+def _language_words() -> set[str]:
+    from nlu_data.language import language
+
+    return set(words_of(str(language())))
+
+
+def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str]) -> list[str]:
+    """One line of words per request; a request with a word that is neither in the CMU
+    dictionary nor a real word (a typo of the generator's noise) is left out, and every
+    COCO label is said once, so each can be recognized."""
+    lines = []
+    for utterance in utterances:
+        words = words_of(utterance)
+        if words and all(w in cmu or w in real_words for w in words):
+            lines.append(" ".join(words))
+    lines += [" ".join(words_of(label)) for label in COCO_LABELS]
+    return lines
+
+
+def _key(size: int, seed: int) -> str:
+    import pocketsphinx
+
+    from nlu_data.generate import GENERATOR_VERSION
+
+    language_file = Path(__import__("nlu_data").__file__).parent / "language.yaml"
+    digest = hashlib.sha256()
+    for part in (FORMAT_VERSION, GENERATOR_VERSION, str(size), str(seed),
+                 getattr(pocketsphinx, "__version__", "?")):
+        digest.update(part.encode() + b"\0")
+    digest.update(language_file.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def build(directory: Path, size: int = CORPUS_SIZE, seed: int = CORPUS_SEED) -> DomainModel:
+    """Write the ARPA model, the dictionary and meta.json into `directory` (atomically)."""
+    from pocketsphinx.lm import ArpaBoLM
+
+    from dialog_agent.speech.pronounce import pronounce
+
+    _, cmu_file = model_paths()
+    cmu = read_cmu(cmu_file)
+    utterances, real = _generator_requests(size, seed)
+    real |= _language_words()
+    lines = build_corpus(utterances, cmu, real)
+    lm = ArpaBoLM(text="\n".join(lines) + "\n", add_start=True)
+    lm.compute()
+    vocabulary = sorted({w for line in lines for w in line.split()})
+    directory.parent.mkdir(parents=True, exist_ok=True)
+    work = Path(tempfile.mkdtemp(prefix=".building-", dir=directory.parent))
+    lm.write_file(str(work / ARPA_FILE))
+    with (work / DICT_FILE).open("w", encoding="utf-8") as handle:
+        for word in vocabulary:
+            for n, phones in enumerate(cmu.get(word) or [pronounce(word)]):
+                if phones:
+                    handle.write(f"{word}{f'({n + 1})' if n else ''} {phones}\n")
+    (work / META_FILE).write_text(json.dumps({
+        "requests": size, "seed": seed, "lines": len(lines), "words": len(vocabulary),
+        "not_in_cmu": sorted(w for w in vocabulary if w not in cmu)}, indent=1))
+    try:
+        work.rename(directory)
+    except OSError:  # built meanwhile by another process: keep that one
+        import shutil
+
+        shutil.rmtree(work, ignore_errors=True)
+    return DomainModel(directory)
+
+
+def domain_model(size: int = CORPUS_SIZE, seed: int = CORPUS_SEED,
+                 root: Path | None = None, announce=None) -> DomainModel:
+    """The cached domain model, built first when it is not there yet (`announce()` is
+    called before that build, so a front end can say why it waits)."""
+    directory = (root or cache_root()) / "speech" / f"lm-{_key(size, seed)}"
+    model = DomainModel(directory)
+    if model.arpa.is_file() and model.dictionary.is_file():
+        return model
+    if announce is not None:
+        announce()
+    return build(directory, size, seed)
