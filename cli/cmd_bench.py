@@ -14,6 +14,8 @@ BENCHES: dict[str, tuple[str, str]] = {
     "nlu": ("dialog_agent.bench.nlu", "NLU latency p50/p95 (greedy, beam 4) + throughput vs t5-small/t5-large"),
     "pointing": ("dialog_agent.bench.pointing",
                  "pointing core frames/s (1 core) + mediapipe pipeline frames/s (2 cores)"),
+    "speech": ("dialog_agent.bench.speech",
+               "spoken requests (espeak-ng voices, speeds, noise): WER, real-time factor, NLU vs typed"),
 }
 
 

@@ -27,6 +27,8 @@ COMMAND_MODULES = (
     "cli.cmd_bench",
     "cli.cmd_point",
     "cli.cmd_eval_pointing",
+    "cli.cmd_transcribe",
+    "cli.cmd_speak",
 )
 
 

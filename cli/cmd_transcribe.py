@@ -1,0 +1,54 @@
+"""`dialog-agent transcribe FILE.wav...`: what the recognizer hears in each recording.
+
+One line per file on stdout (the words, or an empty line when nothing was heard, with the
+"did not catch that" sentence on stderr), so the output pipes into `predict` after a
+`p | objects |` prefix. A file that is not a usable WAV is one line on stderr; the others
+are still transcribed, and the exit code is 1.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+
+from cli.errors import CliError
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "transcribe", help="speech recognition of WAV files (any rate/channels), one line each",
+        description="Transcribe WAV recordings with the offline recognizer and the domain "
+        "language model (built on first use and cached).")
+    parser.add_argument("files", nargs="+", metavar="FILE.wav")
+    parser.add_argument("--labels", default="", metavar="A, B",
+                        help="object labels in view (comma-separated): words the recognizer "
+                        "must know, as the perception would report them")
+    parser.add_argument("--names", action="store_true", help="prefix each line with FILE: ")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    import prompts
+    from dialog_agent.speech.asr import Recognizer
+    from dialog_agent.speech.audio import read_wav
+    from dialog_agent.speech.errors import SpeechError, SpeechUnavailable
+
+    def announce() -> None:
+        print(prompts.sentence("speech", "building_lm"), file=sys.stderr)
+
+    try:
+        recognizer = Recognizer(announce=announce)
+    except SpeechUnavailable as error:
+        raise CliError(str(error)) from None
+    recognizer.add_labels(label for label in args.labels.split(",") if label.strip())
+    code = 0
+    for name in args.files:
+        try:
+            transcript = recognizer.transcribe(read_wav(name))
+        except SpeechError as error:
+            print(f"dialog-agent transcribe: error: {error}", file=sys.stderr)
+            code = 1
+            continue
+        if not transcript.heard:
+            print(f"{name}: {prompts.sentence('speech', 'not_caught')}", file=sys.stderr)
+        print(f"{name}: {transcript.text}" if args.names else transcript.text, flush=True)
+    return code
