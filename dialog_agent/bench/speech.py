@@ -29,7 +29,6 @@ HUMAN_REQUESTS = Path(__file__).resolve().parents[2] / "benchmarks" / "human_req
 VOICES = ("en-us+klatt", "en-us+klatt4")
 SPEEDS = (140, 180)  # words per minute; eSpeak's default is 175
 NOISE_DB = (None, 20.0, 10.0)  # SNR of white noise over the speech; None: clean
-LEAD_SECONDS = 0.3  # a recording holds some room before and after the words (noise too)
 
 
 @dataclass
@@ -121,9 +120,7 @@ def decode_all(sources, conditions, recognizer, seed: int) -> dict[tuple, Tally]
         pointing, label_text, labels = _utterance(source)
         utterance = source.split("|", 2)[2]
         recognizer.add_labels(labels)  # what the perception reports for this scene
-        spoken = synthesize(utterance, voice, speed, rate=RATE).samples
-        lead = np.zeros(int(LEAD_SECONDS * RATE), np.float32)
-        clean = np.concatenate([lead, spoken, lead])
+        clean = synthesize(utterance, voice, speed, rate=RATE).samples
         reference = words_of(utterance)
         for snr in NOISE_DB:
             transcript = recognizer.transcribe(Audio(add_noise(clean, snr, rng), RATE))

@@ -1,9 +1,10 @@
 """Speech recognition: pocketsphinx with the domain language model (domain_lm) and the
 labels the perception reports, added as words at run time.
 
-Why the quiet padding: a recording (or a synthesised request) that starts right at its
-first word loses that word, because the decoder's noise and cepstral-mean estimates need
-some frames before speech; 0.3 s of faint noise on each side gives them those frames.
+Why the padding: a recording (or a synthesised request) that starts right at its first
+word loses that word, because the decoder's noise and cepstral-mean estimates need some
+frames before speech; 0.3 s on each side, of noise at the recording's own floor, gives
+them those frames.
 """
 from __future__ import annotations
 
@@ -79,15 +80,25 @@ class Recognizer:
         samples = audio.samples
         if len(samples) == 0 or float(np.sqrt(np.mean(samples.astype(np.float64) ** 2))) < MIN_SPEECH_RMS:
             return Transcript("", audio.seconds, time.perf_counter() - started)
-        pad = np.zeros(int(PAD_SECONDS * RATE), np.float32)
-        padded = np.concatenate([pad, samples, pad])
-        padded = padded + self._rng.normal(0.0, PAD_NOISE, len(padded)).astype(np.float32)
+        pad = self._rng.normal(0.0, noise_floor(samples), int(PAD_SECONDS * RATE))
+        padded = np.concatenate([pad, samples, pad]).astype(np.float32)
+        padded += self._rng.normal(0.0, PAD_NOISE, len(padded)).astype(np.float32)
         self._decoder.start_utt()
         self._decoder.process_raw(to_pcm16(padded), False, True)
         self._decoder.end_utt()
         hypothesis = self._decoder.hyp()
         text = " ".join(words_of(hypothesis.hypstr)) if hypothesis is not None else ""
         return Transcript(text, audio.seconds, time.perf_counter() - started)
+
+
+def noise_floor(samples: np.ndarray, frame: int = 160) -> float:
+    """The level of the quietest tenth of 10 ms frames (at least PAD_NOISE): the room the
+    padding imitates, so a noisy recording is not padded with silence."""
+    frames = samples[:len(samples) // frame * frame].reshape(-1, frame)
+    if len(frames) == 0:
+        return PAD_NOISE
+    levels = np.sort(np.sqrt(np.mean(frames.astype(np.float64) ** 2, axis=1)))
+    return max(PAD_NOISE, float(levels[: max(1, len(levels) // 10)].mean()))
 
 
 def _espeak_phones(word: str) -> str:
