@@ -28,3 +28,18 @@ def add_picture_and_video_options(parser: argparse.ArgumentParser) -> None:
                         "(see dialog_agent/perception/video/detectors.py)")
     parser.add_argument("--weights", metavar="FILE", default=ChatOptions.weights,
                         help="with --video/--camera: YOLO weights (.onnx) for the object detector")
+
+
+def add_speech_options(parser: argparse.ArgumentParser) -> None:
+    """--speech, --audio, --say, --voice (issue 23); dialog_agent/chat/speech_io.py runs them."""
+    source = parser.add_mutually_exclusive_group()
+    source.add_argument("--speech", action="store_true",
+                        help="listen on the microphone (needs PortAudio and a sound card); "
+                        "each utterance is shown as heard and said to the robot")
+    source.add_argument("--audio", nargs="+", metavar="FILE.wav", default=ChatOptions.audio,
+                        help="say these recordings one after the other (any rate/channels), "
+                        "then end the chat")
+    parser.add_argument("--say", action="store_true",
+                        help="speak the robot's replies with espeak-ng")
+    parser.add_argument("--voice", default=ChatOptions.voice,
+                        help="espeak-ng voice for --say (default: %(default)s)")

@@ -10,7 +10,7 @@ import argparse
 from dataclasses import fields
 from pathlib import Path
 
-from cli.chat_options import add_picture_and_video_options
+from cli.chat_options import add_picture_and_video_options, add_speech_options
 from cli.errors import CliError
 from dialog_agent.chat.options import DEFAULT_SCENE, ChatOptions
 from dialog_agent.clarifiers import CLARIFIER_KINDS, ClarifierKind
@@ -54,6 +54,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="torch CPU threads for the NLU (default 1: fastest for one "
                         "sentence at a time)")
     add_picture_and_video_options(parser)
+    add_speech_options(parser)
     parser.set_defaults(func=run)
 
 
@@ -101,6 +102,12 @@ def run(args: argparse.Namespace) -> int:
 
     options = ChatOptions(**{f.name: getattr(args, f.name) for f in fields(ChatOptions)})
     from dialog_agent.chat.errors import ChatError
+    from dialog_agent.chat.speech_io import check_audio_files, speech_front
+
+    try:
+        check_audio_files(options.audio)
+    except ChatError as error:
+        raise CliError(str(error), error.exit_code) from None
     from dialog_agent.chat.media import open_live, picture_view
 
     console = ChatConsole()
@@ -118,4 +125,4 @@ def run(args: argparse.Namespace) -> int:
         picture_view(console, options, session, provider)
     except ChatError as error:
         raise CliError(str(error), error.exit_code) from None
-    return chat_loop(session)
+    return chat_loop(session, speech_front(session, options))

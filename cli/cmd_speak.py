@@ -9,8 +9,7 @@ from cli.errors import CliError
 
 
 def register(subparsers) -> None:
-    from dialog_agent.speech.espeak import DEFAULT_WPM
-    from dialog_agent.speech.tts import DEFAULT_VOICE
+    from dialog_agent.speech.defaults import DEFAULT_VOICE, DEFAULT_WPM
 
     parser = subparsers.add_parser("speak", help="speak a sentence with espeak-ng into a WAV file")
     parser.add_argument("text", metavar="TEXT")

@@ -8,6 +8,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from dialog_agent.clarifiers import ClarifierKind
+from dialog_agent.speech.defaults import DEFAULT_VOICE
 from dialog_agent.state import DialogSettings
 
 _DIALOG = DialogSettings()
@@ -37,3 +38,8 @@ class ChatOptions:
     camera: int | None = None  # perceive pointing live from this camera index
     detections: str | None = None  # per-frame detections JSON for the video
     weights: str | None = None  # YOLO weights (.onnx) for the object detector
+    # speech (dialog_agent/chat/speech_io.py)
+    speech: bool = False  # listen on the microphone instead of reading typed lines
+    audio: tuple[str, ...] = ()  # WAV files said one after the other, instead of typing
+    say: bool = False  # speak the robot's replies
+    voice: str = DEFAULT_VOICE  # espeak-ng voice for say

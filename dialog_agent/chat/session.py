@@ -118,6 +118,7 @@ class ChatSession:
         self.options = dict(max_rounds=max_rounds, pointing_window_s=pointing_window_s,
                             confirm=confirm, store=self.saver)
         self.conversation_id = conversation_id
+        self.speak: Callable[[Any], None] | None = None  # chat --say: speaks each turn
         self.load_scene(scene_path)
 
     # ----------------------------------------------------------------- scene
@@ -263,6 +264,8 @@ class ChatSession:
         value = state.state.value
         rounds = f", round {state.rounds}/{self.options['max_rounds']}" if state.rounds else ""
         self.console.print(plain(f"[{value}{rounds}]", "dim"))
+        if self.speak is not None:
+            self.speak(turn)
 
     # ----------------------------------------------------------------- saving
 

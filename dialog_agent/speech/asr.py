@@ -51,7 +51,6 @@ class Recognizer:
                                 dict=str(model.dictionary), loglevel="FATAL")
         self._cmu_file = cmu_file
         self._cmu: dict[str, list[str]] | None = None
-        self._rng = np.random.default_rng(0)
 
     def knows(self, word: str) -> bool:
         return self._decoder.lookup_word(word) is not None
@@ -80,9 +79,10 @@ class Recognizer:
         samples = audio.samples
         if len(samples) == 0 or float(np.sqrt(np.mean(samples.astype(np.float64) ** 2))) < MIN_SPEECH_RMS:
             return Transcript("", audio.seconds, time.perf_counter() - started)
-        pad = self._rng.normal(0.0, noise_floor(samples), int(PAD_SECONDS * RATE))
+        rng = np.random.default_rng(0)  # the same audio always gives the same words
+        pad = rng.normal(0.0, noise_floor(samples), int(PAD_SECONDS * RATE))
         padded = np.concatenate([pad, samples, pad]).astype(np.float32)
-        padded += self._rng.normal(0.0, PAD_NOISE, len(padded)).astype(np.float32)
+        padded += rng.normal(0.0, PAD_NOISE, len(padded)).astype(np.float32)
         self._decoder.start_utt()
         self._decoder.process_raw(to_pcm16(padded), False, True)
         self._decoder.end_utt()

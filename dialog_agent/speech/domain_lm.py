@@ -21,7 +21,7 @@ from dialog_agent.labels import COCO_LABELS
 
 CORPUS_SIZE = 20_000  # generated requests; more adds little (the vocabulary stops growing)
 CORPUS_SEED = 0
-FORMAT_VERSION = "1"  # bump when the corpus or the files change
+FORMAT_VERSION = "2"  # bump when the corpus or the files change
 ARPA_FILE, DICT_FILE, META_FILE = "domain.arpa", "domain.dict", "meta.json"
 WORD = re.compile(r"[a-z]+(?:'[a-z]+)?")
 
@@ -96,13 +96,17 @@ def _language_words() -> set[str]:
 
 def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str]) -> list[str]:
     """One line of words per request; a request with a word that is neither in the CMU
-    dictionary nor a real word (a typo of the generator's noise) is left out, and every
-    COCO label is said once, so each can be recognized."""
+    dictionary nor a real word (a typo of the generator's noise) is left out. Then the
+    answers to the robot's questions (answers.py) and every COCO label once, so each can
+    be recognized."""
+    from dialog_agent.speech.answers import answer_lines
+
     lines = []
     for utterance in utterances:
         words = words_of(utterance)
         if words and all(w in cmu or w in real_words for w in words):
             lines.append(" ".join(words))
+    lines += [" ".join(words_of(line)) for line in answer_lines()]
     lines += [" ".join(words_of(label)) for label in COCO_LABELS]
     return lines
 

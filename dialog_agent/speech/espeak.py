@@ -13,6 +13,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from dialog_agent.speech.defaults import DEFAULT_WPM
 from dialog_agent.speech.errors import SpeechError, SpeechUnavailable
 
 _SYNCHRONOUS = 2  # AUDIO_OUTPUT_SYNCHRONOUS: synthesise into our callback, no sound device
@@ -21,7 +22,6 @@ _RATE, _CHARACTER_POSITION = 1, 1  # espeakRATE parameter; POS_CHARACTER
 _PHONEME_SEPARATOR = ord("_") << 8  # phoneme names separated by "_", eSpeak's ASCII names
 _CALLBACK = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.POINTER(ctypes.c_short), ctypes.c_int,
                              ctypes.c_void_p)
-DEFAULT_WPM = 160  # espeak's default is 175; a robot that speaks a little slower is clearer
 _LOCK = threading.Lock()
 
 

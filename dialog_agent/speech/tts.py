@@ -11,9 +11,8 @@ import numpy as np
 
 from dialog_agent.speech.audio import Audio, resample
 from dialog_agent.speech.errors import SpeechUnavailable
-from dialog_agent.speech.espeak import DEFAULT_WPM, espeak
-
-DEFAULT_VOICE = "en-us+klatt"
+from dialog_agent.speech.defaults import DEFAULT_VOICE, DEFAULT_WPM
+from dialog_agent.speech.espeak import espeak
 
 
 def synthesize(text: str, voice: str = DEFAULT_VOICE, wpm: int = DEFAULT_WPM,

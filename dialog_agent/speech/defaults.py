@@ -1,0 +1,8 @@
+"""The speech defaults, in one light module (no numpy, no libraries) so the chat options
+and the command line can name them without loading the speech stack."""
+from __future__ import annotations
+
+# The klatt variant of eSpeak's voice: the one of the voices tried on generated validation
+# requests (docs/speech.md) that the en-us acoustic model understands best.
+DEFAULT_VOICE = "en-us+klatt"
+DEFAULT_WPM = 160  # espeak's default is 175; a robot that speaks a little slower is clearer

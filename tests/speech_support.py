@@ -1,0 +1,63 @@
+"""Speech test helpers: one small domain model per test session (built from the generator
+in a temporary cache), WAVs spoken by espeak-ng, and a fake microphone stream."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from dialog_agent.speech.audio import RATE, Audio, encode_wav, to_pcm16
+from dialog_agent.speech.tts import synthesize
+
+TEST_LM_REQUESTS = 3000  # enough for the words of the tests' requests; builds in seconds
+
+
+def spoken(text: str) -> Audio:
+    return synthesize(text, rate=RATE)
+
+
+def write_spoken(path: Path, text: str) -> Path:
+    path.write_bytes(encode_wav(spoken(text)))
+    return path
+
+
+def write_silence(path: Path, seconds: float = 1.0, rate: int = 8000) -> Path:
+    path.write_bytes(encode_wav(Audio(np.zeros(int(seconds * rate), np.float32), rate)))
+    return path
+
+
+class FakeStream:
+    """A FrameSource over fixed PCM: what a microphone would give, then the end."""
+
+    def __init__(self, *pieces: Audio | float) -> None:
+        parts = [p.samples if isinstance(p, Audio) else np.zeros(int(p * RATE), np.float32)
+                 for p in pieces]
+        noise = np.random.default_rng(0).normal(0, 3e-4, sum(map(len, parts))).astype(np.float32)
+        self.data = to_pcm16(np.concatenate(parts) + noise)
+        self.offset = 0
+
+    def read(self, size: int) -> bytes:
+        chunk = self.data[self.offset:self.offset + size]
+        self.offset += size
+        return chunk
+
+
+_MODEL = None
+
+
+def small_model():
+    """The tests' domain model: built once per test process into a temporary folder."""
+    global _MODEL
+    if _MODEL is None:
+        import tempfile
+
+        from dialog_agent.speech.domain_lm import domain_model
+
+        _MODEL = domain_model(size=TEST_LM_REQUESTS, root=Path(tempfile.mkdtemp(prefix="speech-lm-")))
+    return _MODEL
+
+
+def recognizer():
+    from dialog_agent.speech.asr import Recognizer
+
+    return Recognizer(small_model())
