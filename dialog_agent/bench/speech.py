@@ -26,7 +26,7 @@ from dialog_agent.bench.support import BenchError, script_main
 from dialog_agent.paths import MODEL_HELP
 
 HUMAN_REQUESTS = Path(__file__).resolve().parents[2] / "benchmarks" / "human_requests.jsonl"
-VOICES = ("en-us+klatt", "en-us+klatt4")
+VOICES = ("en-us+klatt", "en-us+f2")  # two synthesisers (klatt; the default formant one) and voices
 SPEEDS = (140, 180)  # words per minute; eSpeak's default is 175
 NOISE_DB = (None, 20.0, 10.0)  # SNR of white noise over the speech; None: clean
 

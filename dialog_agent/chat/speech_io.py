@@ -135,14 +135,14 @@ def speech_front(session, options: ChatOptions, play=None, source=None,
         from dialog_agent.speech.asr import Recognizer
         from dialog_agent.speech.mic import utterances
 
-        recognizer = recognizer or Recognizer(
-            announce=lambda: console.print(plain(_say("building_lm"), "dim")))
-        if options.audio:
+        if options.audio:  # the source first: no microphone is said before any wait
             audio = _recordings(console, options.audio)
         elif source is not None:
             audio = utterances(source)
         else:
             audio = _microphone(console)
+        recognizer = recognizer or Recognizer(
+            announce=lambda: console.print(plain(_say("building_lm"), "dim")))
     except SpeechUnavailable as error:
         console.print(plain(_say("no_speech_input", reason=str(error)), "yellow"))
         return None

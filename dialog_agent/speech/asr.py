@@ -49,6 +49,7 @@ class Recognizer:
         acoustic, cmu_file = model_paths()
         self._decoder = Decoder(hmm=str(acoustic), lm=str(model.arpa),
                                 dict=str(model.dictionary), loglevel="FATAL")
+        self._initial_mean = self._decoder.get_cmn(False)
         self._cmu_file = cmu_file
         self._cmu: dict[str, list[str]] | None = None
 
@@ -83,6 +84,7 @@ class Recognizer:
         pad = rng.normal(0.0, noise_floor(samples), int(PAD_SECONDS * RATE))
         padded = np.concatenate([pad, samples, pad]).astype(np.float32)
         padded += rng.normal(0.0, PAD_NOISE, len(padded)).astype(np.float32)
+        self._decoder.set_cmn(self._initial_mean)  # no carry-over from the last utterance
         self._decoder.start_utt()
         self._decoder.process_raw(to_pcm16(padded), False, True)
         self._decoder.end_utt()

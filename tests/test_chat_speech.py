@@ -1,0 +1,88 @@
+"""The chat by voice: `chat --audio` plays a clarification dialog from WAV files (what was
+heard is shown as the user's line, nothing heard is "Sorry, I did not catch that." and never
+reaches the NLU), `--say` speaks the replies, `--speech` listens on a stream; without
+PortAudio or an espeak voice each says so in one line and the chat goes on."""
+from dataclasses import replace
+
+from rich.console import Console
+
+import prompts
+from dialog_agent.chat.app import chat_loop
+from dialog_agent.chat.options import ChatOptions
+from dialog_agent.chat.session import ChatSession
+from dialog_agent.chat.speech_io import speech_front
+from dialog_agent.clarifiers import make_clarifier
+from dialog_agent.scenes import demo_scene_path
+from dialog_agent.speech import mic
+from dialog_agent.speech.errors import SpeechUnavailable
+from dialog_agent.speech.mic import Microphone
+from dialog_agent.speech.tts import open_player
+from dialog_fakes import FakeNLU
+from speech_support import FakeStream, recognizer, spoken, write_silence, write_spoken
+
+NOT_CAUGHT = prompts.sentence("speech", "not_caught")
+
+
+def _session():
+    console = Console(record=True, width=120, color_system=None)
+    nlu = FakeNLU()
+    session = ChatSession(console, demo_scene_path("kitchen_table"), nlu, make_clarifier("attribute"))
+    return session, console, nlu
+
+
+def test_chat_audio_plays_a_clarification_dialog_from_wav_files(tmp_path):
+    files = (str(write_spoken(tmp_path / "1.wav", "bring me that")),
+             str(write_silence(tmp_path / "2.wav")),
+             str(tmp_path / "3.wav"),
+             str(write_spoken(tmp_path / "4.wav", "the green one")))
+    (tmp_path / "3.wav").write_bytes(b"not a wav")
+    session, console, nlu = _session()  # the demo scene points at both cups
+    played = []
+    read = speech_front(session, ChatOptions(audio=files, say=True), play=played.append,
+                        recognizer=recognizer())
+    assert chat_loop(session, read) == 0
+    text = console.export_text()
+    assert "you> bring me that" in text and "robot> Which cup do you mean?" in text
+    assert NOT_CAUGHT in text and "3.wav: not a WAV file" in text
+    assert "you> the green one" in text and "carry #cup" in text
+    assert "grounded object: #4 cup (green)" in text
+    assert {source.split("|")[2].strip() for source in nlu.calls} == {"bring me that"}
+    assert len(played) == 3  # the question, "Sorry, I did not catch that.", "Okay."
+
+
+def test_chat_speech_listens_on_a_stream():
+    session, console, _ = _session()
+    stream = FakeStream(0.4, spoken("bring me that"), 1.0, spoken("the red one"), 0.6)
+    read = speech_front(session, ChatOptions(speech=True), source=stream, recognizer=recognizer())
+    chat_loop(session, read)
+    text = console.export_text()
+    assert "you> bring me that" in text and "grounded object: #3 cup (red)" in text
+
+
+def test_no_portaudio_or_no_voice_is_one_line_and_the_chat_stays_typed(monkeypatch):
+    def no_portaudio():
+        raise SpeechUnavailable("PortAudio library not found: install the PortAudio system library")
+
+    monkeypatch.setattr(mic, "import_sounddevice", no_portaudio)
+    session, console, _ = _session()
+    assert speech_front(session, ChatOptions(speech=True, say=True)) is None
+    lines = [line for line in console.export_text().splitlines() if "PortAudio" in line]
+    assert len(lines) == 2 and lines[0].startswith("No spoken replies")
+    assert lines[1].startswith("No speech input") and session.speak is None
+    session, console, _ = _session()
+    assert speech_front(session, replace(ChatOptions(), say=True, voice="xx-nope"), play=print) is None
+    assert console.export_text().strip().startswith("No spoken replies: no espeak-ng voice 'xx-nope'")
+
+
+def test_player_and_microphone_without_portaudio_raise_one_line(monkeypatch):
+    def no_portaudio():
+        raise SpeechUnavailable("PortAudio library not found")
+
+    monkeypatch.setattr(mic, "import_sounddevice", no_portaudio)
+    for opener in (open_player, Microphone):
+        try:
+            opener()
+        except SpeechUnavailable as error:
+            assert "PortAudio" in str(error)
+        else:
+            raise AssertionError(f"{opener} opened without PortAudio")
