@@ -148,3 +148,20 @@ def test_noise_is_added_at_the_asked_snr():
     loud = np.abs(speech) > 10 ** (-50 / 20)
     snr = 10 * np.log10(np.mean(speech[loud] ** 2) / np.mean((noisy - speech) ** 2))
     assert abs(snr - 10.0) < 0.5
+
+
+def test_speak_then_transcribe_on_the_command_line(tmp_path, monkeypatch, capsys):
+    from cli.main import main
+    from dialog_agent.speech import asr as asr_module
+
+    monkeypatch.setattr(asr_module, "domain_model", lambda announce=None: small_model())
+    wav = tmp_path / "request.wav"
+    assert main(["speak", "please bring me that apple", "--out", str(wav)]) == 0
+    (tmp_path / "bad.wav").write_text("hello")
+    code = main(["transcribe", str(wav), str(tmp_path / "bad.wav"), str(wav)])
+    out, err = capsys.readouterr()
+    assert code == 1 and out.splitlines() == ["please bring me that apple"] * 2
+    assert err.strip() == f"dialog-agent transcribe: error: {tmp_path / 'bad.wav'}: not a WAV file (no RIFF/WAVE header)"
+    assert main(["speak", "hello", "--out", str(wav), "--voice", "xx-nope"]) == 2
+    assert capsys.readouterr().err.strip() == ("dialog-agent speak: error: no espeak-ng voice 'xx-nope' "
+                                               "(try en-us, en-us+klatt, en)")
