@@ -4,7 +4,7 @@ speech:
   not_caught: "Sorry, I did not catch that."
   heard: "heard: {text}"
   listening: "Listening on the microphone: speak a request (Ctrl-C ends the chat)."
-  building_lm: "Building the speech language model from the request generator (once, about 10 s)..."
+  building_lm: "Building the speech language model from the request generator (once, about a minute)..."
   no_speech_input: "No speech input: {reason}. The chat stays typed."
   no_voice: "No spoken replies: {reason}. Replies stay text."
   audio_file: "audio {file}"

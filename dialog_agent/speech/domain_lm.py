@@ -19,7 +19,9 @@ from typing import Iterable
 
 from dialog_agent.labels import COCO_LABELS
 
-CORPUS_SIZE = 20_000  # generated requests; more adds little (the vocabulary stops growing)
+# Generated requests: the generator's full training size. On 80 requests generated from the
+# validation narrations (seed 1, en-us+klatt) 65,716 gave 12.7% WER, 20,000 15.8%.
+CORPUS_SIZE = 65_716
 CORPUS_SEED = 0
 FORMAT_VERSION = "2"  # bump when the corpus or the files change
 ARPA_FILE, DICT_FILE, META_FILE = "domain.arpa", "domain.dict", "meta.json"
