@@ -50,13 +50,23 @@ def test_chat_audio_plays_a_clarification_dialog_from_wav_files(tmp_path):
     assert len(played) == 3  # the question, "Sorry, I did not catch that.", "Okay."
 
 
-def test_chat_speech_listens_on_a_stream():
+class MicrophoneLike(FakeStream):
+    """A stream that, like the microphone, can drop what it recorded while the robot spoke."""
+
+    discarded = 0
+
+    def discard_pending(self) -> None:
+        self.discarded += 1
+
+
+def test_chat_speech_listens_on_a_stream_and_drops_the_robots_own_voice():
     session, console, _ = _session()
-    stream = FakeStream(0.4, spoken("bring me that"), 1.0, spoken("the red one"), 0.6)
+    stream = MicrophoneLike(0.4, spoken("bring me that"), 1.0, spoken("the red one"), 0.6)
     read = speech_front(session, ChatOptions(speech=True), source=stream, recognizer=recognizer())
     chat_loop(session, read)
     text = console.export_text()
     assert "you> bring me that" in text and "grounded object: #3 cup (red)" in text
+    assert stream.discarded == 3  # before each utterance and before the end of the stream
 
 
 def test_no_portaudio_or_no_voice_is_one_line_and_the_chat_stays_typed(monkeypatch):

@@ -49,8 +49,10 @@ class SpeechReader:
     """A chat `read` function over utterances (Audio values, or a SpeechError for a bad
     recording, which is told and skipped); the end of the utterances ends the input."""
 
-    def __init__(self, session, recognizer, audio: Iterator, replies: SpokenReplies | None) -> None:
+    def __init__(self, session, recognizer, audio: Iterator, replies: SpokenReplies | None,
+                 before_listening: Callable[[], None] | None = None) -> None:
         self.session, self.recognizer, self.audio, self.replies = session, recognizer, audio, replies
+        self.before_listening = before_listening  # the microphone drops the robot's own voice
 
     def _labels(self) -> list[str]:
         return [entry.label for entry in self.session.scene.objects]
@@ -59,6 +61,8 @@ class SpeechReader:
         from dialog_agent.speech.errors import SpeechError
 
         while True:
+            if self.before_listening is not None:
+                self.before_listening()
             audio = next(self.audio, None)
             if audio is None:
                 raise EOFError
@@ -87,10 +91,12 @@ def _recordings(console, files: Iterable[str]) -> Iterator:
             yield error
 
 
-def _microphone(console) -> Iterator:
+def _microphone(console):
+    """The utterances of the microphone, and its discard_pending; SpeechUnavailable
+    (one line) without PortAudio or an input device."""
     from dialog_agent.speech.mic import Microphone, utterances
 
-    microphone = Microphone()  # SpeechUnavailable here: the caller stays typed
+    microphone = Microphone()
     console.print(plain(_say("listening"), "bold"))
 
     def listen() -> Iterator:
@@ -99,7 +105,7 @@ def _microphone(console) -> Iterator:
         finally:
             microphone.close()
 
-    return listen()
+    return listen(), microphone.discard_pending
 
 
 def open_replies(console, options: ChatOptions, play=None) -> SpokenReplies | None:
@@ -135,15 +141,16 @@ def speech_front(session, options: ChatOptions, play=None, source=None,
         from dialog_agent.speech.asr import Recognizer
         from dialog_agent.speech.mic import utterances
 
+        before_listening = getattr(source, "discard_pending", None)
         if options.audio:  # the source first: no microphone is said before any wait
             audio = _recordings(console, options.audio)
         elif source is not None:
             audio = utterances(source)
         else:
-            audio = _microphone(console)
+            audio, before_listening = _microphone(console)
         recognizer = recognizer or Recognizer(
             announce=lambda: console.print(plain(_say("building_lm"), "dim")))
     except SpeechUnavailable as error:
         console.print(plain(_say("no_speech_input", reason=str(error)), "yellow"))
         return None
-    return SpeechReader(session, recognizer, audio, replies)
+    return SpeechReader(session, recognizer, audio, replies, before_listening)

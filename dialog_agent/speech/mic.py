@@ -52,6 +52,12 @@ class Microphone:
         data, _overflowed = self._stream.read(size // 2)
         return bytes(data)
 
+    def discard_pending(self) -> None:
+        """Drop what was recorded while nobody listened (the robot's own spoken reply)."""
+        pending = self._stream.read_available
+        if pending > 0:
+            self._stream.read(pending)
+
     def close(self) -> None:
         self._stream.stop()
         self._stream.close()
