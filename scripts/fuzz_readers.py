@@ -1,6 +1,6 @@
 """Fuzz every reader with many seeded inputs and print a table (issue 14, item 5).
 
-    nice -n 5 python scripts/fuzz_readers.py [--count 10000] [--seed 0] [--readers predict,stories,scenes,models]
+    nice -n 5 python scripts/fuzz_readers.py [--count 10000] [--seed 0] [--readers predict,stories,scenes,models,wavs]
 
 Per reader: inputs, accepted, refused with a one-line error, tracebacks, ungrammatical
 outputs (predict), misaligned output (predict: one line out per line in), bad messages

@@ -20,6 +20,7 @@ def _mutate_the_checkouts_stories(monkeypatch):
     ("scenes", 200),
     ("models", 25),
     ("predict", 48),
+    ("wavs", 300),
 ])
 def test_fuzzed_inputs_are_accepted_or_refused_in_one_line(reader, count):
     tally = fuzzing.READERS[reader](count, seed=1)
