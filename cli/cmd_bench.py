@@ -16,6 +16,8 @@ BENCHES: dict[str, tuple[str, str]] = {
                  "pointing core frames/s (1 core) + mediapipe pipeline frames/s (2 cores)"),
     "serve": ("dialog_agent.bench.serve",
               "dialog-agent serve: turns/s, p50/p95 for 1 and N clients, lost turns, ratio"),
+    "speech": ("dialog_agent.bench.speech",
+               "spoken requests (espeak-ng voices, speeds, noise): WER, real-time factor, NLU vs typed"),
 }
 
 

@@ -30,6 +30,8 @@ COMMAND_MODULES = (
     "cli.cmd_point",
     "cli.cmd_demo_video",
     "cli.cmd_eval_pointing",
+    "cli.cmd_transcribe",
+    "cli.cmd_speak",
 )
 
 

@@ -23,6 +23,7 @@ def _mutate_the_checkouts_stories(monkeypatch):
     ("models", 25),
     ("predict", 48),
     ("flags", 150),
+    ("wavs", 300),
 ])
 def test_fuzzed_inputs_are_accepted_or_refused_in_one_line(reader, count):
     tally = fuzzing.READERS[reader](count, seed=1)

@@ -123,6 +123,7 @@ class ChatSession:
         self.options = dict(max_rounds=max_rounds, pointing_window_s=pointing_window_s,
                             confirm=confirm, store=self.saver)
         self.conversation_id = conversation_id
+        self.speak: Callable[[Any], None] | None = None  # chat --say: speaks each turn
         self.load_scene(scene_path)
 
     # ----------------------------------------------------------------- scene
@@ -298,6 +299,8 @@ class ChatSession:
 
             self.console.print(debug_view(before, state, self.scene.objects,
                                           self.options["max_rounds"]))
+        if self.speak is not None:
+            self.speak(turn)
 
     # ----------------------------------------------------------------- saving
 

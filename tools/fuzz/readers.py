@@ -27,6 +27,7 @@ from typing import Any, Callable
 import yaml
 
 from tools.fuzz.flags import fuzz_flags
+from tools.fuzz.wavs import fuzz_wavs
 from tools.fuzz.mutations import HOSTILE_VALUES, dump_json, dump_yaml, mutate_bytes, mutate_data, mutate_text
 from tools.fuzz.tally import MAX_MESSAGE, FuzzTally, judge, judge_file
 
@@ -316,6 +317,7 @@ READERS: dict[str, Callable[..., FuzzTally]] = {
     "scenes": fuzz_scenes,
     "models": fuzz_model_dirs,
     "flags": fuzz_flags,
+    "wavs": fuzz_wavs,
 }
 
 
