@@ -29,6 +29,18 @@ dialog:
     thirsty: "Shall I bring you something to drink? Point at it and say \"bring me that\"."
     hungry: "Shall I bring you something to eat? Point at it and say \"bring me that\"."
     starving: "Shall I bring you something to eat? Point at it and say \"bring me that\"."
+  # Small talk (the phrases are in dialog_agent/data/utterance_parts.yaml): a short reply,
+  # no state change; while a question is open it is asked again after the reply.
+  social:
+    thanks: "You're welcome."
+    greeting: "Hello! What can I do for you?"
+    praise: "Thank you!"
+    farewell: "Goodbye!"
+  social_then_question: "{reply} {question}"
+  # A new request while a question is open: the question is dropped (said before the reply).
+  question_dropped: "OK, I drop my question."
+  # A request that refers to an object by pointing ("bring me that") without a gesture.
+  point_please: "I do not see you pointing. Please point exactly to the object you refer to."
   # "never mind" when no question is open.
   nothing_to_cancel: "All right, nothing to do then. Tell me when you need something."
   # A correction after a call ("no, the other one"): these words (or a no-word first) mean

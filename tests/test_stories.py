@@ -69,6 +69,20 @@ MEANINGS = {
     "put this apple in the bowl": "insert #apple, bowl",
     "could you put this into the bowl?": "insert #, bowl",
     "put this in the bowl": "insert #, bowl",
+    # issue 22: new requests mid-question, pointing words without a gesture, reasons and
+    # coordinated requests (each part is a query of its own).
+    "please open the fridge": "open fridge",
+    "chuck that apple in the bin": "throw #apple, bin",
+    "toss this": "throw #",
+    "clean this thing": "wash #",
+    "pass me the scissors": "carry #scissors",
+    "can you hand me the scissors?": "carry #scissors",
+    "give me the fork": "carry fork",
+    "give me the knife": "carry knife",
+    "put the banana in the bowl": "insert banana, bowl",
+    "put the apple in the bowl": "insert apple, bowl",
+    "wash that knife": "wash #knife",
+    "put the knife away": "put #knife",
 }
 
 

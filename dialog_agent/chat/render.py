@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from typing import Any, Sequence
 
+from rich.console import Group
 from rich.panel import Panel
 from rich.table import Table
 from rich.text import Text
@@ -75,9 +76,21 @@ def robot_says(text: str, style: str = "bold cyan") -> Text:
     return line
 
 
-def turn_view(turn: Any) -> Panel | Text:
-    """A dialog-manager Turn: a question as a line; an API call as a panel with the grounded
-    object (id, label, box), which is what the robot would act on."""
+def turn_view(turn: Any) -> Panel | Text | Group:
+    """A dialog-manager Turn: its note first ("OK, I drop my question."), the calls that
+    went out before it in the same reply, in order, then the turn itself."""
+    note = getattr(turn, "note", None)
+    before = tuple(getattr(turn, "before", ()))
+    if not note and not before:
+        return _one_turn_view(turn)
+    parts: list[Any] = [robot_says(note, "bold white")] if note else []
+    parts += [_one_turn_view(earlier) for earlier in before]
+    return Group(*parts, _one_turn_view(turn))
+
+
+def _one_turn_view(turn: Any) -> Panel | Text:
+    """A question as a line; an API call as a panel with the grounded object (id, label,
+    box), which is what the robot would act on."""
     if turn.kind != "api_call":
         style = {"gave_up": "bold red", "info": "bold white"}.get(turn.kind, "bold cyan")
         return robot_says(turn.text, style)

@@ -60,8 +60,11 @@ from dialog_agent.dialog.steps.confirmation import answer_confirmation
 from dialog_agent.dialog.steps.correction import correct
 from dialog_agent.dialog.steps.out_of_scope import out_of_scope
 from dialog_agent.dialog.steps.outcomes import cancel
-from dialog_agent.dialog.steps.query import query
+from dialog_agent.dialog.steps.new_request import is_new_request, switch_request
+from dialog_agent.dialog.steps.request_parts import continue_parts, start_request
 from dialog_agent.dialog.steps.second_object import answer_second, point_second
+from dialog_agent.dialog.steps.small_talk import small_talk
+from dialog_agent.dialog.utterance_parts import social_kind
 from dialog_agent.dialog.store_protocol import Store
 from dialog_agent.dialog.utterances import dialog_sentence, is_cancel, is_correction
 from dialog_agent.nlu.base import NLU
@@ -174,12 +177,17 @@ class DialogManager:
             news = self._news(conv)
             if news is not None:
                 self._apply(conv, news)
-            return self._finish(conv, self._route(conv, utterance))
+            return self._finish(conv, continue_parts(self.steps, conv, self._route(conv, utterance)))
 
     def _route(self, conv: ConversationState, utterance: str) -> Turn:
         """The step that answers this utterance in this state."""
         if conv.state.awaiting and is_cancel(utterance):
             return cancel(conv)
+        social = social_kind(utterance)
+        if social is not None:
+            return small_talk(self.steps, conv, utterance, social)
+        if conv.state.awaiting and is_new_request(self.steps, conv, utterance):
+            return switch_request(self.steps, conv, utterance)
         if conv.state is DialogState.AWAITING_CONFIRMATION:
             return answer_confirmation(self.steps, conv, utterance)
         if conv.state is DialogState.AWAITING_CLARIFICATION and conv.second is not None:
@@ -192,7 +200,7 @@ class DialogManager:
             return correct(self.steps, conv, utterance)
         scope = classify(utterance)
         if scope is Scope.REQUEST:
-            return query(self.steps, conv, utterance)
+            return start_request(self.steps, conv, utterance)
         return out_of_scope(self.steps, conv, utterance, scope)
 
     def perceive(self, conversation_id: str, update: PointingUpdate) -> Turn | None:
@@ -214,12 +222,13 @@ class DialogManager:
                 self._save(conv)
                 return None
             if conv.second is None:
-                return self._finish(conv, answer_by_gesture(self.steps, conv))
-            turn = point_second(conv, update)  # one of the objects the question names?
+                turn = answer_by_gesture(self.steps, conv)
+            else:
+                turn = point_second(conv, update)  # one of the objects the question names?
             if turn is None:
                 self._save(conv)
                 return None
-            return self._finish(conv, turn)
+            return self._finish(conv, continue_parts(self.steps, conv, turn))
 
     def gesture_note(self, conversation_id: str) -> str | None:
         """Why the last pointing update answered no open question ("That gesture came 4.2 s

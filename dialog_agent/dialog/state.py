@@ -61,6 +61,7 @@ class EventKind(_Names):
     SYSTEM_SAID = "system_said"
     RESET = "reset"
     OUT_OF_SCOPE = "out_of_scope"  # no request in the utterance: not sent to the NLU
+    UTTERANCE_PARTS = "parts"  # the requests and reasons an utterance was read as
 
 
 USER_SAID = EventKind.USER_SAID
@@ -128,6 +129,17 @@ class Turn:
     # The scene object the call's other argument names ("the bowl" of "put this in the
     # bowl"), when exactly one is visible: extra information, the call string is unchanged.
     second: SeenObject | None = None
+    # A sentence said before `text` ("I drop the question about the cup."), or None.
+    note: str | None = None
+    # The API-call turns that went out earlier in this same reply, in order ("give me the
+    # fork and the knife": `carry #fork` here, this turn `carry #knife`).
+    before: tuple["Turn", ...] = ()
+
+    @property
+    def calls(self) -> list[ApiCall]:
+        """Every API call of this reply, in the order the executive gets them."""
+        earlier = [t.api_call for t in self.before if t.api_call is not None]
+        return earlier + ([self.api_call] if self.api_call is not None else [])
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -139,6 +151,8 @@ class Turn:
             "nlu_output": self.nlu_output,
             "malformed": self.malformed,
             "second": self.second.to_dict() if self.second else None,
+            "note": self.note,
+            "before": [turn.to_dict() for turn in self.before],
         }
 
     @classmethod
@@ -152,6 +166,8 @@ class Turn:
             nlu_output=data.get("nlu_output"),
             malformed=bool(data.get("malformed", False)),
             second=SeenObject.from_dict(data["second"]) if data.get("second") else None,
+            note=data.get("note"),
+            before=tuple(Turn.from_dict(t) for t in data.get("before") or ()),
         )
 
 
@@ -244,6 +260,8 @@ class ConversationState:
     pending: PendingConfirmation | None = None
     resolved: PendingConfirmation | None = None
     second: SecondObject | None = None
+    # The parts of a request still to do after this one ("... and the knife"), in order.
+    queued: list[str] = field(default_factory=list)
     events: list[Event] = field(default_factory=list)
     turns: list[Turn] = field(default_factory=list)
     created_at: float = 0.0
@@ -262,21 +280,31 @@ class ConversationState:
         self.question_at = None
         self.cache = self.gesture.copy()
 
-    def begin_query(self, utterance: str) -> None:
-        """A new request: the query state reset, `utterance` the query the NLU reads."""
+    def begin_query(self, utterance: str, later: Sequence[str] = ()) -> None:
+        """A new request: the query state reset, `utterance` the query the NLU reads and
+        `later` the parts of the same request to do after it."""
         self.clear_query(self.state)
         self.original_query = utterance
+        self.queued = list(later)
+
+    def next_part(self) -> str:
+        """The next queued part of the request becomes the query (the rest stays queued)."""
+        part, *rest = self.queued
+        self.begin_query(part, rest)
+        return part
 
     def drop_query(self, said: str) -> None:
         """The request is dropped (cancel, no other candidate): IDLE, having said `said`."""
         self.clear_query(DialogState.IDLE)
         self.last_response = said
+        self.queued = []
 
     def forget(self) -> None:
         """Back to the start (`reset`): no query, nothing said; the gesture stays."""
         self.clear_query(DialogState.IDLE)
         self.original_query = None
         self.last_response = None
+        self.queued = []
 
     def see(self, gesture: PointingCache) -> None:
         """A new gesture: it becomes the cache the NLU reads (unfiltered)."""
@@ -378,6 +406,7 @@ class ConversationState:
             "pending": self.pending.to_dict() if self.pending else None,
             "resolved": self.resolved.to_dict() if self.resolved else None,
             "second": self.second.to_dict() if self.second else None,
+            "queued": list(self.queued),
             "events": [event.to_dict() for event in self.events],
             "turns": [turn.to_dict() for turn in self.turns],
             "created_at": self.created_at,
@@ -399,6 +428,7 @@ class ConversationState:
             pending=PendingConfirmation.from_dict(data["pending"]) if data.get("pending") else None,
             resolved=PendingConfirmation.from_dict(data["resolved"]) if data.get("resolved") else None,
             second=SecondObject.from_dict(data["second"]) if data.get("second") else None,
+            queued=[str(part) for part in data.get("queued") or []],
             events=[Event.from_dict(e) for e in data.get("events", [])],
             turns=[Turn.from_dict(t) for t in data.get("turns", [])],
             created_at=float(data.get("created_at", 0.0)),

@@ -200,6 +200,7 @@ def _turn(doc: TurnDoc, index: int, scene_ids: frozenset[int], where: _Where) ->
                                   *keys, "point")
             point = PointEvent(pointing=True, ids=doc.point)
     expect = Expectation(text=doc.expect, call=doc.expect_call, grounded=doc.expect_grounded,
-                         state=doc.expect_state, kind=doc.expect_kind)
+                         state=doc.expect_state, kind=doc.expect_kind, note=doc.expect_note,
+                         calls=doc.expect_calls)
     return StoryTurn(index=index, line=where.line_of(*keys), after=float(doc.after),
                      user=doc.user, point=point, expect=expect)

@@ -69,9 +69,12 @@ class Expectation:
     grounded: int | str | None = None  # object id of the `#` argument, or NO_OBJECT
     state: str | None = None  # the conversation's state after the turn
     kind: str | None = None  # the Turn kind, "none" for no reply
+    note: str | None = None  # the sentence said before the reply ("I drop the question ...")
+    calls: tuple[str, ...] | None = None  # every API call of the reply, in order
 
     def is_empty(self) -> bool:
-        return all(v is None for v in (self.text, self.call, self.grounded, self.state, self.kind))
+        return all(v is None for v in (self.text, self.call, self.grounded, self.state, self.kind,
+                                       self.note, self.calls))
 
 
 @dataclass(frozen=True)

@@ -26,6 +26,8 @@ class Reply:
     grounded_id: int | None = None
     grounded_label: str | None = None
     grounded_bbox: tuple[float, ...] | None = None
+    note: str | None = None
+    calls: tuple[str, ...] = ()
 
     @classmethod
     def from_turn(cls, turn: Any) -> "Reply":
@@ -38,13 +40,18 @@ class Reply:
             grounded_id=grounded.id if grounded is not None else None,
             grounded_label=grounded.label if grounded is not None else None,
             grounded_bbox=tuple(grounded.bbox) if grounded is not None else None,
+            note=getattr(turn, "note", None),
+            calls=tuple(call.format() for call in getattr(turn, "calls", ())),
         )
 
     def describe(self) -> str:
+        said = f"[note] {self.note} " if self.note else ""
+        earlier = "".join(f"{call}; " for call in self.calls[:-1]) if self.kind == "api_call" \
+            else "".join(f"{call}; " for call in self.calls)
         if self.kind == "api_call":
             where = f" -> #{self.grounded_id} {self.grounded_label}" if self.grounded_id is not None else ""
-            return f"{self.call or self.text}{where}"
-        return f"[{self.kind}] {self.text}"
+            return f"{said}{earlier}{self.call or self.text}{where}"
+        return f"{said}{earlier}[{self.kind}] {self.text}"
 
 
 def check_expectation(expect: Expectation, reply: Reply | None, state: str) -> list[str]:
@@ -70,6 +77,12 @@ def check_expectation(expect: Expectation, reply: Reply | None, state: str) -> l
         elif actual_id != expect.grounded:
             actual = f"#{actual_id} {reply.grounded_label}" if actual_id is not None else "none"
             failures.append(f"expect_grounded: expected object #{expect.grounded}, got {actual}")
+    if expect.note is not None and (reply is None or reply.note != expect.note):
+        failures.append(f"expect_note: expected {expect.note!r}, got "
+                        f"{reply.note if reply is not None else None!r}")
+    if expect.calls is not None and (reply is None or reply.calls != expect.calls):
+        failures.append(f"expect_calls: expected {list(expect.calls)}, got "
+                        f"{list(reply.calls) if reply is not None else []}")
     if expect.state is not None and state != expect.state:
         failures.append(f"expect_state: expected {expect.state}, got {state}")
     return failures

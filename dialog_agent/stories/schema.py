@@ -83,6 +83,15 @@ def _api_call(value: Any) -> str | None:
     return parsed.format()
 
 
+def _api_calls(value: Any) -> tuple[str, ...] | None:
+    """`expect_calls`: a non-empty list of API calls, in the order they must go out."""
+    if value is None:
+        return None
+    if not isinstance(value, list) or not value:
+        raise ValueError("not a non-empty list")
+    return tuple(_api_call(item) or "" for item in value)
+
+
 def _scene_shorthand(value: Any) -> Any:
     """`scene: kitchen_table` is `scene: {name: kitchen_table}` (a name or a path)."""
     return {"name": value} if isinstance(value, str) and value.strip() else value
@@ -136,6 +145,9 @@ class TurnDoc(BaseModel):
     expect: Text | None = Field(None, description="the exact reply as a string")
     expect_call: Annotated[str | None, BeforeValidator(_api_call)] = Field(
         None, description="an API call like 'carry #cup'")
+    expect_calls: Annotated[Any, BeforeValidator(_api_calls)] = Field(
+        None, description="a non-empty list of API calls like ['carry #fork', 'carry #knife']")
+    expect_note: Text | None = Field(None, description="the exact sentence said before the reply")
     expect_grounded: Annotated[Any, BeforeValidator(_grounded)] = Field(
         None, description="an object id or none")
     expect_state: Annotated[Literal[DIALOG_STATES] | None, BeforeValidator(_lower_word)] = Field(

@@ -3,11 +3,12 @@ what it decided becomes a call, a question or a refusal of malformed output."""
 from __future__ import annotations
 
 from dialog_agent.dialog.context import StepContext, prediction_details
+from dialog_agent.dialog.pointed_slot import generic_as_pointed, needs_gesture
 from dialog_agent.dialog.state import ConversationState, EventKind, Turn
-from dialog_agent.dialog.steps.outcomes import malformed
+from dialog_agent.dialog.steps.outcomes import malformed, question
 from dialog_agent.dialog.steps.second_object import confirm_or_deliver, deliver
 from dialog_agent.dialog.steps.which_one import which_one
-from dialog_agent.dialog.utterances import unsaid_argument
+from dialog_agent.dialog.utterances import dialog_sentence, unsaid_argument
 from dialog_agent.nlu_io import Source
 
 
@@ -29,6 +30,9 @@ def run_nlu(ctx: StepContext, conv: ConversationState) -> Turn:
     if decision is None:
         reason = prediction.input_error or prediction.malformed or "the NLU decided nothing"
         return malformed(ctx, conv, source, prediction, reason)
+    decision = generic_as_pointed(decision, cache)
+    if needs_gesture(decision, cache):
+        return question(ctx, conv, dialog_sentence("point_please"), decision.text)
     if not decision.is_api_call or decision.call is None:
         return which_one(ctx, conv, decision)
     unsaid = unsaid_argument(decision.call, conv.original_query)

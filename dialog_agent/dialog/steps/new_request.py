@@ -1,0 +1,72 @@
+"""A new request while a question is open ("chuck that apple in the bin" while the robot
+waits for "which cup?") is a new request, not an answer: the question is dropped, said in
+one short sentence, and the request is handled.
+
+How a request is told from an answer: it has an action word, and the NLU reads it as a
+call with an object of its own: an argument the user said that names something ("the
+apple"), not only a describing word ("the green one") or a pointing word ("that one").
+That object is not one of those the open question is about, or the verb is another than
+the open request's ("wash the red cup" after "bring me that" + "Which cup do you mean?").
+"""
+from __future__ import annotations
+
+from dataclasses import replace
+
+from dialog_agent.cache import SeenObject
+from dialog_agent.dialog.context import StepContext
+from dialog_agent.dialog.scope import has_action_word, words_of
+from dialog_agent.dialog.state import ConversationState, Turn
+from dialog_agent.dialog.steps.request_parts import start_request
+from dialog_agent.dialog.utterance_parts import split_requests, without_reasons
+from dialog_agent.dialog.utterances import dialog_sentence, hint_fits, only_attributes
+from dialog_agent.lexicon import is_generic_reference
+from dialog_agent.nlu_io import ApiCall, Source
+
+
+def is_new_request(ctx: StepContext, conv: ConversationState, utterance: str) -> bool:
+    """While a question is open: is this utterance a request of its own?"""
+    if not has_action_word(words_of(utterance)) or conv.original_query is None:
+        return False
+    first = split_requests(without_reasons(utterance)[0])[0]
+    gesture = conv.gesture
+    sources = [Source(gesture.pointing, tuple(gesture.labels), text).format()
+               for text in (first, conv.original_query)]
+    new, old = (p.meaning for p in ctx.interpret(sources))
+    if new is None:
+        return False
+    objects = own_objects(new, first)
+    if not objects:
+        return False
+    if old is not None and old.verb != new.verb:
+        return True
+    about = _asked_about(conv)
+    return not any(hint_fits(name, entry) for name in objects for entry in about)
+
+
+def own_objects(meaning: ApiCall, said: str) -> list[str]:
+    """The arguments of a meaning that name an object the user said ("apple", "bin"):
+    not a bare `#`, a generic word ("thing"), or only describing words ("green")."""
+    words = set(words_of(said))
+    found = []
+    for arg in meaning.args:
+        name = arg.lstrip("#").strip()
+        if not name or is_generic_reference(name) or only_attributes(name):
+            continue
+        if set(words_of(name)) <= words:
+            found.append(name)
+    return found
+
+
+def _asked_about(conv: ConversationState) -> list[SeenObject]:
+    """The objects the open question is about."""
+    if conv.second is not None:
+        return list(conv.second.candidates)
+    if conv.pending is not None:
+        return [conv.pending.candidate, *conv.gesture.entries]
+    return list(conv.gesture.entries)
+
+
+def switch_request(ctx: StepContext, conv: ConversationState, utterance: str) -> Turn:
+    """Drop the open question (one sentence, the reply's note) and handle the request."""
+    turn = start_request(ctx, conv, utterance)
+    return replace(turn, note=dialog_sentence("question_dropped"))

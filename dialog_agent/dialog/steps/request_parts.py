@@ -1,0 +1,44 @@
+"""A request as people say it: the reason set aside ("..., I need to cut some paper"), the
+coordinated parts ("the fork and the knife", "wash it and then put it away") queued and run
+one after the other, each a query of its own; the calls go out in the order said."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+from dialog_agent.dialog.context import StepContext
+from dialog_agent.dialog.state import ConversationState, EventKind, Turn, TurnKind
+from dialog_agent.dialog.steps.query import run_nlu
+from dialog_agent.dialog.utterance_parts import refer_back, split_requests, without_reasons
+from dialog_agent.nlu_io import ApiCall
+
+
+def start_request(ctx: StepContext, conv: ConversationState, utterance: str) -> Turn:
+    """A new request: its first part becomes the query, the others wait in the queue."""
+    request, reasons = without_reasons(utterance)
+    parts = split_requests(request)
+    if reasons or len(parts) > 1:
+        ctx.log(conv, EventKind.UTTERANCE_PARTS, text=utterance, requests=parts,
+                reasons=reasons)
+    conv.begin_query(parts[0], parts[1:])
+    return continue_parts(ctx, conv, run_nlu(ctx, conv))
+
+
+def continue_parts(ctx: StepContext, conv: ConversationState, turn: Turn) -> Turn:
+    """After an API call, the next queued part runs at once; the calls that went out are
+    the reply's `before`, so the executive gets every call in order. A part that needs a
+    question stops the run; its answer continues it (the manager calls this again)."""
+    earlier: list[Turn] = []
+    while turn.kind is TurnKind.API_CALL and conv.queued and turn.api_call is not None:
+        earlier += [*turn.before, replace(turn, before=())]
+        part = refer_back(conv.queued[0], _object_of(turn.api_call))
+        conv.begin_query(part, conv.queued[1:])
+        turn = run_nlu(ctx, conv)
+    if not earlier:
+        return turn
+    return replace(turn, before=tuple(earlier) + turn.before)
+
+
+def _object_of(call: ApiCall) -> str:
+    """What "it" in the next part names: the call's pointed object, else its first argument."""
+    slot = call.grounded_index
+    return call.args[slot][1:] if slot is not None else call.args[0]
