@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from typing import Callable, Sequence
 
 import prompts
-from dialog_agent.labels import counted_list, pluralize, with_article
+from dialog_agent.labels import counted_list, pluralize, singular_forms, with_article
 from dialog_agent.lexicon import is_generic_reference
 from dialog_agent.nlu_io import ApiCall, parse_meaning, parse_target
 
@@ -70,7 +70,9 @@ def clarify(
         if len(matches) == 1:
             return None, {}, matches[0]
         if len(matches) > 1:
-            return "multiple_hint", {"X": hint, "X_plural": pluralize(hint)}, None
+            named = [candidates[i] for i in matches]
+            single = _singular_hint(hint, named, resolve)
+            return "multiple_hint", {"X": single, "X_plural": pluralize(single)}, None
         if n == 1:
             return "cannot_see_hint_but_one", {"X": hint, "a_A": with_article(candidates[0])}, None
         return "only_see_list", {"X": hint, "list": counted_list(candidates)}, None
@@ -81,6 +83,15 @@ def clarify(
     if len(Counter(candidates)) == 1:
         return "which_one_class", {"A": candidates[0]}, None
     return "point_or_describe", {}, None
+
+
+def _singular_hint(hint: str, labels: Sequence[str], resolve: HintResolver) -> str:
+    """The hint in the singular when the user said a plural ("those cups" -> "cup"), so
+    the question says "multiple cups" and "Which cup", never "cupses"."""
+    for single in singular_forms(hint):
+        if any(hint_matches(single, label, resolve) for label in labels):
+            return single
+    return hint
 
 
 def decide(

@@ -70,6 +70,22 @@ def pluralize(phrase: str) -> str:
     return " ".join(words)
 
 
+def singular_forms(phrase: str) -> list[str]:
+    """The singular phrases whose plural is `phrase` ("cups" -> ["cup"], "knives" ->
+    ["knife"], "glasses" -> ["glass"]); empty when `phrase` is no regular or listed plural.
+    Several may fit ("buses": "buse", "bus"); the caller picks the one it knows."""
+    phrase = phrase.strip()
+    head, _, last = phrase.rpartition(" ")
+    lower = last.lower()
+    found = [single for single, plural in IRREGULAR_PLURALS.items() if plural == lower]
+    for suffix, back in (("ies", "y"), ("es", ""), ("s", "")):
+        if lower.endswith(suffix) and len(lower) > len(suffix):
+            found.append(lower[: -len(suffix)] + back)
+    prefix = f"{head} " if head else ""
+    return [prefix + single for single in dict.fromkeys(found)
+            if _pluralize_word(single) == lower and single != lower]
+
+
 def is_plural_only(phrase: str) -> bool:
     """True for nouns like "scissors" that take no article and no plural ending."""
     return phrase.strip().split(" ")[-1].lower() in PLURAL_ONLY

@@ -41,6 +41,8 @@ dialog:
   question_dropped: "OK, I drop my question."
   # A request that refers to an object by pointing ("bring me that") without a gesture.
   point_please: "I do not see you pointing. Please point exactly to the object you refer to."
+  # A hint that only describes ("green") named in a response: "the green one", not "the green".
+  attribute_as_noun: "{attribute} one"
   # "never mind" when no question is open.
   nothing_to_cancel: "All right, nothing to do then. Tell me when you need something."
   # A correction after a call ("no, the other one"): these words (or a no-word first) mean

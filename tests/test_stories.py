@@ -83,6 +83,8 @@ MEANINGS = {
     "put the apple in the bowl": "insert apple, bowl",
     "wash that knife": "wash #knife",
     "put the knife away": "put #knife",
+    "bring me those cups": "carry #cups",
+    "give me the green one": "carry #green",
 }
 
 

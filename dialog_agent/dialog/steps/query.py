@@ -1,8 +1,10 @@
 """A request: the NLU reads p | labels | the ORIGINAL query on the current cache, and
-what it decided becomes a call, a question or a refusal of malformed output."""
+what it decided becomes a call, a question or a refusal of malformed output. (A new
+request starts in `request_parts.start_request`, which sets the query.)"""
 from __future__ import annotations
 
 from dialog_agent.dialog.context import StepContext, prediction_details
+from dialog_agent.dialog.hint_wording import attribute_as_noun
 from dialog_agent.dialog.pointed_slot import generic_as_pointed, needs_gesture
 from dialog_agent.dialog.state import ConversationState, EventKind, Turn
 from dialog_agent.dialog.steps.outcomes import malformed, question
@@ -10,12 +12,6 @@ from dialog_agent.dialog.steps.second_object import confirm_or_deliver, deliver
 from dialog_agent.dialog.steps.which_one import which_one
 from dialog_agent.dialog.utterances import dialog_sentence, unsaid_argument
 from dialog_agent.nlu_io import Source
-
-
-def query(ctx: StepContext, conv: ConversationState, utterance: str) -> Turn:
-    """A new request: the query state is reset and the NLU reads it."""
-    conv.begin_query(utterance)
-    return run_nlu(ctx, conv)
 
 
 def run_nlu(ctx: StepContext, conv: ConversationState) -> Turn:
@@ -30,7 +26,7 @@ def run_nlu(ctx: StepContext, conv: ConversationState) -> Turn:
     if decision is None:
         reason = prediction.input_error or prediction.malformed or "the NLU decided nothing"
         return malformed(ctx, conv, source, prediction, reason)
-    decision = generic_as_pointed(decision, cache)
+    decision = attribute_as_noun(generic_as_pointed(decision, cache), cache)
     if needs_gesture(decision, cache):
         return question(ctx, conv, dialog_sentence("point_please"), decision.text)
     if not decision.is_api_call or decision.call is None:
