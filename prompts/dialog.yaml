@@ -43,6 +43,8 @@ dialog:
   point_please: "I do not see you pointing. Please point exactly to the object you refer to."
   # A hint that only describes ("green") named in a response: "the green one", not "the green".
   attribute_as_noun: "{attribute} one"
+  # The object the user names is in the scene, but not where they point ({seen}: "an apple").
+  seen_elsewhere: "I see {seen}, but not where you point. Please point exactly to the {X}."
   # "never mind" when no question is open.
   nothing_to_cancel: "All right, nothing to do then. Tell me when you need something."
   # A correction after a call ("no, the other one"): these words (or a no-word first) mean

@@ -1,13 +1,14 @@
-name: "cannot see the X: a gesture that hits nothing, then a better gesture"
+name: "a gesture that hits nothing, the named object elsewhere in the scene, then a better gesture"
 description: >
-  The gesture is recognised but hits no object while the user names an apple: "I cannot see
-  the apple. Please point exactly to it." A new gesture 1.2 s later (inside the 3 s window)
-  grounds the original query.
+  The gesture is recognised but hits no object while the user names an apple. The robot
+  sees an apple elsewhere on the table, so it does not say "I cannot see the apple" (the
+  DESIGN §3 response, story 57) but where it sees it: "I see an apple, but not where you
+  point. ..." A new gesture 1.2 s later (inside the 3 s window) grounds the original query.
 scene: kitchen_table
 turns:
   - point: []
   - user: "can you pass me that apple?"
-    expect: "I cannot see the apple. Please point exactly to it."
+    expect: "I see an apple, but not where you point. Please point exactly to the apple."
     expect_kind: question
     expect_state: awaiting_clarification
   - point: [1]

@@ -210,3 +210,36 @@ def test_note_earlier_calls_and_queued_parts_survive_json():
     assert again.queued == conv.queued and again.turns[-1].before == conv.turns[-1].before
     turn = Turn(TurnKind.INFO, "x", DialogState.IDLE, note="OK.")
     assert Turn.from_dict(turn.to_dict()).note == "OK."
+
+
+def test_the_same_request_said_again_is_handled_afresh_without_the_note():
+    manager, cid, _, clock = make([6])
+    first = manager.say(cid, "bring me that cup")
+    assert first.kind is TurnKind.QUESTION
+    turn = manager.say(cid, "bring me that cup")
+    assert turn.note is None and manager.state(cid).rounds == 0
+
+
+# ------------------------------------------------------------------ item 4
+
+
+def test_no_gesture_and_one_named_object_in_view_grounds_it():
+    manager, cid, _, _ = make(None)
+    turn = manager.say(cid, "pass me the knife")
+    assert turn.text == "carry knife" and turn.grounded == KNIFE
+    assert manager.say(cid, "give me the cup").grounded is None  # two cups: no guess
+
+
+def test_an_object_the_scene_holds_is_never_said_to_be_unseen():
+    manager, cid, _, _ = make([6])
+    turn = manager.say(cid, "bring me that cup")
+    assert turn.text == prompts.sentence("dialog", "seen_elsewhere", seen="cups", X="cup")
+
+
+def test_a_provider_that_knows_only_the_pointed_objects_keeps_the_design_responses():
+    clock = FakeClock(100.0)
+    provider = TimelineProvider((BOWL,), [(0.0, [6])])
+    manager = DialogManager(TableNLU(), AttributeClarifier(), provider, clock=clock)
+    cid = manager.start()
+    assert manager.say(cid, "bring me that cup").text == \
+        "I cannot see the cup, but I see a bowl. Please point exactly to the cup."

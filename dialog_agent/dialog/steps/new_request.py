@@ -67,6 +67,8 @@ def _asked_about(conv: ConversationState) -> list[SeenObject]:
 
 
 def switch_request(ctx: StepContext, conv: ConversationState, utterance: str) -> Turn:
-    """Drop the open question (one sentence, the reply's note) and handle the request."""
+    """Drop the open question (one sentence, the reply's note) and handle the request; the
+    same request said again is handled afresh without the note."""
+    again = words_of(utterance) == words_of(conv.original_query or "")
     turn = start_request(ctx, conv, utterance)
-    return replace(turn, note=dialog_sentence("question_dropped"))
+    return turn if again else replace(turn, note=dialog_sentence("question_dropped"))

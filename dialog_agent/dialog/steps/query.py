@@ -6,6 +6,7 @@ from __future__ import annotations
 from dialog_agent.dialog.context import StepContext, prediction_details
 from dialog_agent.dialog.hint_wording import attribute_as_noun
 from dialog_agent.dialog.pointed_slot import generic_as_pointed, needs_gesture
+from dialog_agent.dialog.scene_context import seen_object
 from dialog_agent.dialog.state import ConversationState, EventKind, Turn
 from dialog_agent.dialog.steps.outcomes import malformed, question
 from dialog_agent.dialog.steps.second_object import confirm_or_deliver, deliver
@@ -36,6 +37,9 @@ def run_nlu(ctx: StepContext, conv: ConversationState) -> Turn:
         reason = f"the argument {unsaid!r} is not in the request"
         return malformed(ctx, conv, source, prediction, reason)
     if decision.grounded is None:
+        seen = None if cache.pointing else seen_object(ctx, decision.call, decision.read_as)
+        if seen is not None:  # no gesture, and the robot sees the one object named
+            return confirm_or_deliver(ctx, conv, decision.call, seen, decision.text)
         return deliver(ctx, conv, decision.call, None, decision.text)
     if not 0 <= decision.grounded < len(cache.entries):
         reason = f"grounded index {decision.grounded} names none of {cache.labels}"

@@ -6,10 +6,17 @@ from __future__ import annotations
 from dialog_agent.cache import SeenObject
 from dialog_agent.decision import Decision
 from dialog_agent.dialog.context import StepContext
+from dialog_agent.dialog.scene_context import elsewhere, seen_elsewhere_text
 from dialog_agent.dialog.state import ConversationState, Turn
 from dialog_agent.dialog.steps.outcomes import question
 from dialog_agent.dialog.steps.second_object import confirm_or_deliver
-from dialog_agent.dialog.utterances import about_pointed, hint_fits, narrowed_question, with_object
+from dialog_agent.dialog.utterances import (
+    about_pointed,
+    dialog_sentence,
+    hint_fits,
+    narrowed_question,
+    with_object,
+)
 
 # Responses that ask which of the pointed candidates is meant: words of the request itself
 # ("the red cup", "the left one") may already say it.
@@ -39,6 +46,11 @@ def which_one(ctx: StepContext, conv: ConversationState, decision: Decision) -> 
                              or (conv.rounds > 0 and left < conv.asked_among))
     if narrowed and decision.response_key in WHICH_ONE_RESPONSES:
         return question(ctx, conv, narrowed_question(cache.entries), decision.text)
+    seen = elsewhere(ctx, decision, cache)
+    if seen and decision.read_as is not None and decision.read_as.grounded_index is not None:
+        hint = decision.read_as.args[decision.read_as.grounded_index][1:].strip()
+        key, fields = seen_elsewhere_text(seen, hint)
+        return question(ctx, conv, dialog_sentence(key, **fields), decision.text)
     return question(ctx, conv, decision.text, decision.text)
 
 
