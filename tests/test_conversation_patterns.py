@@ -243,3 +243,17 @@ def test_a_provider_that_knows_only_the_pointed_objects_keeps_the_design_respons
     cid = manager.start()
     assert manager.say(cid, "bring me that cup").text == \
         "I cannot see the cup, but I see a bowl. Please point exactly to the cup."
+
+
+def test_the_chat_shows_the_note_and_every_call_of_a_reply_in_order():
+    from rich.console import Console
+
+    from dialog_agent.chat.render import turn_view
+
+    manager, cid, _, _ = make([4, 5])
+    manager.say(cid, "bring me that")  # "Please point exactly ..." is open
+    turn = manager.say(cid, "give me the fork and the knife")
+    console = Console(record=True, width=100)
+    console.print(turn_view(turn))
+    shown = console.export_text()
+    assert shown.index(turn.note) < shown.index("carry #fork") < shown.index("carry #knife")

@@ -18,6 +18,12 @@ A conversation is a small state machine:
         still a question after `max_rounds` rounds -> GAVE_UP
     AWAITING_CONFIRMATION  --"yes"--> the held call; --"no"--> the next most likely candidate
     either AWAITING state  --"cancel"/"never mind"--> IDLE (the request is dropped)
+                           --a request of its own--> the question is dropped (Turn.note),
+                                          the utterance is a new query
+    any state --small talk ("thanks")--> a short reply, nothing changes
+    a query is read for its parts first (DESIGN §5.4): a reason is set aside, coordinated
+    requests are queued and each API call lets the next part run (Turn.before holds the
+    calls that went out earlier in the same reply)
 
 Why the NLU is always re-run on the original query: the model decides from the *whole*
 request plus the candidates, so a narrowed cache turns "bring me that cup" into

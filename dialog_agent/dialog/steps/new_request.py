@@ -7,6 +7,7 @@ call with an object of its own: an argument the user said that names something (
 apple"), not only a describing word ("the green one") or a pointing word ("that one").
 That object is not one of those the open question is about, or the verb is another than
 the open request's ("wash the red cup" after "bring me that" + "Which cup do you mean?").
+Coordinated requests ("give me the fork and the knife") are a new request too.
 """
 from __future__ import annotations
 
@@ -27,7 +28,10 @@ def is_new_request(ctx: StepContext, conv: ConversationState, utterance: str) ->
     """While a question is open: is this utterance a request of its own?"""
     if not has_action_word(words_of(utterance)) or conv.original_query is None:
         return False
-    first = split_requests(without_reasons(utterance)[0])[0]
+    parts = split_requests(without_reasons(utterance)[0])
+    if len(parts) > 1:  # several requests are no answer to one question
+        return True
+    first = parts[0]
     gesture = conv.gesture
     sources = [Source(gesture.pointing, tuple(gesture.labels), text).format()
                for text in (first, conv.original_query)]
