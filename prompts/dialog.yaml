@@ -37,6 +37,9 @@ dialog:
     praise: "Thank you!"
     farewell: "Goodbye!"
   social_then_question: "{reply} {question}"
+  # A part of a coordinated request stopped (gave up, not understood): what is not done.
+  # {said} what the robot said about the part, {parts} the parts still to do, quoted.
+  parts_dropped: "{said} I did not do the rest of the request: {parts}. Please ask for it again."
   # A new request while a question is open: the question is dropped (said before the reply).
   question_dropped: "OK, I drop my question."
   # A request that refers to an object by pointing ("bring me that") without a gesture.

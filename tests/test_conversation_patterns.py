@@ -257,3 +257,16 @@ def test_the_chat_shows_the_note_and_every_call_of_a_reply_in_order():
     console.print(turn_view(turn))
     shown = console.export_text()
     assert shown.index(turn.note) < shown.index("carry #fork") < shown.index("carry #knife")
+
+
+def test_a_part_that_fails_says_which_parts_are_left_undone():
+    manager, cid, _, _ = make([4, 5])
+    turn = manager.say(cid, "give me the spoon and the fork")  # the NLU knows no spoon
+    assert turn.malformed and '"give me the fork"' in turn.text
+    assert manager.state(cid).queued == []
+
+
+def test_a_list_of_three_objects_is_three_calls():
+    manager, cid, _, _ = make(None)
+    turn = manager.say(cid, "give me the fork, the knife and the cup")
+    assert [c.format() for c in turn.calls] == ["carry fork", "carry knife", "carry cup"]

@@ -299,6 +299,11 @@ class ConversationState:
         self.last_response = said
         self.queued = []
 
+    def drop_parts(self) -> list[str]:
+        """The queued parts are given up (the part before them did not go out); returned."""
+        dropped, self.queued = self.queued, []
+        return dropped
+
     def forget(self) -> None:
         """Back to the start (`reset`): no query, nothing said; the gesture stays."""
         self.clear_query(DialogState.IDLE)

@@ -132,21 +132,22 @@ def split_requests(utterance: str) -> list[str]:
     """The requests of a coordinated utterance, in the order said: "wash that knife and then
     put it away" -> ["wash that knife", "put it away"]; "give me the fork and the knife" ->
     ["give me the fork", "give me the knife"]; "put the banana and the apple in the bowl"
-    -> ["put the banana in the bowl", "put the apple in the bowl"]. One request: [it]."""
-    words = words_of(utterance)
+    -> ["put the banana in the bowl", "put the apple in the bowl"]; a list ("the fork, the
+    knife and the spoon") gives one part per item. One request: [it]."""
+    words = words_of(_commas_as_and(utterance))
     if not has_action_word(words):
         return [utterance]
-    for at in range(1, len(words) - 1):
-        length = _coordinator_at(words, at)
-        if not length or at + length >= len(words):
-            continue
+    cuts = [(at, n) for at in range(1, len(words) - 1)
+            if (n := _coordinator_at(words, at)) and at + n < len(words)]
+    for at, length in cuts:  # two actions first: each side may hold two objects
         left, right = words[:at], words[at + length:]
         if has_action_word(right[:1]) and has_action_word(left):
             if len(left) == 1:  # "wash and dry the cup": both verbs take the object
                 left = left + right[1:]
-            return [" ".join(left), *split_requests(" ".join(right))]
-        if words[at] == "and":
-            parts = _two_objects(left, right)
+            return [*split_requests(" ".join(left)), *split_requests(" ".join(right))]
+    for at, length in cuts:
+        if words[at] == "and" and length == 1:
+            parts = _two_objects(words[:at], words[at + 1:])
             if parts is not None:
                 return parts
     return [utterance]
@@ -165,9 +166,15 @@ def _two_objects(left: list[str], right: list[str]) -> list[str] | None:
         return None
     end = next((i for i, w in enumerate(right) if i > 0 and w in table.prepositions), len(right))
     second, rest = right[:end], right[end:]
-    if not second or has_action_word(second):
+    if not second or has_action_word(second[:1]):
         return None
-    return [" ".join(head + first + rest), " ".join(head + second + rest)]
+    return [" ".join(head + first + rest), *split_requests(" ".join(head + second + rest))]
+
+
+def _commas_as_and(utterance: str) -> str:
+    """"the fork, the knife and the spoon": a comma before an object phrase is an "and"."""
+    determiners = "|".join(re.escape(w) for w in sorted(_words().determiners))
+    return re.sub(rf",\s*(?=(?:{determiners})\b)", " and ", utterance, flags=re.IGNORECASE)
 
 
 def refer_back(part: str, phrase: str) -> str:

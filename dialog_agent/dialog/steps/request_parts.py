@@ -6,9 +6,11 @@ from __future__ import annotations
 from dataclasses import replace
 
 from dialog_agent.dialog.context import StepContext
-from dialog_agent.dialog.state import ConversationState, EventKind, Turn, TurnKind
+from dialog_agent.dialog.state import ConversationState, DialogState, EventKind, Turn, TurnKind
 from dialog_agent.dialog.steps.query import run_nlu
 from dialog_agent.dialog.utterance_parts import refer_back, split_requests, without_reasons
+from dialog_agent.dialog.utterances import dialog_sentence
+from dialog_agent.labels import join_words
 from dialog_agent.nlu_io import ApiCall
 
 
@@ -26,13 +28,18 @@ def start_request(ctx: StepContext, conv: ConversationState, utterance: str) -> 
 def continue_parts(ctx: StepContext, conv: ConversationState, turn: Turn) -> Turn:
     """After an API call, the next queued part runs at once; the calls that went out are
     the reply's `before`, so the executive gets every call in order. A part that needs a
-    question stops the run; its answer continues it (the manager calls this again)."""
+    question stops the run; its answer continues it (the manager calls this again). A part
+    that ends the dialog without a call (gave up, not understood) says which parts are
+    left undone: none is dropped without a word."""
     earlier: list[Turn] = []
     while turn.kind is TurnKind.API_CALL and conv.queued and turn.api_call is not None:
         earlier += [*turn.before, replace(turn, before=())]
         part = refer_back(conv.queued[0], _object_of(turn.api_call))
         conv.begin_query(part, conv.queued[1:])
         turn = run_nlu(ctx, conv)
+    if conv.queued and conv.state in (DialogState.GAVE_UP, DialogState.IDLE):
+        parts = join_words([f'"{part}"' for part in conv.drop_parts()])
+        turn = replace(turn, text=dialog_sentence("parts_dropped", said=turn.text, parts=parts))
     if not earlier:
         return turn
     return replace(turn, before=tuple(earlier) + turn.before)
