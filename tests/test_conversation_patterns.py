@@ -42,6 +42,10 @@ MEANINGS = {
     "wash that knife": "wash #knife",
     "put the knife away": "put #knife",
     "put it away": "put #",
+    "wash the green cup": "wash #green cup",
+    "put the cup away": "put #cup",
+    "bring me the apple": "carry #apple",
+    "bring me those cups": "carry #cups",
 }
 
 
@@ -270,3 +274,19 @@ def test_a_list_of_three_objects_is_three_calls():
     manager, cid, _, _ = make(None)
     turn = manager.say(cid, "give me the fork, the knife and the cup")
     assert [c.format() for c in turn.calls] == ["carry fork", "carry knife", "carry cup"]
+
+
+def test_another_verb_or_another_kind_of_object_is_a_new_request():
+    manager, cid, _, _ = make([1, 2])
+    manager.say(cid, "throw that apple in the bin")  # "I only see cups. ..."
+    assert manager.say(cid, "bring me that").note is not None  # another verb
+    manager.say(cid, "bring me the apple")
+    turn = manager.say(cid, "bring me those cups")  # same verb, another kind
+    assert turn.note is not None and turn.text == "I see multiple cups. Which cup do you mean?"
+
+
+def test_it_is_the_very_object_the_previous_call_acted_on():
+    manager, cid, _, _ = make([1, 2])
+    turn = manager.say(cid, "wash the green cup and then put it away")
+    assert [c.format() for c in turn.calls] == ["wash #cup", "put #cup"]
+    assert turn.before[0].grounded == GREEN_CUP and turn.grounded == GREEN_CUP

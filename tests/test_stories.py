@@ -85,6 +85,8 @@ MEANINGS = {
     "put the knife away": "put #knife",
     "bring me those cups": "carry #cups",
     "give me the green one": "carry #green",
+    "wash the green cup": "wash #green cup",
+    "put the cup in the sink": "insert #cup, sink",
 }
 
 

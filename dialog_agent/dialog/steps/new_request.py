@@ -3,10 +3,12 @@ waits for "which cup?") is a new request, not an answer: the question is dropped
 one short sentence, and the request is handled.
 
 How a request is told from an answer: it has an action word, and the NLU reads it as a
-call with an object of its own: an argument the user said that names something ("the
-apple"), not only a describing word ("the green one") or a pointing word ("that one").
-That object is not one of those the open question is about, or the verb is another than
-the open request's ("wash the red cup" after "bring me that" + "Which cup do you mean?").
+call whose verb is another than the open request's ("wash the red cup", "bring me that"
+after "chuck that apple in the bin" + "Please point exactly to the apple."), or with the
+same verb and an object of its own: an argument the user said that names something ("the
+apple"), not only a describing word ("the green one") or a pointing word ("that one"),
+that is of another kind than the object the open request named, or none of the objects
+the open question is about.
 Coordinated requests ("give me the fork and the knife") are a new request too.
 """
 from __future__ import annotations
@@ -19,8 +21,9 @@ from dialog_agent.dialog.scope import has_action_word, words_of
 from dialog_agent.dialog.state import ConversationState, Turn
 from dialog_agent.dialog.steps.request_parts import start_request
 from dialog_agent.dialog.utterance_parts import split_requests, without_reasons
-from dialog_agent.dialog.utterances import dialog_sentence, hint_fits, only_attributes
-from dialog_agent.lexicon import is_generic_reference
+from dialog_agent.dialog.utterances import bare_noun, dialog_sentence, hint_fits, only_attributes
+from dialog_agent.labels import pluralize
+from dialog_agent.lexicon import is_generic_reference, resolve_hint
 from dialog_agent.nlu_io import ApiCall, Source
 
 
@@ -38,13 +41,25 @@ def is_new_request(ctx: StepContext, conv: ConversationState, utterance: str) ->
     new, old = (p.meaning for p in ctx.interpret(sources))
     if new is None:
         return False
+    if old is not None and old.verb != new.verb:
+        return True
     objects = own_objects(new, first)
     if not objects:
         return False
-    if old is not None and old.verb != new.verb:
-        return True
+    named_before = own_objects(old, conv.original_query) if old is not None else []
+    if named_before and not any(_same_kind(a, b) for a in objects for b in named_before):
+        return True  # "bring me the apple" + ... + "bring me those cups"
     about = _asked_about(conv)
     return not any(hint_fits(name, entry) for name in objects for entry in about)
+
+
+def _same_kind(one: str, other: str) -> bool:
+    """Do two object phrases name the same kind ("red cup", "cups", "mug")?"""
+    a, b = bare_noun(one), bare_noun(other)
+    if a == b or pluralize(a) == b or pluralize(b) == a:
+        return True
+    kind = resolve_hint(a)
+    return kind is not None and kind == resolve_hint(b)
 
 
 def own_objects(meaning: ApiCall, said: str) -> list[str]:

@@ -34,8 +34,12 @@ def continue_parts(ctx: StepContext, conv: ConversationState, turn: Turn) -> Tur
     earlier: list[Turn] = []
     while turn.kind is TurnKind.API_CALL and conv.queued and turn.api_call is not None:
         earlier += [*turn.before, replace(turn, before=())]
-        part = refer_back(conv.queued[0], _object_of(turn.api_call))
+        said = conv.queued[0]
+        part = refer_back(said, _object_of(turn.api_call))
         conv.begin_query(part, conv.queued[1:])
+        acted_on = turn.grounded
+        if part != said and acted_on is not None and acted_on.id in {e.id for e in conv.cache.entries}:
+            conv.narrow([acted_on.id])  # "it" is the very object the last call acted on
         turn = run_nlu(ctx, conv)
     if conv.queued and conv.state in (DialogState.GAVE_UP, DialogState.IDLE):
         parts = join_words([f'"{part}"' for part in conv.drop_parts()])
