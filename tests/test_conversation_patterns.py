@@ -290,3 +290,18 @@ def test_it_is_the_very_object_the_previous_call_acted_on():
     turn = manager.say(cid, "wash the green cup and then put it away")
     assert [c.format() for c in turn.calls] == ["wash #cup", "put #cup"]
     assert turn.before[0].grounded == GREEN_CUP and turn.grounded == GREEN_CUP
+
+
+def test_asked_to_point_the_user_may_name_the_one_object_instead():
+    manager, cid, _, _ = make(None)
+    manager.say(cid, "bring me that")
+    turn = manager.say(cid, "the knife")
+    assert turn.text == "carry #knife" and turn.grounded == KNIFE
+
+
+def test_words_that_name_several_objects_in_view_ask_to_point_again():
+    manager, cid, _, _ = make(None)
+    manager.say(cid, "bring me that")
+    turn = manager.say(cid, "the cup")
+    assert turn.text == prompts.sentence("dialog", "point_please")
+    assert manager.state(cid).rounds == 1

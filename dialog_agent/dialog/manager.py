@@ -183,7 +183,8 @@ class DialogManager:
             news = self._news(conv)
             if news is not None:
                 self._apply(conv, news)
-            return self._finish(conv, continue_parts(self.steps, conv, self._route(conv, utterance)))
+            turn = self._route(conv, utterance)
+            return self._finish(conv, continue_parts(self.steps, conv, turn))
 
     def _route(self, conv: ConversationState, utterance: str) -> Turn:
         """The step that answers this utterance in this state."""

@@ -44,7 +44,8 @@ def seen_object(ctx: StepContext, call: ApiCall, read: ApiCall | None) -> SeenOb
     pointed slot of the meaning, else the one argument that names exactly one object)."""
     slot = read.grounded_index if read is not None else None
     positions = [slot] if slot is not None else range(len(call.args))
-    named = [found for p in positions if len(found := named_in_scene(ctx, call.args[p], set())) == 1]
+    named = [found for p in positions
+             if len(found := named_in_scene(ctx, call.args[p], set())) == 1]
     return named[0][0] if len(named) == 1 else None
 
 

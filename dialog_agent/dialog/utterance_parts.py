@@ -44,7 +44,7 @@ def _words() -> _Words:
         data = yaml.safe_load(handle) or {}
     words = lambda key: frozenset(str(w).lower() for w in data.get(key) or [])  # noqa: E731
     return _Words(
-        social={str(kind): _phrases(phrases) for kind, phrases in (data.get("social") or {}).items()},
+        social={str(kind): _phrases(items) for kind, items in (data.get("social") or {}).items()},
         social_fillers=words("social_fillers"),
         reason_starts=_phrases(data.get("reason_starts")),
         subordinators=tuple(str(w).lower() for w in data.get("subordinators") or []),

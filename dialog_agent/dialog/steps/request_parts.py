@@ -38,7 +38,8 @@ def continue_parts(ctx: StepContext, conv: ConversationState, turn: Turn) -> Tur
         part = refer_back(said, _object_of(turn.api_call))
         conv.begin_query(part, conv.queued[1:])
         acted_on = turn.grounded
-        if part != said and acted_on is not None and acted_on.id in {e.id for e in conv.cache.entries}:
+        in_cache = acted_on is not None and acted_on.id in {e.id for e in conv.cache.entries}
+        if part != said and in_cache:
             conv.narrow([acted_on.id])  # "it" is the very object the last call acted on
         turn = run_nlu(ctx, conv)
     if conv.queued and conv.state in (DialogState.GAVE_UP, DialogState.IDLE):
