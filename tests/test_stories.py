@@ -87,6 +87,7 @@ MEANINGS = {
     "give me the green one": "carry #green",
     "wash the green cup": "wash #green cup",
     "put the cup in the sink": "insert #cup, sink",
+    "hand me the scissors": "carry #scissors",
 }
 
 

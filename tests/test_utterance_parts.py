@@ -33,13 +33,15 @@ def test_anything_besides_small_talk_is_not(text):
      "I want to cut some paper"),
     ("bring me the cup because I am thirsty", "bring me the cup", "because I am thirsty"),
     ("give me the knife so I can slice the bread", "give me the knife", "so I can slice the bread"),
+    ("give me the sponge to wash the plate", "give me the sponge", "to wash the plate"),
 ])
 def test_the_reason_is_set_aside(text, asked, reason):
     assert without_reasons(text) == (asked, [reason])
 
 
 @pytest.mark.parametrize("text", ["I need to cut some paper", "bring me that",
-                                  "I need you to bring me the cup"])
+                                  "I need you to bring me the cup", "give me something to drink",
+                                  "move the cup to the left", "throw it to the bin"])
 def test_a_request_without_a_reason_is_left_whole(text):
     assert without_reasons(text) == (text, [])
 

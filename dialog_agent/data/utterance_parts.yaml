@@ -29,6 +29,9 @@ reason_starts: ["i need to", "i want to", "i'd like to", "i would like to", "i h
                 "so we can", "so i could", "since", "as i", "in order to", "cause", "'cause"]
 subordinators: ["because", "so that", "so i can", "so we can", "so i could", "since",
                 "in order to", "cause"]
+# A purpose after the request ("give me the sponge to wash the plate"): this word, then an
+# action word and its object, after a clause that has its own action word, is a reason too.
+purpose_words: ["to"]
 
 # Coordination: "wash that knife and then put it away" (two actions: the word after the
 # coordinator is an action word), "give me the fork and the knife" (two objects of one verb).

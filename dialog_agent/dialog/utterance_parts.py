@@ -27,6 +27,7 @@ class _Words:
     social_fillers: frozenset[str]
     reason_starts: tuple[tuple[str, ...], ...]
     subordinators: tuple[str, ...]
+    purpose_words: frozenset[str]
     coordinators: tuple[tuple[str, ...], ...]  # longest first
     determiners: frozenset[str]
     prepositions: frozenset[str]
@@ -48,6 +49,7 @@ def _words() -> _Words:
         social_fillers=words("social_fillers"),
         reason_starts=_phrases(data.get("reason_starts")),
         subordinators=tuple(str(w).lower() for w in data.get("subordinators") or []),
+        purpose_words=words("purpose_words"),
         coordinators=_phrases(data.get("coordinators")),
         determiners=words("determiners"),
         prepositions=words("prepositions"),
@@ -102,14 +104,31 @@ def _clauses(utterance: str) -> list[str]:
 
 def _is_reason(clause: str) -> bool:
     words = tuple(words_of(clause))
+    if words[:1] and words[0] in _words().purpose_words:
+        return True
     return any(words[:len(start)] == start for start in _words().reason_starts)
+
+
+def _purpose(clause: str) -> tuple[str, str] | None:
+    """"give me the sponge to wash the plate" -> ("give me the sponge", "to wash the
+    plate"): a purpose word, an action word and more, after the request's own verb."""
+    words = words_of(clause)
+    for at in range(1, len(words) - 2):
+        if (words[at] in _words().purpose_words and has_action_word(words[at + 1:at + 2])
+                and has_action_word(words[:at])):
+            return " ".join(words[:at]), " ".join(words[at:])
+    return None
 
 
 def without_reasons(utterance: str) -> tuple[str, list[str]]:
     """The request part and the reasons set aside: "pass me the scissors, I need to cut some
-    paper" -> ("pass me the scissors", ["I need to cut some paper"]). An utterance whose
+    paper" -> ("pass me the scissors", ["I need to cut some paper"]); "give me the sponge to
+    wash the plate" -> ("give me the sponge", ["to wash the plate"]). An utterance whose
     only clause with an action word is a reason is left whole (it may be the request)."""
-    clauses = _clauses(utterance)
+    clauses: list[str] = []
+    for clause in _clauses(utterance):
+        cut = _purpose(clause)
+        clauses += list(cut) if cut is not None else [clause]
     reasons = [c for c in clauses if _is_reason(c)]
     kept = [c for c in clauses if not _is_reason(c)]
     if not reasons or not any(has_action_word(words_of(c)) for c in kept):
