@@ -305,3 +305,15 @@ def test_words_that_name_several_objects_in_view_ask_to_point_again():
     turn = manager.say(cid, "the cup")
     assert turn.text == prompts.sentence("dialog", "point_please")
     assert manager.state(cid).rounds == 1
+
+
+def test_the_chat_state_shows_the_parts_still_to_do():
+    from rich.console import Console
+
+    from dialog_agent.chat.render import state_view
+
+    manager, cid, _, _ = make([1, 2, 4])
+    manager.say(cid, "give me the cup and the fork")  # "Which cup ...?" first
+    console = Console(record=True, width=120)
+    console.print(state_view(cid, manager.state(cid)))
+    assert "give me the fork" in console.export_text()

@@ -123,7 +123,9 @@ def state_view(cid: str, state: Any) -> Table:
     rows = (("state", value), ("original query", state.original_query or "-"),
             ("last response", state.last_response or "-"),
             ("pointing (p)", "yes" if cache.pointing else "no"), ("cache", entries),
-            ("rounds", state.rounds), ("events", len(state.events)))
+            ("rounds", state.rounds),
+            ("still to do", "; ".join(getattr(state, "queued", ())) or "-"),
+            ("events", len(state.events)))
     for field, shown in rows:
         table.add_row(Text(field), plain(shown))
     return table
