@@ -63,7 +63,8 @@ def test_coordinated_requests_are_split_in_the_order_said(text, parts):
 
 
 @pytest.mark.parametrize("text", ["bring me that", "bring me the salt, please",
-                                  "the red one and the green one", "pour the milk into that bowl"])
+                                  "the red one and the green one", "pour the milk into that bowl",
+                                  "fill the cup with water and milk"])
 def test_one_request_stays_one(text):
     assert split_requests(text) == [text]
 

@@ -181,8 +181,8 @@ def _two_objects(left: list[str], right: list[str]) -> list[str] | None:
         return None
     start = starts[-1]
     head, first = left[:start], left[start:]
-    if not has_action_word(head) or len(first) < 2:
-        return None
+    if not has_action_word(head) or len(first) < 2 or table.prepositions & set(first):
+        return None  # "fill the cup with water and milk": the "and" is inside a phrase
     end = next((i for i, w in enumerate(right) if i > 0 and w in table.prepositions), len(right))
     second, rest = right[:end], right[end:]
     if not second or has_action_word(second[:1]):
