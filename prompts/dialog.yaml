@@ -29,6 +29,25 @@ dialog:
     thirsty: "Shall I bring you something to drink? Point at it and say \"bring me that\"."
     hungry: "Shall I bring you something to eat? Point at it and say \"bring me that\"."
     starving: "Shall I bring you something to eat? Point at it and say \"bring me that\"."
+  # Small talk (the phrases are in dialog_agent/data/utterance_parts.yaml): a short reply,
+  # no state change; while a question is open it is asked again after the reply.
+  social:
+    thanks: "You're welcome."
+    greeting: "Hello! What can I do for you?"
+    praise: "Thank you!"
+    farewell: "Goodbye!"
+  social_then_question: "{reply} {question}"
+  # A part of a coordinated request stopped (gave up, not understood): what is not done.
+  # {said} what the robot said about the part, {parts} the parts still to do, quoted.
+  parts_dropped: "{said} I did not do the rest of the request: {parts}. Please ask for it again."
+  # A new request while a question is open: the question is dropped (said before the reply).
+  question_dropped: "OK, I drop my question."
+  # A request that refers to an object by pointing ("bring me that") without a gesture.
+  point_please: "I do not see you pointing. Please point exactly to the object you refer to."
+  # A hint that only describes ("green") named in a response: "the green one", not "the green".
+  attribute_as_noun: "{attribute} one"
+  # The object the user names is in the scene, but not where they point ({seen}: "an apple").
+  seen_elsewhere: "I see {seen}, but not where you point. Please point exactly to the {X}."
   # "never mind" when no question is open.
   nothing_to_cancel: "All right, nothing to do then. Tell me when you need something."
   # A correction after a call ("no, the other one"): these words (or a no-word first) mean

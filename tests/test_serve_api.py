@@ -52,13 +52,15 @@ def test_a_demo_scene_dialog_asks_then_calls(client):
     assert created == {"id": "robot-7", "scene": "kitchen_table", "state": "idle"}
     question = _ok(client.post("/conversations/robot-7/messages", json={"text": "bring me that"}))
     assert question == {"kind": "question", "text": "Which cup do you mean?",
-                        "state": "awaiting_clarification", "call": None, "candidate": None}
+                        "state": "awaiting_clarification", "call": None, "candidate": None,
+                        "calls": [], "note": None}
     call = _ok(client.post("/conversations/robot-7/messages", json={"text": "the green one"}))
     assert call["kind"] == "api_call" and call["state"] == "resolved"
     assert call["call"] == {"text": "carry #cup", "verb": "carry", "args": ["#cup"],
                             "grounded": {"id": 4, "label": "cup",
                                          "box": [410.0, 270.0, 490.0, 370.0], "score": 1.0},
                             "other": None}
+    assert call["calls"] == [call["call"]]  # every call of the reply, in order: here one
 
 
 def test_a_conversation_without_id_gets_one(client):
@@ -202,9 +204,10 @@ def test_show_list_and_delete(client, store):
 def test_the_rasa_rest_webhook(client):
     replies = _ok(client.post("/webhooks/rest/webhook",
                               json={"sender": "user-1", "message": "open the fridge"}))
+    call = {"text": "open fridge", "verb": "open", "args": ["fridge"], "grounded": None,
+            "other": None}
     assert replies == [{"recipient_id": "user-1", "text": "open fridge",
-                        "custom": {"call": {"text": "open fridge", "verb": "open",
-                                            "args": ["fridge"], "grounded": None, "other": None},
+                        "custom": {"call": call, "calls": [call], "note": None,
                                    "kind": "api_call", "state": "resolved"}}]
     again = _ok(client.post("/webhooks/rest/webhook", json={"sender": "user-1", "message": "hi"}))
     assert again[0]["recipient_id"] == "user-1"

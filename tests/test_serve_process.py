@@ -116,7 +116,14 @@ def test_two_servers_on_one_postgresql_never_lose_or_interleave_turns(postgres_u
             with DialogClient(url, timeout_s=30) as client:
                 for i in range(10):
                     text = f"bring me that cup {tag} {i}"
-                    client.say(cid, text)
+                    for attempt in range(20):  # 409 says "retry": the other server won the row
+                        try:
+                            client.say(cid, text)
+                            break
+                        except DialogClientError as error:
+                            if error.status != 409 or attempt == 19:
+                                raise
+                            time.sleep(0.05)
                     mine.append(text)
 
         threads = [threading.Thread(target=write, args=(first.url, said[0], "a")),

@@ -50,7 +50,8 @@ def _reply(data: dict | None) -> Reply | None:
     return Reply(kind=data["kind"], text=data["text"], call=call["text"] if call else None,
                  grounded_id=grounded["id"] if grounded else None,
                  grounded_label=grounded["label"] if grounded else None,
-                 grounded_bbox=tuple(grounded["box"]) if grounded else None)
+                 grounded_bbox=tuple(grounded["box"]) if grounded else None,
+                 note=data["note"], calls=tuple(call["text"] for call in data["calls"]))
 
 
 def _over_http(story, nlu, clarifier, tmp_path) -> list[tuple[Reply | None, str]]:

@@ -116,13 +116,18 @@ class CallOut(BaseModel):
 
 class ReplyOut(BaseModel):
     """What the robot answers to an utterance or a gesture. `candidate` is the object a
-    confirmation question asks about ("Do you mean the red apple?"), else null."""
+    confirmation question asks about ("Do you mean the red apple?"), else null. `calls` is
+    every API call of the reply in the order the executive runs them ("give me the fork and
+    the knife": two), the last one being `call`; `note` a sentence said before `text`
+    ("OK, I drop my question."), else null."""
 
     kind: str
     text: str
     state: str
     call: CallOut | None = None
     candidate: ObjectOut | None = None
+    calls: list[CallOut] = []
+    note: str | None = None
 
 
 class PerceptionOut(BaseModel):

@@ -215,6 +215,7 @@ def _turn(doc: TurnDoc, index: int, scene_ids: frozenset[int], where: _Where) ->
         raise where.error(f"turns[{index}].expect_grounded",
                           _unknown_ids_message([grounded], scene_ids), *keys, "expect_grounded")
     expect = Expectation(text=doc.expect, call=doc.expect_call, grounded=doc.expect_grounded,
-                         state=doc.expect_state, kind=doc.expect_kind)
+                         state=doc.expect_state, kind=doc.expect_kind, note=doc.expect_note,
+                         calls=doc.expect_calls)
     return StoryTurn(index=index, line=where.line_of(*keys), after=float(doc.after),
                      user=doc.user, point=point, expect=expect)
