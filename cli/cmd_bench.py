@@ -1,4 +1,4 @@
-"""`dialog-agent bench WHAT`: the benchmark modules (`dialog_agent.bench.*`, `nlu_data.bench`)."""
+"""`dialog-agent bench WHAT`: the benchmark modules (`dialog_agent.bench.*`)."""
 from __future__ import annotations
 
 import importlib
@@ -10,7 +10,7 @@ from dialog_agent.bench.support import BenchError
 BENCHES: dict[str, tuple[str, str]] = {
     "dialog": ("dialog_agent.bench.dialog", "one dialog turn (NLU + clarifier + state update), p50/p95"),
     "clarifier": ("dialog_agent.bench.clarifier", "one clarification (attribute and CLIP clarifiers)"),
-    "data": ("nlu_data.bench", "NLU dataset generation throughput (65,000+ samples in < 60 s)"),
+    "data": ("dialog_agent.bench.data", "NLU dataset generation throughput (65,000+ samples in < 60 s)"),
     "nlu": ("dialog_agent.bench.nlu", "NLU latency p50/p95 (greedy, beam 4) + throughput vs t5-small/t5-large"),
     "pointing": ("dialog_agent.bench.pointing",
                  "pointing core frames/s (1 core) + mediapipe pipeline frames/s (2 cores)"),

@@ -3,7 +3,7 @@ enforces, with the range in the message (`--threads: expected an integer in 1..1
 so a value that would crash, hang or exhaust memory is refused before anything runs.
 
 It lives in the library, not in `cli/`, because the benches and the trainer declare their
-flags in `dialog_agent.bench`, `nlu_data.bench` and `training.options`, which must not import
+flags in `dialog_agent.bench` and `training.options`, which must not import
 the command line. The shared bounds (threads, beams, seeds) are declared here once.
 """
 from __future__ import annotations

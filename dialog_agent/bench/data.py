@@ -2,7 +2,7 @@
 
     nice -n 10 python scripts/bench_data.py [--size 65716] [--seed 0] [--hf]
     dialog-agent bench data [--size 65716] [--seed 0] [--hf]
-    python -m nlu_data.bench [same options]
+    python -m dialog_agent.bench.data [same options]
 
 Times the whole `data generate` path: reading the narrations, building samples (each
 target through `decide`), and writing JSONL (+ the `datasets` copy with --hf). Generation
