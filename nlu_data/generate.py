@@ -15,8 +15,10 @@ import shutil
 import tempfile
 from pathlib import Path
 
-from nlu_data.builder import CATEGORIES, RESPONSE_KEYS, Builder, Corpus, Sample
+from nlu_data.builder import Builder
+from nlu_data.corpus import Corpus
 from nlu_data.narrations import read_narrations, read_noun_classes, read_verb_classes
+from nlu_data.records import CATEGORIES, RESPONSE_KEYS, Sample
 
 GENERATOR_VERSION = "1.0"
 PUBLISHED_TRAIN = {
@@ -114,7 +116,7 @@ class SplitGenerator:
 
 def generate_split(epic: Path, split: str, size: int, seed: int, verb_balance: float = 1.0) -> list[Sample]:
     """All samples of one split, built from that split's narration file only
-    (`verb_balance`: see builder.TaskPicker)."""
+    (`verb_balance`: see corpus.TaskPicker)."""
     narrations = read_narrations(epic / SPLIT_FILES[split])
     verbs = read_verb_classes(epic / "verb_classes.csv")
     nouns = read_noun_classes(epic / "noun_classes.csv")

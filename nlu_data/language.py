@@ -58,3 +58,8 @@ def category_words_for() -> dict[str, tuple[str, ...]]:
         for label in labels:
             table.setdefault(label, []).append(word)
     return {label: tuple(words) for label, words in table.items()}
+
+
+def knobs(section: str) -> dict[str, Any]:
+    """One group of the generator's probabilities and counts (`knobs:` in language.yaml)."""
+    return language()["knobs"][section]

@@ -110,6 +110,22 @@ deictics: ["this", "that", "it", "this one", "that one", "that thing", "this thi
 deictic_determiners: ["this", "that", "this", "that", "the", "this here", "that there"]
 # Determiners for a plain noun phrase (no pointing meaning).
 determiners: ["the", "the", "the", "the", "", "a", "my", "your", "some", "the", "the"]
+# Determiners before a category word ("that fruit").
+category_determiners: ["this", "that", "the", "this", "that"]
+# Determiners of the pointed object of a delivery to a room or person ("take this to mom").
+destination_determiners: ["this", "that", "this", "that", "the"]
+# Determiners of the pointed object of a two-object request (beside "the", see knobs).
+two_object_determiners: ["this", "that", "this", "that", "this here"]
+# Determiners of the unpointed object of a two-object request with pointing.
+other_object_determiners: ["the", "the", "the", "", "my", "a"]
+# Determiners of a room ("the kitchen", "my bedroom").
+room_determiners: ["the", "the", "the", "my"]
+# What a bare "this" for the second object may become ("put it on this one").
+second_object_deictics: ["this one", "that one", "that thing", "this thing"]
+# Verbs (besides carry) that send an object to a room.
+room_verbs: [put, move]
+# How a statement ends (a question ends with "?" as often as knobs.surface says).
+statement_ends: [".", ".", "!", ""]
 
 # Category words ("that fruit") by COCO label: they name no object, so the slot is `#`.
 categories:
@@ -425,15 +441,95 @@ instrument_kinds: {knife: cutlery, bread knife: cutlery, scissors: utensils, pee
 mass_categories: [drinks, dairy and eggs, spices and herbs and sauces, vegetables, fruits and nuts,
   baked goods and grains, prepared food, meat and substitute]
 
-# Shares of the samples that use each capability (drawn per sample, seeded).
-capability_shares:
-  verb_lexicon: 0.3       # of one-object requests with a lexicon entry for their class
-  verb_lexicon_two: 0.15  # of two-object requests (plain or phrasal entries only)
-  adjunct: 0.14           # an adjunct after the clause
-  front_adjunct: 0.03     # an adjunct before the request
-  reason: 0.08            # a reason before or after the request
-  instrument_task: 0.12   # of two-object requests: a one-object task done with a tool
-  instrument_frame: 0.45  # of two-object calls whose second object is an instrument
-  partitive: 0.4          # of two-object requests whose first object is a mass noun
-  typo: 0.05              # one character swapped, dropped or doubled in a non-argument word
-  casing: 0.03            # random capitals (the model's input is lower-cased; other NLUs read it)
+# ---- knobs: every probability and count the generator draws with, in one place ---------
+# A value `p` is one draw `rng.random() < p` (the share of the draws that take the branch);
+# `*_below` keys are cumulative bounds of ONE draw (read in order); lists of numbers are the
+# counts one `rng.choice` picks from (a count written twice is twice as likely); `weights`
+# maps are relative weights. Changing any value changes the samples of every seed.
+knobs:
+  # Shares of the samples that use each capability (recorded in a sample's `capabilities`).
+  capabilities:
+    verb_lexicon: 0.3       # of one-object requests with a lexicon entry for their class
+    verb_lexicon_two: 0.15  # of two-object requests (plain or phrasal entries only)
+    adjunct: 0.14           # an adjunct after the clause
+    front_adjunct: 0.03     # an adjunct before the request
+    reason: 0.08            # a reason before or after the request
+    instrument_task: 0.12   # of two-object requests: a one-object task done with a tool
+    instrument_frame: 0.45  # of two-object calls whose second object is an instrument
+    partitive: 0.4          # of two-object requests whose first object is a mass noun
+    typo: 0.05              # one character swapped, dropped or doubled in a non-argument word
+    casing: 0.03            # random capitals (the model's input is lower-cased; other NLUs read it)
+  # How the pointed object is shown (its COCO label) and named (hint or generic reference).
+  references:
+    own_label: 0.7            # an object with a COCO class is shown as that class
+    any_handheld_label: 0.6   # take/bring-like verbs: shown as any handheld object instead
+    narration_noun_unmapped: 0.35  # a clarification's hint: the narration's noun no COCO class names
+    narration_noun_own_label: 0.4  # the narration's noun as hint when it is the shown class
+    synonym: 0.25             # a synonym of the label as hint
+    colour: 0.1               # a colour or size word before a one-word handheld hint
+    category_word: 0.3        # a generic reference by category ("that fruit")
+    hint: 0.55                # an API call names a hint ("that cup") rather than "this"
+    deictic_plain_np: 0.08    # an unpointed noun phrase with "this"/"that"
+    related_distractor: 0.4   # a distractor from the pointed label's own pool
+    repeated_label: 0.3       # "I only see ..." lists one label twice
+    hint_distractor_weights: {0: 0.35, 1: 0.35, 2: 0.2, 3: 0.1}  # distractors beside the hinted one
+    only_see_counts: [2, 2, 3, 3, 4]
+    multiple_hint_counts: [2, 2, 2, 3]
+    multiple_hint_distractor_counts: [0, 0, 1, 2]
+    which_one_counts: [2, 2, 2, 3, 4]
+    point_or_describe_distractor_counts: [1, 1, 2, 3]
+  # The request around the clause: verb word, adjunct, reason, frame.
+  wording:
+    narration_verb: 0.5       # the narration's own verb (when usable) over any curated form
+    adjunct_pool_weights: {any: 0.3, by_verb: 0.5, purpose: 0.25}
+    own_reason: 0.75          # a reason of the verb's class over one that fits any request
+    reason_before: 0.7        # a reason before a statement (questions always have it before)
+    carry_np_frame: 0.2       # a delivery said as "can I have X"
+    plain_frame: 0.22         # the bare clause as the request
+    need_prefix: 0.25         # a delivery of food or drink after "I'm hungry, ..."
+  # Fillers, casing, punctuation and the spacing of the source line.
+  surface:
+    filler_before: 0.07
+    filler_after: 0.05
+    question_mark: 0.8        # a question ends with "?"
+    lower_case_below: 0.3     # speech-recognition-like: lower case, no commas
+    capitalised_below: 0.75   # the first letter upper case
+    capital_i_below: 0.8      # " i " written " I "
+    empty_labels_comma: 0.1   # no candidates written " , "
+    trailing_comma_below: 0.04
+    no_outer_spaces_below: 0.07
+    no_spaces_below: 0.09
+    double_spaces_below: 0.10
+  # Typing noise (random capitals once chosen).
+  noise:
+    all_caps_below: 0.2
+    title_case_below: 0.5
+  # Particles of phrasal verbs.
+  phrases:
+    particle_after_object: 0.35  # "pick the cup up" over "pick up the cup"
+    particle_before_objects: 0.6 # two objects: "pick up the cup from the table"
+  # One-object requests.
+  one_entity:
+    carry_pointing: 0.3       # a delivery ("bring me this") among pointing requests
+    carry_unpointed: 0.18     # ... among requests without pointing
+    label_as_noun: 0.3        # an unpointed movable object named by its COCO label
+    no_labels: 0.45           # no candidates beside an unpointed request
+    distractor_counts: [1, 1, 2, 3]
+    the_determiner: 0.25      # "the cup" for the pointed object instead of a deictic
+  # Deliveries to a room or person the camera does not see.
+  destination:
+    person: 0.3               # a person rather than a room
+    carry_to_room: 0.7        # bring/take to a room rather than put/move
+    no_labels: 0.5
+    distractor_counts: [1, 2, 3]
+  # Two-object requests.
+  two_entity:
+    destination: 0.25         # a delivery to a room or person
+    to_place: 0.2             # "bring X to the table" (a carryable thing to a place)
+    first_pointed: 0.6        # the pointed object is the first one
+    the_determiner: 0.25      # "the X" for a pointed first object
+    bare_deictic_one: 0.5     # a bare "this" for the second object becomes "this one"
+    other_label: 0.3          # the unpointed object's label among the candidates
+    no_labels: 0.5
+    distractor_counts: [1, 2, 3]
+    put_alternative: 0.15     # "put X next to Y" instead of "on"

@@ -6,6 +6,8 @@ from __future__ import annotations
 import random
 import re
 
+from nlu_data.language import knobs
+
 _WORD = re.compile(r"[A-Za-z]+")
 _SPOKEN_WORD = re.compile(r"[A-Za-z][A-Za-z']*")  # "let's" is one word for capitals
 TYPO_KINDS = ("swap", "drop", "double")
@@ -35,10 +37,11 @@ def typo(text: str, protected: set[str], rng: random.Random) -> str | None:
 
 def random_capitals(text: str, rng: random.Random) -> str:
     """Capitals where people (or their phones) put them: a shouted word, Title Case, all caps."""
+    k = knobs("noise")
     r = rng.random()
-    if r < 0.2:
+    if r < k["all_caps_below"]:
         return text.upper()
-    if r < 0.5:
+    if r < k["title_case_below"]:
         return _SPOKEN_WORD.sub(lambda m: m.group()[0].upper() + m.group()[1:], text)
     words = list(_WORD.finditer(text))
     if not words:

@@ -11,7 +11,7 @@ import re
 from dataclasses import dataclass
 from functools import lru_cache
 
-from nlu_data.language import language
+from nlu_data.language import knobs, language
 from nlu_data.narrations import Narration
 
 _WORD = re.compile(r"[a-z0-9']+")
@@ -147,7 +147,8 @@ def one_entity_clause(form: VerbForm, x: str, rng: random.Random, verb: str = ""
             return f"{form.base} {x} {particle}"
         if len(x.split()) > 3:  # "pick up the one I'm pointing at", not "... at up"
             return f"{form.base} {particle} {x}"
-        return f"{form.base} {x} {particle}" if rng.random() < 0.35 else f"{form.base} {particle} {x}"
+        after = rng.random() < knobs("phrases")["particle_after_object"]
+        return f"{form.base} {x} {particle}" if after else f"{form.base} {particle} {x}"
     return f"{form.base} {x}"
 
 
@@ -157,7 +158,7 @@ def two_entity_clause(form: VerbForm, x: str, preposition: str, y: str, rng: ran
     movable_prep = preposition
     preposition = preposition_phrase(preposition)
     movable = [p for p in form.particles if p in sets["movable_particles"] and p != movable_prep]
-    if movable and rng.random() < 0.6:
+    if movable and rng.random() < knobs("phrases")["particle_before_objects"]:
         if x in PRONOUNS:
             return f"{form.base} {x} {movable[0]} {preposition} {y}"
         return f"{form.base} {movable[0]} {x} {preposition} {y}"

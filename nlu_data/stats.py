@@ -7,7 +7,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from nlu_data.builder import CATEGORIES, RESPONSE_KEYS
+from nlu_data.records import CATEGORIES, RESPONSE_KEYS
 
 CATEGORY_TITLES = {
     "api_one_nopoint": "API call one entity w/o pointing",

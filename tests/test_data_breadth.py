@@ -13,11 +13,12 @@ from dialog_agent.decision import decide
 from dialog_agent.lexicon import resolve_hint
 from dialog_agent.nlu_io import parse_meaning, parse_source
 from dialog_agent.paths import epic_dir
-from nlu_data.builder import CAPABILITIES, Builder, Task, Thing
+from nlu_data.records import CAPABILITIES, Task, Thing
 from nlu_data.generate import generate_split
 from nlu_data.language import language
 from nlu_data.noise import random_capitals, typo
 from nlu_data.phrases import PRONOUNS, VerbForm, one_entity_clause, verb_lexicon
+from nlu_data.wording import Wording
 
 
 @pytest.fixture(scope="module")
@@ -96,9 +97,7 @@ def test_lexicon_words_mean_their_verb_class(samples):
 
 
 def test_restricted_words_only_for_their_objects():
-    corpus = type("C", (), {"one": [], "two": [], "carryable": [], "places": []})()
-    builder = Builder.__new__(Builder)
-    builder.corpus, builder.lexicon = corpus, verb_lexicon()
+    builder = Wording()
     builder.shares = {"verb_lexicon": 1.0, "verb_lexicon_two": 1.0}
     narration = None
     carrot = Task("turn-off", (VerbForm.parse("turn-off"),), (Thing("carrot", "vegetables", "carrot"),), None, narration)

@@ -9,7 +9,7 @@ from cli.main import main
 from dialog_agent.decision import decide
 from dialog_agent.lexicon import resolve_hint
 from dialog_agent.nlu_io import parse_meaning, parse_source, parse_target
-from nlu_data.builder import CATEGORIES, RESPONSE_KEYS
+from nlu_data.records import CATEGORIES, RESPONSE_KEYS
 from nlu_data.narrations import read_narrations
 from nlu_data.generate import PUBLISHED_TRAIN, category_quotas, generate_split
 from dialog_agent.paths import epic_dir
@@ -185,3 +185,17 @@ def test_verb_balance_gives_rare_verb_classes_more_samples_and_one_keeps_the_old
     assert len(verbs(flat)) > len(verbs(natural))  # more verb classes show up at all
     with pytest.raises(ValueError, match="verb balance"):
         generate_split(epic_dir(), "train", 10, seed=2, verb_balance=1.5)
+
+
+def test_the_knobs_in_language_yaml_steer_the_generator(monkeypatch):
+    """A probability is read from `knobs:` in language.yaml, not from the code: setting the
+    share of speech-like (lower case, no comma) utterances to 1 makes every one so."""
+    from dialog_agent.nlu_io import parse_source
+    from dialog_agent.paths import epic_dir
+    from nlu_data.generate import generate_split
+    from nlu_data.language import knobs
+
+    monkeypatch.setitem(knobs("surface"), "lower_case_below", 1.0)
+    monkeypatch.setitem(knobs("capabilities"), "casing", 0.0)
+    utterances = [parse_source(s.source).utterance for s in generate_split(epic_dir(), "validation", 200, seed=1)]
+    assert all(u == u.lower() and "," not in u for u in utterances)

@@ -1,0 +1,72 @@
+"""The last touches of a sample: fillers, casing, punctuation, typing noise, and how the
+source line `p | objects | utterance` is spaced (people and scripts write it differently)."""
+from __future__ import annotations
+
+import random
+
+from dialog_agent.nlu_io import parse_meaning
+from nlu_data.language import knobs, language
+from nlu_data.noise import random_capitals, typo
+
+
+class Surface:
+    """Styles an utterance and writes the source line, drawn from one rng."""
+
+    def __init__(self) -> None:
+        self.lang = language()
+        self.knobs = knobs("surface")
+        self.shares = knobs("capabilities")
+
+    def style(self, text: str, question: bool, rng: random.Random) -> str:
+        """Fillers, casing and punctuation as people type or speech recognition writes."""
+        k = self.knobs
+        if rng.random() < k["filler_before"]:
+            filler = rng.choice(self.lang["fillers_pre"])
+            if not text.lower().startswith(filler.strip(" ,").lower()):  # no "okay, okay, now"
+                text = filler + text
+        if rng.random() < k["filler_after"]:
+            filler = rng.choice(self.lang["fillers_post"])
+            if not text.endswith(filler.strip(" ,")):  # no "now now"
+                text = text + filler
+        r = rng.random()
+        if r < k["lower_case_below"]:  # ASR-like
+            return text.lower().replace(",", "")
+        end = "?" if question and rng.random() < k["question_mark"] else rng.choice(self.lang["statement_ends"])
+        if r < k["capitalised_below"]:
+            text = text[0].upper() + text[1:]
+        elif r < k["capital_i_below"]:
+            text = text.replace(" i ", " I ")
+        return text + end
+
+    def source(self, pointing: bool, labels: list[str], utterance: str, rng: random.Random) -> str:
+        """The source line, mostly `yes | cup, bowl | ...`, now and then spaced otherwise."""
+        k = self.knobs
+        flag = "yes" if pointing else "no"
+        r = rng.random()
+        if not labels:
+            middle = " , " if r < k["empty_labels_comma"] else "  "
+            return f"{flag} |{middle}| {utterance}"
+        joined = ", ".join(labels)
+        if r < k["trailing_comma_below"]:
+            return f"{flag} | {joined}, | {utterance}"
+        if r < k["no_outer_spaces_below"]:
+            return f"{flag} |{joined}| {utterance}"
+        if r < k["no_spaces_below"]:
+            return f"{flag}|{','.join(labels)}|{utterance}"
+        if r < k["double_spaces_below"]:
+            return f"{flag} |  {joined} |  {utterance}"
+        return f"{flag} | {joined} | {utterance}"
+
+    def noise(self, utterance: str, meaning: str, hint: str | None, rng: random.Random, used: list[str]) -> str:
+        """Typing slips and random capitals on a small share of samples; the words of the
+        arguments (and the hint) are kept as they are."""
+        if rng.random() < self.shares["typo"]:
+            args = [a.lstrip("#") for a in parse_meaning(meaning).args] + [hint or ""]
+            slipped = typo(utterance, {w for a in args for w in a.lower().split()}, rng)
+            if slipped is not None:
+                utterance = slipped
+                used.append("typo")
+        if rng.random() < self.shares["casing"]:
+            utterance = random_capitals(utterance, rng)
+            used.append("casing")
+        return utterance
