@@ -1,4 +1,5 @@
-"""`dialog-agent data generate|stats`: build the NLU dataset and describe it."""
+"""`dialog-agent data generate|slices|stats`: build the NLU dataset, its failure-class test
+slices, and describe a dataset."""
 from __future__ import annotations
 
 import argparse
@@ -55,6 +56,19 @@ def register(subparsers) -> None:
     gen.add_argument("--overwrite", action="store_true", help="replace an existing dataset")
     gen.add_argument("--no-hf", action="store_true", help="skip the `datasets` copy under DIR/hf")
     gen.set_defaults(func=generate_command)
+
+    slices = sub.add_parser("slices", help="write one test-set slice per failure class (from the "
+                            "validation narrations) as DIR/<class>.jsonl, for `dialog-agent eval --data`")
+    slices.add_argument("--out", required=True, type=Path, help="output directory")
+    slices.add_argument("--seed", type=_positive("--seed", allow_zero=True), default=0)
+    slices.add_argument("--size", type=_positive("--size"), default=None,
+                        help="samples per slice (default 300)")
+    slices.add_argument("--only", action="append", default=None, metavar="CLASS",
+                        help="write only this slice (repeatable)")
+    slices.add_argument("--epic-dir", type=Path, default=None,
+                        help="directory of the EPIC-KITCHENS-100 CSV files (default: the shipped copy)")
+    slices.add_argument("--overwrite", action="store_true", help="replace slice files already in --out")
+    slices.set_defaults(func=slices_command)
 
     stats = sub.add_parser("stats", help="print the statistics of a generated dataset")
     stats.add_argument("dir", type=Path, help="dataset directory")
@@ -120,4 +134,37 @@ def stats_command(args) -> int:
     render_tables(stats, console)
     if samples:
         render_samples(samples, console)
+    return 0
+
+
+def slices_command(args) -> int:
+    from rich.console import Console
+    from rich.table import Table
+
+    from dialog_agent.paths import epic_dir
+    from nlu_data.narrations import NarrationFileError
+    from nlu_data.slices import DEFAULT_SLICE_SIZE, SLICES, write_slices
+
+    names = args.only or list(SLICES)
+    unknown = [n for n in names if n not in SLICES]
+    if unknown:
+        raise CliError(f"--only {unknown[0]!r} is no slice; the slices are: {', '.join(SLICES)}")
+    out: Path = args.out
+    if out.exists() and not out.is_dir():
+        raise CliError(f"--out {out} exists and is not a directory")
+    clash = [n for n in names if (out / f"{n}.jsonl").exists()]
+    if clash and not args.overwrite:
+        raise CliError(f"--out {out} already holds {clash[0]}.jsonl (use --overwrite to replace it)")
+    try:
+        written = write_slices(args.epic_dir or epic_dir(), out, args.size or DEFAULT_SLICE_SIZE, args.seed, names)
+    except NarrationFileError as error:
+        raise CliError(str(error)) from None
+    except (ValueError, RuntimeError, OSError) as error:
+        raise CliError(f"cannot write the slices: {error}") from None
+    table = Table(title=f"Failure-class slices in {out} (seed {args.seed}, validation narrations)")
+    for column in ("slice", "samples", "what it holds"):
+        table.add_column(column)
+    for name, count in written.items():
+        table.add_row(f"{name}.jsonl", f"{count:,}", SLICES[name].about)
+    Console().print(table)
     return 0

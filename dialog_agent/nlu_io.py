@@ -164,7 +164,8 @@ class Response:
     slots: tuple[str, ...] = field(default_factory=tuple)
 
 
-_ARG_RE = re.compile(r"#?[a-z0-9][a-z0-9 '\-./&:]*|#")
+# Lower case, but a name keeps the capitals the user wrote ("carry #, Maria").
+_ARG_RE = re.compile(r"#?[A-Za-z0-9][A-Za-z0-9 '\-./&:]*|#")
 
 
 def _parse_call(text: str, *, allow_bare_hash: bool) -> ApiCall:

@@ -11,14 +11,16 @@ from __future__ import annotations
 
 import random
 import re
+from typing import Any
 
 from dialog_agent.decision import decide, hint_matches
 from dialog_agent.labels import indefinite_article
 from dialog_agent.lexicon import resolve_hint
-from dialog_agent.nlu_io import parse_meaning
+from dialog_agent.nlu.casing import as_written
+from dialog_agent.nlu_io import ApiCall, parse_meaning
 from nlu_data.corpus import Corpus, TaskPicker
 from nlu_data.draws import some_labels
-from nlu_data.language import knobs, language
+from nlu_data.language import language
 from nlu_data.phrases import VerbForm, one_entity_clause, two_entity_clause
 from nlu_data.records import (
     CAPABILITIES, DRINK_LABELS, FIXED_CATEGORIES, FOOD_LABELS, Draft, Objects, Sample, Task, Thing,
@@ -30,24 +32,52 @@ from nlu_data.wording import Wording
 # Words a request says once: an adjunct or reason that repeats them is not used.
 _SAID_ONCE = re.compile(r"\b(now|please|again|quickly)\b.*\b\1\b")
 _FOOD_CATEGORIES = ("fruits and nuts", "prepared food", "baked goods and grains")
+# Capabilities that add words naming things that are no argument: every argument must then
+# be said once, so that the words tell which thing is meant.
+_EXTRA_NOUNS = frozenset({"background", "vocative", "benefactive", "located_person"})
+_CONTAINER_PREPOSITIONS = frozenset({"in", "into", "inside"})
+_HERE = "{here}"  # a pointed container said as a place: "pour some milk in here"
+_PART_CATEGORY = "object part"
+_WORD = re.compile(r"[a-z0-9']+")
+
+
+def written_meaning(meaning: str, utterance: str) -> str:
+    """The meaning with each argument as the utterance writes it (a name keeps its capitals,
+    `casing.as_written`): what the runtime copies from the text, the generator writes."""
+    call = parse_meaning(meaning)
+    args = tuple(("#" if a.startswith("#") else "") + as_written(a.lstrip("#").lower(), utterance)
+                 for a in call.args)
+    return ApiCall(call.verb, args).format()
+
+
+def said_once(meaning: str, utterance: str) -> bool:
+    """Is every argument said exactly once in the utterance (as whole words)?"""
+    said = _WORD.findall(utterance.lower())
+    for arg in parse_meaning(meaning).args:
+        want = _WORD.findall(arg.lstrip("#").lower())
+        if want and sum(said[i:i + len(want)] == want for i in range(len(said) - len(want) + 1)) != 1:
+            return False
+    return True
 
 
 class Builder:
     """Turns (corpus, wanted outcome, rng) into a Sample or None."""
 
-    def __init__(self, corpus: Corpus, verb_balance: float = 1.0) -> None:
+    def __init__(self, corpus: Corpus, verb_balance: float = 1.0, knob_set: dict[str, Any] | None = None) -> None:
+        """`knob_set` replaces language.yaml's `knobs:` (a test-set slice forces a class)."""
         self.corpus = corpus
         self.pick_one = TaskPicker(corpus.one, verb_balance)
         self.pick_two = TaskPicker(corpus.two, verb_balance)
         lang = language()
         self.lang = lang
-        self.refs = References()
-        self.wording = Wording()
-        self.surface = Surface()
-        self.shares = knobs("capabilities")
-        self.one_knobs = knobs("one_entity")
-        self.destination_knobs = knobs("destination")
-        self.two_knobs = knobs("two_entity")
+        knob_set = knob_set if knob_set is not None else lang["knobs"]
+        self.refs = References(knob_set)
+        self.wording = Wording(knob_set, tuple(corpus.one), tuple(corpus.carryable))
+        self.surface = Surface(knob_set)
+        self.shares = knob_set["capabilities"]
+        self.one_knobs = knob_set["one_entity"]
+        self.destination_knobs = knob_set["destination"]
+        self.two_knobs = knob_set["two_entity"]
         self.carry_forms = (VerbForm.parse("bring"),)
         self.instrument_categories = frozenset(lang["instrument_categories"])
         self.mass_categories = frozenset(lang["mass_categories"])
@@ -73,8 +103,11 @@ class Builder:
         if _SAID_ONCE.search(utterance.lower()):
             return None  # "can you open it right now now", "now put it back now"
         utterance = self.surface.noise(utterance, draft.meaning, draft.hint, rng, draft.used)
+        meaning = written_meaning(draft.meaning, utterance)
+        if _EXTRA_NOUNS.intersection(draft.used) and not said_once(meaning, utterance):
+            return None
         source = self.surface.source(draft.pointing, draft.labels, utterance, rng)
-        decision = decide(draft.pointing, draft.labels, draft.meaning, resolve_hint)
+        decision = decide(draft.pointing, draft.labels, meaning, resolve_hint)
         if decision.response_key:
             category = "clarification"
         else:
@@ -82,9 +115,9 @@ class Builder:
             category = f"api_{'one' if n_args == 1 else 'two'}_{'point' if '#' in decision.text else 'nopoint'}"
         task = draft.task
         return Sample(
-            source=source, meaning=draft.meaning, target=decision.text, category=category,
+            source=source, meaning=meaning, target=decision.text, category=category,
             template=decision.response_key, narration=task.narration.text,
-            narration_line=task.narration.line, verb=draft.meaning.split(" ")[0],
+            narration_line=task.narration.line, verb=meaning.split(" ")[0],
             nouns=list(task.narration.nouns), frame=draft.frame,
             surface_verb=draft.form.name if draft.form else "", pointed_slot=draft.slot,
             hint=draft.hint, labels=draft.labels, capabilities=[c for c in CAPABILITIES if c in draft.used],
@@ -138,11 +171,10 @@ class Builder:
         """"bring this to the kitchen", "take the book to grandma": the destination is a room
         or a person the camera does not see, so only the first object can be the pointed one."""
         lang, k = self.lang, self.destination_knobs
+        used: list[str] = []
         if rng.random() < k["person"]:
-            person = rng.choice(lang["destination_people"])
-            dets = ["", "my"] if person in lang["bare_people"] else (
-                ["my", "the"] if person in lang["the_people"] else ["my"])
-            place_np, place_arg, verb = f"{rng.choice(dets)} {person}".strip(), person, "carry"
+            place_np, place_arg = self.person(rng, used)
+            verb = "carry"
             clauses = [c for c in lang["destination_clauses"]["carry"] if " into " not in c]
         else:
             room = rng.choice(lang["destination_rooms"])
@@ -162,16 +194,49 @@ class Builder:
             np = self.refs.plain_np(thing.phrase, rng, allow_deictic=False)
             arg = thing.phrase
             labels = some_labels(rng, self.refs.distractors, k["no_labels"], k["distractor_counts"])
-        used: list[str] = []
         clause = self.wording.adjunct(rng.choice(clauses).format(x=np, y=place_np), verb, rng, used, any_only=True)
         text, frame, question = self.wording.wrap(clause, rng, None, None, verb, used)
         return self.finish(Draft(pointing=pointing, labels=labels, utterance=text, question=question,
                                  meaning=f"{verb} {arg}, {place_arg}", task=task, frame=frame,
                                  form=task.forms[0], slot=slot, hint=hint, used=used), rng)
 
-    def two_task(self, rng: random.Random) -> Task | None:
-        """The task of a two-object request that is no delivery to a room or person: a
-        carryable thing to a place, a task done with a tool, or a narration's two objects."""
+    def person(self, rng: random.Random, used: list[str]) -> tuple[str, str]:
+        """A person a thing goes to, and the argument naming them: "my sister" (`sister`),
+        "Maria" (`Maria`), maybe with where they are ("my sister in the kitchen")."""
+        lang, k = self.lang, self.destination_knobs
+        if rng.random() < k["name"]:
+            person = rng.choice(lang["person_names"])
+            said = person
+            used.append("name")
+        else:
+            person = rng.choice(lang["destination_people"])
+            dets = ["", "my"] if person in lang["bare_people"] else (
+                ["my", "the"] if person in lang["the_people"] else ["my"])
+            said = f"{rng.choice(dets)} {person}".strip()
+        if rng.random() < k["person_location"]:
+            where = rng.choice(lang["person_locations"]).format(r=rng.choice(lang["destination_rooms"]))
+            said = f"{said} {where}"
+            used.append("located_person")
+        return said, person
+
+    def part_task(self, rng: random.Random) -> Task:
+        """A part of an object as the first object, the object it is on as the second:
+        "press the power button on this" is `press power button, #`."""
+        parts = self.lang["object_parts"]
+        verb = rng.choice(list(parts))
+        part = Thing(rng.choice(parts[verb]), _PART_CATEGORY, None)
+        holder = rng.choice(self.lang["object_part_holders"])
+        narration = rng.choice(self.corpus.one).narration
+        return Task(verb, (VerbForm.parse(verb),), (part, Thing(holder, "appliances", holder)),
+                    rng.choice(self.lang["object_part_joins"]), narration)
+
+    def two_task(self, rng: random.Random, used: list[str]) -> Task | None:
+        """The task of a two-object request that is no delivery to a room or person: a part
+        of an object, a carryable thing to a place, a task done with a tool, or a
+        narration's two objects."""
+        if rng.random() < self.two_knobs["object_part"]:
+            used.append("object_part")
+            return self.part_task(rng)
         if rng.random() < self.two_knobs["to_place"] and self.corpus.places:
             narr = rng.choice(self.corpus.one).narration
             task = Task("carry", (VerbForm.parse("bring"),), (rng.choice(self.corpus.carryable),
@@ -185,10 +250,10 @@ class Builder:
         """Two-object requests; the pointed object may be either one."""
         if rng.random() < self.two_knobs["destination"]:
             return self.destination(pointing, outcome, rng)
-        task = self.two_task(rng)
+        used: list[str] = []
+        task = self.two_task(rng, used)
         if task is None:
             return None
-        used: list[str] = []
         partitive = task.things[0].category in self.mass_categories and rng.random() < self.shares["partitive"]
         if pointing:
             objects = self.two_pointed(task, outcome, partitive, rng, used)
@@ -197,6 +262,8 @@ class Builder:
         form, clause = self.two_clause(task, objects.nps, rng, used)
         clause = self.wording.adjunct(clause, task.verb, rng, used, any_only=True)
         text, frame, question = self.wording.wrap(clause, rng, None, None, task.verb, used)
+        if task.verb == "take" and "for me" in text:
+            return None  # "get X ... for me" is a delivery, which has one object
         meaning = f"{task.verb} {objects.args[0]}, {objects.args[1]}"
         return self.finish(Draft(pointing=pointing, labels=objects.labels, utterance=text, question=question,
                                  meaning=meaning, task=task, frame=frame, form=form,
@@ -206,7 +273,8 @@ class Builder:
                     used: list[str]) -> Objects:
         """The objects of a two-object request with pointing, and the candidates."""
         k = self.two_knobs
-        slot = 0 if rng.random() < k["first_pointed"] else 1
+        is_part = task.things[0].category == _PART_CATEGORY  # the part is on the pointed object
+        slot = 1 if is_part or rng.random() >= k["first_pointed"] else 0
         # Both objects with "the": the pointed one is the first (the thing moved).
         ref = self.refs.pointed(
             task.things[slot], task.verb, outcome, rng,
@@ -214,7 +282,11 @@ class Builder:
             else rng.choice(self.lang["two_object_determiners"]),
             second=slot == 1)
         pointed_np, hint = ref.np, ref.hint
-        if hint is None and slot == 1 and pointed_np in ("it", "this", "that") and rng.random() < k["bare_deictic_one"]:
+        if hint is None and slot == 1 and task.preposition in _CONTAINER_PREPOSITIONS \
+                and rng.random() < k["container_here"]:
+            pointed_np = _HERE
+            used.append("container_here")
+        elif hint is None and slot == 1 and pointed_np in ("it", "this", "that") and rng.random() < k["bare_deictic_one"]:
             pointed_np = rng.choice(self.lang["second_object_deictics"])
         labels = self.refs.candidates(ref.outcome, ref.label, hint, rng)
         other = task.things[1 - slot]
@@ -256,6 +328,8 @@ class Builder:
         if task.verb == "carry":
             return task.forms[0], rng.choice(self.lang["carry_two_clauses"]).format(x=nps[0], y=nps[1])
         form, prep = self.wording.two_form(task, rng, used)
+        if nps[1] == _HERE:
+            return form, f"{one_entity_clause(form, nps[0], rng, task.verb)} {rng.choice(self.lang['container_deictics'])}"
         if task.preposition == "with":
             prep = "with"  # an instrument: "cut the paper with the scissors"
         if task.verb == "put" and prep in ("on", "onto") and rng.random() < self.two_knobs["put_alternative"]:

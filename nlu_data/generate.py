@@ -114,13 +114,18 @@ class SplitGenerator:
         return samples
 
 
-def generate_split(epic: Path, split: str, size: int, seed: int, verb_balance: float = 1.0) -> list[Sample]:
-    """All samples of one split, built from that split's narration file only
-    (`verb_balance`: see corpus.TaskPicker)."""
+def load_corpus(epic: Path, split: str) -> Corpus:
+    """The usable tasks of one split's narration file."""
     narrations = read_narrations(epic / SPLIT_FILES[split])
     verbs = read_verb_classes(epic / "verb_classes.csv")
     nouns = read_noun_classes(epic / "noun_classes.csv")
-    corpus = Corpus(narrations, verbs, nouns)
+    return Corpus(narrations, verbs, nouns)
+
+
+def generate_split(epic: Path, split: str, size: int, seed: int, verb_balance: float = 1.0) -> list[Sample]:
+    """All samples of one split, built from that split's narration file only
+    (`verb_balance`: see corpus.TaskPicker)."""
+    corpus = load_corpus(epic, split)
     rng = random.Random(f"dialog-agent-nlu/{seed}/{split}")
     return SplitGenerator(Builder(corpus, verb_balance), rng).generate(size)
 

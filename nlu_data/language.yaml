@@ -441,6 +441,82 @@ instrument_kinds: {knife: cutlery, bread knife: cutlery, scissors: utensils, pee
 mass_categories: [drinks, dairy and eggs, spices and herbs and sauces, vegetables, fruits and nuts,
   baked goods and grains, prepared food, meat and substitute]
 
+# ---- failure classes seen on outside speakers: general mechanisms, not their sentences ----
+# Vocatives: who the request is said to. They name nobody's object ("open it for me, my
+# friend" is `open #`). {q} the request, {v} the vocative.
+vocatives: [my friend, friend, buddy, mate, pal, dear, my dear, robot, little robot, my good robot,
+  sweetie, champ, boss, sir, my man, darling, honey, love, old friend, my helper]
+vocative_joins: ["{q}, {v}", "{v}, {q}", "{q} {v}", "{q}, {v}, thanks"]
+# Benefactives: for whom it is done ("cut this for my son"); no argument either. {p} a person.
+benefactives: ["for my {p}", "for the {p}", "for {n}", "for us", "for dinner with {n}", "for my {p} and me"]
+benefactive_people: [son, daughter, wife, husband, sister, brother, friend, guest, mom, dad, kids,
+  neighbour, grandma, boss, children, family]
+# Where the person a thing goes to is: "take this to my sister in the kitchen" is
+# `carry #, sister` (the room says where she is). {r} a room.
+person_locations: ["in the {r}", "in the {r} over there", "upstairs", "downstairs", "outside",
+  "in the other room", "at the door", "by the window"]
+# Names of people a thing goes to ("give this to Maria"): the argument is the name as the
+# user wrote it (`carry #, Maria`).
+person_names: [Maria, Tom, Anna, Peter, Lisa, John, Sarah, David, Emma, Paul, Julia, Mark,
+  Sophie, Ben, Laura, Max, Nina, Sam, Kate, Leo, Mia, Jack, Lena, Alex, Chris, Eva, Jonas,
+  Fatima, Ahmed, Yuki, Chen, Priya, Carlos, Olga, Marco, Ines, Tim, Hannah, Lucas, Zoe]
+# Background sentences: where the object is, what the user is up to, how things are. They
+# name things that are no argument ("I need that plate. It's next to the sink."; "hand me
+# the scissors, I have to cut some string"). {place} a piece of furniture, {clause} a task
+# of another narration ("cut some string"), {thing} another object.
+backgrounds:
+  location: ["it's next to the {place}", "it's on the {place}", "it's by the {place}", "it's over by the {place}",
+    "it should be on the {place}", "I left it on the {place}", "it's right there on the {place}",
+    "it's somewhere near the {place}", "you'll find it by the {place}"]
+  purpose: ["I have to {clause}", "I need to {clause}", "I want to {clause}", "I'm going to {clause}",
+    "I'd like to {clause}", "I'm about to {clause}", "I still have to {clause}"]
+  scene: ["the {thing} is dirty", "the {thing} is in the way", "I just used the {thing}", "we're out of {thing}",
+    "the {thing} is already done", "I can't find the {thing}", "the {thing} is over there"]
+background_places: [sink, counter, table, shelf, fridge, stove, window, door, oven, microwave, cupboard,
+  drawer, bench, desk, couch, bed, chair, tv, kettle, toaster, bin, wall, plant, laptop, books]
+background_determiners: [the, some, the, my]
+background_joins:
+  before: ["{b}. {q}", "{b}, so {q}", "{b}. {q}", "{b}, {q}"]
+  after: ["{q}. {b}", "{q}, {b}", "{q} because {b}", "{q}. {b}"]
+# Rarer verbs and verbs outside the curated surface verbs, by the verb class (API verb)
+# they are nearest to; the same entry kinds as verb_lexicon. `search` takes "tell me where
+# {x} is": the object is what is looked for.
+rare_verbs:
+  cook: [grill, barbecue, sear, poach, braise, saute, bake, "put {x} on the grill", "char"]
+  sharpen: [sharpen, hone, "give {x} an edge"]
+  mark: [label, tag, mark, "put a label on {x}", "write a label for {x}", "stick a label on {x}"]
+  pat: [tap, pat, dab, "give {x} a tap", "tap on {x}"]
+  wrap: [clip, clamp, "clip {x} shut", "seal {x} with a clip"]
+  gather: [collect, gather, gather-up, round-up, "pick up all of {x}"]
+  search: ["tell me where {x} is", "show me where {x} is", "find out where {x} is", "help me find {x}",
+    "look around for {x}", locate, find]
+  switch: [swap, exchange, "swap out {x}", switch-out]
+  take: [fetch, nab, snag]
+  throw: [recycle, compost, "put {x} in the recycling"]
+  wash: [sanitize, disinfect, sterilize, "scrub {x} clean"]
+  cut: [trim, shred, julienne, "cut {x} into bits"]
+  dry: [towel-off, "wipe {x} dry", blot]
+  fill: [replenish, "top {x} up"]
+  check: [test, "have a quick look at {x}", monitor]
+  move: [relocate, reposition, drag]
+  open: [unseal, unlock, unlatch, "pry {x} open"]
+  close: [latch, "close {x} up", "zip {x} up"]
+# Parts of an object ("press the power button on this"): the part is the first argument,
+# the object it is on the second (`press power button, #`), both whole phrases. By the API
+# verb; `holders` are things such parts are on, as COCO labels.
+object_parts:
+  press: [power button, start button, off button, red button, reset button, play button, stop button,
+    on button, green button, volume button, home button, side button]
+  turn: [volume knob, temperature dial, knob, dial, timer dial, little wheel]
+  pull: [door handle, handle, lever, cord, drawer handle]
+  open: [battery cover, lid, side door, front flap, back cover]
+  adjust: [volume, temperature setting, timer, brightness, screen]
+object_part_joins: ["on", "of"]
+object_part_holders: [remote, microwave, oven, laptop, tv, toaster, cell phone, keyboard, clock,
+  refrigerator, mouse]
+# A pointed container said as a place: "pour some juice in here" is `pour juice, #`.
+container_deictics: [in here, in there, into here, right in here, in this, into this one]
+
 # ---- knobs: every probability and count the generator draws with, in one place ---------
 # A value `p` is one draw `rng.random() < p` (the share of the draws that take the branch);
 # `*_below` keys are cumulative bounds of ONE draw (read in order); lists of numbers are the
@@ -459,6 +535,10 @@ knobs:
     partitive: 0.4          # of two-object requests whose first object is a mass noun
     typo: 0.05              # one character swapped, dropped or doubled in a non-argument word
     casing: 0.03            # random capitals (the model's input is lower-cased; other NLUs read it)
+    vocative: 0.05          # a vocative before or after the request ("..., my friend")
+    benefactive: 0.06       # of one-object calls (not deliveries): "for my son" after the clause
+    background: 0.07        # a background sentence that names other things
+    rare_verb: 0.25         # of one-object requests whose class has a rare verb (rare_verbs)
   # How the pointed object is shown (its COCO label) and named (hint or generic reference).
   references:
     own_label: 0.7            # an object with a COCO class is shown as that class
@@ -484,6 +564,7 @@ knobs:
     adjunct_pool_weights: {any: 0.3, by_verb: 0.5, purpose: 0.25}
     own_reason: 0.75          # a reason of the verb's class over one that fits any request
     reason_before: 0.7        # a reason before a statement (questions always have it before)
+    background_before: 0.5    # a background (not a location) before a statement
     carry_np_frame: 0.2       # a delivery said as "can I have X"
     plain_frame: 0.22         # the bare clause as the request
     need_prefix: 0.25         # a delivery of food or drink after "I'm hungry, ..."
@@ -519,12 +600,16 @@ knobs:
   # Deliveries to a room or person the camera does not see.
   destination:
     person: 0.3               # a person rather than a room
+    name: 0.5                 # the person by name ("give this to Maria")
+    person_location: 0.25     # where the person is ("to my sister in the kitchen")
     carry_to_room: 0.7        # bring/take to a room rather than put/move
     no_labels: 0.5
     distractor_counts: [1, 2, 3]
   # Two-object requests.
   two_entity:
     destination: 0.25         # a delivery to a room or person
+    object_part: 0.05         # a part of an object ("press the power button on this")
+    container_here: 0.6       # a pointed container said as a place ("pour some milk in here")
     to_place: 0.2             # "bring X to the table" (a carryable thing to a place)
     first_pointed: 0.6        # the pointed object is the first one
     the_determiner: 0.25      # "the X" for a pointed first object

@@ -181,16 +181,16 @@ class LexiconEntry:
         return self.only is None or category in self.only
 
 
-@lru_cache(maxsize=1)
-def verb_lexicon() -> dict[str, tuple[LexiconEntry, ...]]:
-    """`language.yaml` verb_lexicon: verb class -> the everyday words for it. A class that is
-    no API verb is a mistake in the file and raises ValueError."""
+@lru_cache(maxsize=None)
+def verb_lexicon(section: str = "verb_lexicon") -> dict[str, tuple[LexiconEntry, ...]]:
+    """`language.yaml` verb_lexicon (or rare_verbs): verb class -> the everyday words for it.
+    A class that is no API verb is a mistake in the file and raises ValueError."""
     from dialog_agent.nlu_io import verb_classes
 
     table: dict[str, tuple[LexiconEntry, ...]] = {}
-    for verb, entries in language()["verb_lexicon"].items():
+    for verb, entries in language()[section].items():
         if verb not in verb_classes():
-            raise ValueError(f"language.yaml verb_lexicon: {verb!r} is not a verb class")
+            raise ValueError(f"language.yaml {section}: {verb!r} is not a verb class")
         parsed = []
         for entry in entries:
             if isinstance(entry, dict):

@@ -19,7 +19,9 @@ FOOD_LABELS = frozenset({"banana", "apple", "sandwich", "orange", "broccoli", "c
 # EPIC categories of things that stay where they are (a destination, not a thing to bring).
 FIXED_CATEGORIES = frozenset({"furniture", "storage", "appliances"})
 # What a sample may use beyond the plain request (recorded in its `capabilities` field).
-CAPABILITIES = ("verb_lexicon", "adjunct", "reason", "instrument_frame", "partitive", "typo", "casing")
+CAPABILITIES = ("verb_lexicon", "adjunct", "reason", "instrument_frame", "partitive", "typo", "casing",
+                "vocative", "benefactive", "located_person", "background", "rare_verb", "name",
+                "object_part", "container_here")
 
 
 @dataclass(frozen=True)

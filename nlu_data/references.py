@@ -6,23 +6,23 @@ outcome (an API call or one of the seven clarifications)."""
 from __future__ import annotations
 
 import random
-from typing import Callable
+from typing import Any, Callable
 
 from dialog_agent.decision import hint_matches
 from dialog_agent.labels import indefinite_article
 from dialog_agent.lexicon import resolve_hint, synonyms
 from nlu_data.draws import weighted
-from nlu_data.language import category_words_for, knobs, language
+from nlu_data.language import category_words_for, language
 from nlu_data.records import FIXED_CATEGORIES, HINT_RESPONSES, Reference, Thing
 
 
 class References:
     """Labels, hints, noun phrases and candidate lists, drawn from one rng."""
 
-    def __init__(self) -> None:
+    def __init__(self, knob_set: dict[str, Any] | None = None) -> None:
         lang = language()
         self.lang = lang
-        self.knobs = knobs("references")
+        self.knobs = (knob_set if knob_set is not None else lang["knobs"])["references"]
         self.pools = {k: tuple(v) for k, v in lang["coco_pools"].items()}
         self.distractors = tuple(lang["distractors"])
         self.any_object = frozenset(lang["any_object_verbs"])

@@ -3,19 +3,21 @@ source line `p | objects | utterance` is spaced (people and scripts write it dif
 from __future__ import annotations
 
 import random
+from typing import Any
 
 from dialog_agent.nlu_io import parse_meaning
-from nlu_data.language import knobs, language
+from nlu_data.language import language
 from nlu_data.noise import random_capitals, typo
 
 
 class Surface:
     """Styles an utterance and writes the source line, drawn from one rng."""
 
-    def __init__(self) -> None:
+    def __init__(self, knob_set: dict[str, Any] | None = None) -> None:
         self.lang = language()
-        self.knobs = knobs("surface")
-        self.shares = knobs("capabilities")
+        knob_set = knob_set if knob_set is not None else self.lang["knobs"]
+        self.knobs = knob_set["surface"]
+        self.shares = knob_set["capabilities"]
 
     def style(self, text: str, question: bool, rng: random.Random) -> str:
         """Fillers, casing and punctuation as people type or speech recognition writes."""

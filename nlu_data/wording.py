@@ -3,33 +3,48 @@ around it and a reason before or after it. None of these adds an argument to the
 from __future__ import annotations
 
 import random
+import re
+from typing import Any
 
 from nlu_data.draws import weighted
-from nlu_data.language import carry_np_frames, clause_frames, knobs, language
-from nlu_data.phrases import PRONOUNS, VerbForm, verb_lexicon
-from nlu_data.records import Task
+from nlu_data.language import carry_np_frames, clause_frames, language
+from nlu_data.phrases import PRONOUNS, VerbForm, one_entity_clause, verb_lexicon
+from nlu_data.records import Task, Thing
+
+_WORDS = re.compile(r"[a-z']+")
 
 
 class Wording:
-    """Surface verbs, adjuncts, reasons and request frames, drawn from one rng."""
+    """Surface verbs, adjuncts, reasons and request frames, drawn from one rng. `tasks` and
+    `things` (of the same corpus) fill the background sentences."""
 
-    def __init__(self) -> None:
+    def __init__(self, knob_set: dict[str, Any] | None = None, tasks: tuple[Task, ...] = (),
+                 things: tuple[Thing, ...] = ()) -> None:
         lang = language()
+        knob_set = knob_set if knob_set is not None else lang["knobs"]
         self.lang = lang
-        self.knobs = knobs("wording")
-        self.shares = knobs("capabilities")
+        self.knobs = knob_set["wording"]
+        self.shares = knob_set["capabilities"]
         self.frames = clause_frames()
         self.np_frames = carry_np_frames()
         self.carry_frames = tuple(f for f in self.frames if "for me" not in f.template)
         self.lexicon = verb_lexicon()
+        self.rare = verb_lexicon("rare_verbs")
         self.adjuncts = lang["adjuncts"]
         self.reasons = lang["reasons"]
+        self.tasks = tasks
+        self.things = things
 
     def lexicon_form(self, task: Task, rng: random.Random, used: list[str], two: bool = False) -> VerbForm | None:
         """Now and then an everyday word for the verb class instead of the narration's verb
         ("unplug", "shut it down", "get rid of it"); two-object requests take plain or
         phrasal words only (a clause template has no slot for the second object)."""
         thing = task.things[0]
+        if not two:  # a rarer word, or one outside the curated surface verbs ("grill", "label")
+            rare = [e for e in self.rare.get(task.verb, ()) if e.fits(thing.category)]
+            if rare and rng.random() < self.shares["rare_verb"]:
+                used.append("rare_verb")
+                return rng.choice(rare).form
         entries = [e for e in self.lexicon.get(task.verb, ()) if e.fits(thing.category)
                    and (not two or (e.form.template is None and e.form.preposition is None))]
         if not entries or rng.random() >= self.shares["verb_lexicon_two" if two else "verb_lexicon"]:
@@ -59,7 +74,11 @@ class Wording:
 
     def adjunct(self, clause: str, verb: str, rng: random.Random, used: list[str], any_only: bool = False) -> str:
         """A manner, result, purpose or time phrase after the clause; it is no argument
-        ("cut this into small pieces" is still `cut #`)."""
+        ("cut this into small pieces" is still `cut #`); a one-object call may also say for
+        whom it is done ("cut this for my son")."""
+        if not any_only and rng.random() < self.shares["benefactive"]:
+            clause = f"{clause} {self.benefactive(rng)}"
+            used.append("benefactive")
         if rng.random() >= self.shares["adjunct"]:
             return clause
         weights = self.knobs["adjunct_pool_weights"]
@@ -71,6 +90,61 @@ class Wording:
                 pools.append((weights["purpose"], self.adjuncts["purpose"]))
         used.append("adjunct")
         return f"{clause} {rng.choice(weighted(rng, pools))}"
+
+    def benefactive(self, rng: random.Random) -> str:
+        """"for my son", "for Maria": a person the request is done for, no argument."""
+        template = rng.choice(self.lang["benefactives"])
+        return template.format(p=rng.choice(self.lang["benefactive_people"]), n=rng.choice(self.lang["person_names"]))
+
+    def background(self, text: str, question: bool, rng: random.Random, used: list[str]) -> str:
+        """A sentence about where the object is, what the user is doing or how things are;
+        the things it names are no argument ("I need that plate. It's next to the sink.")."""
+        if rng.random() >= self.shares["background"]:
+            return text
+        kind = rng.choice(("location", "purpose", "scene"))
+        template = rng.choice(self.lang["backgrounds"][kind])
+        if "{place}" in template:
+            sentence = template.format(place=rng.choice(self.lang["background_places"]))
+        elif "{clause}" in template:
+            clause = self.task_clause(rng)
+            if clause is None:
+                return text
+            sentence = template.format(clause=clause)
+        else:
+            if not self.things:
+                return text
+            sentence = template.format(thing=rng.choice(self.things).phrase)
+        said = set(_WORDS.findall(text.lower()))
+        if said & {w for w in _WORDS.findall(sentence) if len(w) > 3 and w not in ("it's", "there")}:
+            return text  # the background repeats a word of the request: which one is meant?
+        joins = self.lang["background_joins"]
+        before = kind != "location" and (question or rng.random() < self.knobs["background_before"])
+        join = rng.choice(joins["before"] if before else joins["after"])
+        if join.startswith("{b}. "):
+            text = text[0].upper() + text[1:]
+        used.append("background")
+        return join.format(b=sentence, q=text)
+
+    def task_clause(self, rng: random.Random) -> str | None:
+        """"cut some string": another narration's task as the user's own plan."""
+        if not self.tasks:
+            return None
+        task = rng.choice(self.tasks)
+        forms = [f for f in task.forms if f.preposition is None and f.template is None]
+        if not forms:
+            return None
+        det = rng.choice(self.lang["background_determiners"])
+        return one_entity_clause(rng.choice(forms), f"{det} {task.things[0].phrase}", rng, task.verb)
+
+    def vocative(self, text: str, rng: random.Random, used: list[str]) -> str:
+        """Who the request is said to ("open it for me, my friend"): nobody's object."""
+        if rng.random() >= self.shares["vocative"]:
+            return text
+        vocative = rng.choice(self.lang["vocatives"])
+        if set(vocative.split()) & set(_WORDS.findall(text.lower())):
+            return text  # "robot, ..., robot"
+        used.append("vocative")
+        return rng.choice(self.lang["vocative_joins"]).format(q=text, v=vocative)
 
     def reason(self, text: str, verb: str, question: bool, rng: random.Random, used: list[str]) -> str:
         """A reason said before or after the request ("I'm cold. Could you close that?",
@@ -120,4 +194,6 @@ class Wording:
             frame_id = f"need+{frame_id}"
         else:
             text = self.reason(text, verb, frame.question, rng, used)
+        text = self.background(text, frame.question, rng, used)
+        text = self.vocative(text, rng, used)
         return text, frame_id, frame.question

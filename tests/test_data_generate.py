@@ -163,7 +163,8 @@ def test_get_or_grab_it_for_me_is_always_a_delivery():
 
     samples = [s.as_dict() for s in generate_split(epic_dir(), "train", 6000, seed=2)]
     asked = [s for s in samples if re.search(r"\b(get|grab)\b.*\bfor me\b", parse_source(s["source"]).utterance.lower())
-             and not re.search(r"\b(out|off|from)\b", parse_source(s["source"]).utterance.lower())]
+             and not re.search(r"\b(out|off|from)\b", parse_source(s["source"]).utterance.lower())
+             and "{x}" not in s["surface_verb"]]  # "get this open for me" is `open`
     assert len(asked) >= 20
     assert all(s["verb"] == "carry" for s in asked), [s["source"] for s in asked if s["verb"] != "carry"][:5]
 

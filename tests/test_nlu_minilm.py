@@ -244,3 +244,19 @@ def test_an_encoder_that_reads_lower_layers_stops_there_with_the_same_values(tin
         assert torch.allclose(encoder.features(encoded), expected, atol=1e-4)
     computed = encoder._fast(encoded.input_ids, encoded.attention_mask, encoded.token_type_ids, depth=1)
     assert len(computed) == 2  # the embeddings and layer 1 only
+
+
+def test_a_name_is_copied_with_the_capitals_the_user_wrote(tiny_encoder):
+    """The model reads lower case, but "give this to Maria" is `carry #, Maria`: the span
+    is copied from the original text ("Give" at the start of the sentence stays a verb)."""
+    verbs = sorted(verb_classes())
+    ids = {v: SPECIAL + i for i, v in enumerate(verbs)}
+    fixed = SPECIAL + len(verbs)
+    utterance = "Give this to Maria please"
+    encoded = tiny_encoder.tokenize([True], [utterance])
+    view = PieceView(utterance.lower(), encoded.utterance_spans[0], encoded.word_starts[0], utterance)
+    tokens = meaning_tokens(parse_meaning("carry #, Maria"), view, ids, fixed)
+    assert tokens is not None
+    assert render(tokens[1:], view, verbs, fixed) == "carry #, Maria"
+    lowered = PieceView(utterance.lower(), encoded.utterance_spans[0], encoded.word_starts[0])
+    assert render(tokens[1:], lowered, verbs, fixed) == "carry #, maria"

@@ -22,6 +22,7 @@ from typing import Sequence
 import torch
 
 from dialog_agent.nlu.beam import NEG_INF, Hypothesis, ScoredText, next_beams
+from dialog_agent.nlu.casing import as_written
 from dialog_agent.nlu.checkpoint import CheckpointError
 from dialog_agent.nlu.minilm import MiniLmEncoder
 from dialog_agent.nlu.pointer import COMMA, END, HASH, SPECIAL, START, PointerConfig, PointerDecoder
@@ -47,6 +48,7 @@ class PieceView:
     text: str  # the lower-cased utterance
     spans: list[tuple[int, int]]  # per row position; (-1, -1) outside the utterance
     word_starts: list[bool]
+    original: str = ""  # the utterance as written (for the capitals of names); "" = `text`
 
     def is_piece(self, j: int) -> bool:
         return 0 <= j < len(self.spans) and self.spans[j][0] >= 0
@@ -61,6 +63,12 @@ class PieceView:
 
     def span_text(self, first: int, last: int) -> str:
         return self.text[self.spans[first][0] : self.spans[last][1]]
+
+    def written(self, first: int, last: int) -> str:
+        """The span as the user wrote it: a name keeps its capitals (`casing.as_written`)."""
+        start = self.spans[first][0]
+        return as_written(self.span_text(first, last), self.original, start) if self.original else \
+            self.span_text(first, last)
 
 
 def meaning_tokens(call: ApiCall, view: PieceView, verbs: dict[str, int], fixed: int) -> list[int] | None:
@@ -78,6 +86,7 @@ def meaning_tokens(call: ApiCall, view: PieceView, verbs: dict[str, int], fixed:
             arg = arg[1:]
         if not arg:
             continue
+        arg = arg.lower()  # the user's capitals ("Maria") are restored from the text, not learned
         at = view.text.find(arg)
         while at >= 0 and not (at in begins and at + len(arg) in ends):
             at = view.text.find(arg, at + 1)
@@ -97,7 +106,7 @@ def render(tokens: Sequence[int], view: PieceView, verbs: list[str], fixed: int)
     hashed = False
 
     def close() -> None:
-        text = view.span_text(current[0], current[-1]) if current else ""
+        text = view.written(current[0], current[-1]) if current else ""
         args.append(("#" if hashed else "") + text)
 
     for token in tokens[1:]:
@@ -224,7 +233,7 @@ class MiniLmNLU(T5NLU):
     def encode(self, flags: list[bool], utterances: list[str]) -> tuple[torch.Tensor, torch.Tensor, list[PieceView]]:
         """Encoder features (N, L, width), their mask (N, L) and the pieces of each utterance."""
         encoded = self.encoder.tokenize(flags, utterances)
-        views = [PieceView(u.lower(), s, w) for u, s, w in zip(utterances, encoded.utterance_spans, encoded.word_starts)]
+        views = [PieceView(u.lower(), s, w, u) for u, s, w in zip(utterances, encoded.utterance_spans, encoded.word_starts)]
         return self.encoder.features(encoded), encoded.attention_mask.bool(), views
 
     @torch.inference_mode()
