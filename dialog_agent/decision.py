@@ -7,13 +7,14 @@ network, means the wording is always exact and the model only has to understand 
 from __future__ import annotations
 
 from collections import Counter
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Callable, Sequence
 
 import prompts
 from dialog_agent.labels import counted_list, pluralize, with_article
 from dialog_agent.lexicon import is_generic_reference
 from dialog_agent.nlu_io import ApiCall, parse_meaning, parse_target
+from dialog_agent.spelling import corrected
 
 HintResolver = Callable[[str], "str | None"]
 
@@ -104,13 +105,31 @@ def decide(
     while pointing at a cup) is read as pointing at that other argument: the user named the
     object they point at, the model only misplaced the `#`.
 
+    A typing slip in a noun is read as the noun meant ("open the frigde" is `open fridge`,
+    `spelling.corrected`); `read_as` keeps the words as typed, since they are what was said.
+
     The rendered text is checked by the target grammar before it is returned: whatever the
     candidates hold, `decide` never hands on a string that is not an API call or one of the
     responses (TargetGrammarError instead).
     """
-    decision = _decide(pointing, candidates, meaning, resolve, ungrounded_generic=ungrounded_generic)
+    typed = parse_meaning(meaning) if isinstance(meaning, str) else meaning
+    call = ApiCall(typed.verb, tuple(corrected(arg) for arg in typed.args))
+    decision = _decide(pointing, candidates, call, resolve, ungrounded_generic=ungrounded_generic)
+    if call != typed and decision.read_as is not None:
+        decision = replace(decision, read_as=_as_typed(decision.read_as, call, typed))
     parse_target(decision.text)
     return decision
+
+
+def _as_typed(read: ApiCall, fixed: ApiCall, typed: ApiCall) -> ApiCall:
+    """`read` with the corrected words put back as they were typed."""
+    undo = {}
+    for fixed_arg, typed_arg in zip(fixed.args, typed.args):
+        for fixed_word, typed_word in zip(fixed_arg.lstrip("#").split(), typed_arg.lstrip("#").split()):
+            undo[fixed_word] = typed_word
+    args = tuple(("#" if arg.startswith("#") else "") + " ".join(undo.get(w, w) for w in arg.lstrip("#").split())
+                 for arg in read.args)
+    return ApiCall(read.verb, args)
 
 
 def _decide(

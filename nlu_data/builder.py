@@ -102,8 +102,8 @@ class Builder:
         utterance = self.surface.style(draft.utterance, draft.question, rng)
         if _SAID_ONCE.search(utterance.lower()):
             return None  # "can you open it right now now", "now put it back now"
-        utterance = self.surface.noise(utterance, draft.meaning, draft.hint, rng, draft.used)
-        meaning = written_meaning(draft.meaning, utterance)
+        utterance, meaning = self.surface.noise(utterance, draft.meaning, draft.hint, rng, draft.used)
+        meaning = written_meaning(meaning, utterance)
         if _EXTRA_NOUNS.intersection(draft.used) and not said_once(meaning, utterance):
             return None
         source = self.surface.source(draft.pointing, draft.labels, utterance, rng)

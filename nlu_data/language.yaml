@@ -539,6 +539,7 @@ knobs:
     benefactive: 0.06       # of one-object calls (not deliveries): "for my son" after the clause
     background: 0.07        # a background sentence that names other things
     rare_verb: 0.25         # of one-object requests whose class has a rare verb (rare_verbs)
+    noun_typo: 0.0          # a slip in a word of an argument, read back by dialog_agent/spelling.py (slices only so far)
   # How the pointed object is shown (its COCO label) and named (hint or generic reference).
   references:
     own_label: 0.7            # an object with a COCO class is shown as that class

@@ -21,7 +21,7 @@ FIXED_CATEGORIES = frozenset({"furniture", "storage", "appliances"})
 # What a sample may use beyond the plain request (recorded in its `capabilities` field).
 CAPABILITIES = ("verb_lexicon", "adjunct", "reason", "instrument_frame", "partitive", "typo", "casing",
                 "vocative", "benefactive", "located_person", "background", "rare_verb", "name",
-                "object_part", "container_here")
+                "object_part", "container_here", "noun_typo")
 
 
 @dataclass(frozen=True)

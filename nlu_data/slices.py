@@ -83,9 +83,9 @@ SLICES: dict[str, SliceSpec] = {
         _uses("name"), {"two_point": 3, "two_nopoint": 2, "two_clarify": 1},
         {"two_entity": {"destination": 1.0}, "destination": {"person": 1.0, "name": 1.0}}),
     "typos": SliceSpec(
-        "a typing slip in a word of the request (\"brign me taht cup\")",
-        _uses("typo"), {"one_point": 3, "one_nopoint": 2, "two_point": 1, "two_nopoint": 1, "one_clarify": 1},
-        {"capabilities": {"typo": 1.0}}),
+        "a typing slip in a word of the request, nouns too (\"brign me taht cup\", \"opne the frigde\")",
+        _uses("typo", "noun_typo"), {"one_point": 3, "one_nopoint": 2, "two_point": 1, "two_nopoint": 1, "one_clarify": 1},
+        {"capabilities": {"typo": 0.7, "noun_typo": 0.5}}),
 }
 
 

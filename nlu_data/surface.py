@@ -3,9 +3,11 @@ source line `p | objects | utterance` is spaced (people and scripts write it dif
 from __future__ import annotations
 
 import random
+import re
 from typing import Any
 
-from dialog_agent.nlu_io import parse_meaning
+from dialog_agent.nlu_io import ApiCall, parse_meaning
+from dialog_agent.spelling import corrected_word
 from nlu_data.language import language
 from nlu_data.noise import random_capitals, typo
 
@@ -59,9 +61,19 @@ class Surface:
             return f"{flag} |  {joined} |  {utterance}"
         return f"{flag} | {joined} | {utterance}"
 
-    def noise(self, utterance: str, meaning: str, hint: str | None, rng: random.Random, used: list[str]) -> str:
-        """Typing slips and random capitals on a small share of samples; the words of the
-        arguments (and the hint) are kept as they are."""
+    def noise(self, utterance: str, meaning: str, hint: str | None, rng: random.Random,
+              used: list[str]) -> tuple[str, str]:
+        """Typing slips and random capitals on a small share of samples; returns the
+        utterance and the meaning. A slip in a word of an argument (`noun_typo`) is copied
+        into the meaning (the model copies what was typed; `decide` reads the noun meant),
+        and only made where `spelling` can tell the noun back; other slips spare the
+        arguments (and the hint)."""
+        share = self.shares["noun_typo"]
+        if share and rng.random() < share:
+            slipped = noun_slip(utterance, meaning, rng)
+            if slipped is not None:
+                utterance, meaning = slipped
+                used.append("noun_typo")
         if rng.random() < self.shares["typo"]:
             args = [a.lstrip("#") for a in parse_meaning(meaning).args] + [hint or ""]
             slipped = typo(utterance, {w for a in args for w in a.lower().split()}, rng)
@@ -71,4 +83,20 @@ class Surface:
         if rng.random() < self.shares["casing"]:
             utterance = random_capitals(utterance, rng)
             used.append("casing")
-        return utterance
+        return utterance, meaning
+
+
+def noun_slip(utterance: str, meaning: str, rng: random.Random) -> tuple[str, str] | None:
+    """One slip in one word of an argument, in the utterance and the meaning alike; None
+    when no word can take one that `spelling.corrected_word` reads back."""
+    call = parse_meaning(meaning)
+    words = sorted({w for a in call.args for w in a.lstrip("#").split() if len(w) >= 4 and w.isalpha() and w.islower()})
+    if not words:
+        return None
+    word = rng.choice(words)
+    slipped = typo(word, set(), rng)
+    if slipped is None or corrected_word(slipped) != word:
+        return None
+    pattern = re.compile(rf"\b{re.escape(word)}\b")
+    args = tuple(pattern.sub(slipped, a) for a in call.args)
+    return pattern.sub(slipped, utterance), ApiCall(call.verb, args).format()

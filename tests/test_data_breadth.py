@@ -45,7 +45,9 @@ def _is_span(phrase: str, utterance: str) -> bool:
 
 def test_every_capability_is_used_and_meanings_stay_decidable(samples):
     shares = Counter(c for s in samples for c in s["capabilities"])
-    for capability in CAPABILITIES:
+    off = {c for c in CAPABILITIES if language()["knobs"]["capabilities"].get(c) == 0.0}
+    assert off <= {"noun_typo"}  # slices only so far (not in the default model's data)
+    for capability in set(CAPABILITIES) - off:
         assert shares[capability] > 0, capability
     assert 0.1 < shares["verb_lexicon"] / len(samples) < 0.3
     for s in samples:
