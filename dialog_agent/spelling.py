@@ -69,8 +69,10 @@ def _english():
 @lru_cache(maxsize=4096)
 def corrected_word(word: str) -> str:
     """The known noun `word` is a slip of, or `word` itself."""
+    if len(word) < MIN_LENGTH or not word.isalpha() or not word.islower():
+        return word
     nouns = known_nouns()
-    if len(word) < MIN_LENGTH or not word.isalpha() or not word.islower() or _is_known(word, nouns):
+    if _is_known(word, nouns):
         return word
     near = [w for w in _one_slip_away(word) if len(w) >= MIN_LENGTH and w in nouns]
     if len(near) != 1 or word in _english():
