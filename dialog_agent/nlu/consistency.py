@@ -150,11 +150,20 @@ def whole_phrases(call: ApiCall, utterance: str) -> ApiCall | None:
     return ApiCall(call.verb, tuple(args)) if changed else None
 
 
+# Words for the object of a verb said just before them ("chuck this", "bin it").
+OBJECT_WORDS = DEICTIC_DETERMINERS | {"it", "them"}
+
+
 def _is_verb_or_predicate(start: int, length: int, said: list[str]) -> bool:
     """Is the span said as a verb ("find" of "find my keys", "water" of "water the plants": an
-    article follows) or as what something is ("dirty" of "it's dirty")?"""
+    article follows; "chuck" of "chuck this", "bin" of "bin it": a deictic or pronoun follows a
+    word no determiner introduces, unlike "the cup that is red") or as what something is
+    ("dirty" of "it's dirty")?"""
     end = start + length
     if end < len(said) and said[end] in ARTICLES:
+        return True
+    if length == 1 and end < len(said) and said[end] in OBJECT_WORDS \
+            and not (start >= 1 and said[start - 1] in DETERMINERS):
         return True
     return start >= 1 and said[start - 1] in COPULAS
 

@@ -44,7 +44,7 @@ class MiniLmNLU(RankedNLU):
     def encode(self, flags: list[bool], utterances: list[str]) -> tuple[torch.Tensor, torch.Tensor, list[PieceView]]:
         """Encoder features (N, L, width), their mask (N, L) and the pieces of each utterance."""
         encoded = self.encoder.tokenize(flags, utterances)
-        views = [PieceView(u.lower(), s, w) for u, s, w in zip(utterances, encoded.utterance_spans, encoded.word_starts)]
+        views = [PieceView(u.lower(), s, w, u) for u, s, w in zip(utterances, encoded.utterance_spans, encoded.word_starts)]
         return self.encoder.features(encoded), encoded.attention_mask.bool(), views
 
     @torch.inference_mode()

@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Sequence
 
+from dialog_agent.nlu.casing import as_written
 from dialog_agent.nlu.minilm.pointer import COMMA, END, HASH, SPECIAL, START
 from dialog_agent.nlu_io import ApiCall
 
@@ -21,6 +22,7 @@ class PieceView:
     text: str  # the lower-cased utterance
     spans: list[tuple[int, int]]  # per row position; (-1, -1) outside the utterance
     word_starts: list[bool]
+    original: str = ""  # the utterance as written (for the capitals of names); "" = `text`
 
     def is_piece(self, j: int) -> bool:
         return 0 <= j < len(self.spans) and self.spans[j][0] >= 0
@@ -35,6 +37,12 @@ class PieceView:
 
     def span_text(self, first: int, last: int) -> str:
         return self.text[self.spans[first][0] : self.spans[last][1]]
+
+    def written(self, first: int, last: int) -> str:
+        """The span as the user wrote it: a name keeps its capitals (`casing.as_written`)."""
+        start = self.spans[first][0]
+        return as_written(self.span_text(first, last), self.original, start) if self.original else \
+            self.span_text(first, last)
 
 
 def meaning_tokens(call: ApiCall, view: PieceView, verbs: dict[str, int], fixed: int) -> list[int] | None:
@@ -52,6 +60,7 @@ def meaning_tokens(call: ApiCall, view: PieceView, verbs: dict[str, int], fixed:
             arg = arg[1:]
         if not arg:
             continue
+        arg = arg.lower()  # the user's capitals ("Maria") are restored from the text, not learned
         at = view.text.find(arg)
         while at >= 0 and not (at in begins and at + len(arg) in ends):
             at = view.text.find(arg, at + 1)
@@ -71,7 +80,7 @@ def render(tokens: Sequence[int], view: PieceView, verbs: list[str], fixed: int)
     hashed = False
 
     def close() -> None:
-        text = view.span_text(current[0], current[-1]) if current else ""
+        text = view.written(current[0], current[-1]) if current else ""
         args.append(("#" if hashed else "") + text)
 
     for token in tokens[1:]:
