@@ -8,6 +8,8 @@ size, instead of a traceback, a hang or a MemoryError further on.
 from __future__ import annotations
 
 import json
+import os
+import stat
 from pathlib import Path
 from typing import Any
 
@@ -21,19 +23,39 @@ class BoundedReadError(ValueError):
     """A file that is too large, not UTF-8, or not parseable within the limits (one line)."""
 
 
-def read_text(path: Path, max_bytes: int, what: str) -> str:
-    """The file as text, refused when larger than `max_bytes` or not UTF-8 (a BOM is fine)."""
+def read_bytes(path: Path, max_bytes: int, what: str) -> bytes:
+    """The bytes of a regular file of at most `max_bytes`. A pipe, device or socket (or a
+    link to one, such as /dev/zero) is refused before a byte is read, and at most
+    `max_bytes + 1` bytes are ever read, so an endless or growing file cannot hang us."""
     try:
-        size = path.stat().st_size
-        if size > max_bytes:
-            raise BoundedReadError(
-                f"{what} is {size} bytes; at most {max_bytes} are accepted"
-            )
-        data = path.read_bytes()
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))  # a FIFO opens at once
     except OSError as error:
         raise BoundedReadError(f"cannot read the {what} ({error.strerror or error})") from None
-    if len(data) > max_bytes:  # grew while we looked
+    with os.fdopen(fd, "rb", buffering=0) as handle:
+        try:
+            info = os.fstat(handle.fileno())
+            if not stat.S_ISREG(info.st_mode):
+                raise BoundedReadError(f"the {what} is not a regular file (a device, pipe or socket)")
+            if info.st_size > max_bytes:
+                raise BoundedReadError(f"{what} is {info.st_size} bytes; at most {max_bytes} are accepted")
+            chunks, size = [], 0
+            while size <= max_bytes:
+                chunk = handle.read(max_bytes + 1 - size)
+                if not chunk:
+                    break
+                chunks.append(chunk)
+                size += len(chunk)
+        except OSError as error:
+            raise BoundedReadError(f"cannot read the {what} ({error.strerror or error})") from None
+    if size > max_bytes:  # grew while we looked
         raise BoundedReadError(f"{what} is over {max_bytes} bytes")
+    return b"".join(chunks)
+
+
+def read_text(path: Path, max_bytes: int, what: str) -> str:
+    """The file as text, refused when larger than `max_bytes`, not a regular file, or not
+    UTF-8 (a BOM is fine)."""
+    data = read_bytes(path, max_bytes, what)
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as error:

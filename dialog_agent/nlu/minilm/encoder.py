@@ -11,7 +11,6 @@ remote code, no `transformers`), and the tokenizer is its `tokenizer.json` read 
 from __future__ import annotations
 
 import importlib.util
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -28,6 +27,7 @@ WEIGHTS_FILE = "model.safetensors"
 CONFIG_FILE = "config.json"
 TOKENIZER_FILE = "tokenizer.json"
 MAX_PIECES = 128
+MAX_CONFIG_BYTES = 1 << 20  # the config.json of the wheel is 600 bytes
 
 
 class EncoderError(ValueError):
@@ -99,9 +99,11 @@ def load_bert(files: EncoderFiles) -> PlainBert:
     from dialog_agent.nlu.minilm.bert import BertShape, BertWeightsError, PlainBert, checked_state
 
     verify(files)
+    from dialog_agent.bounded_io import BoundedReadError, load_json, read_text
+
     try:
-        raw = json.loads(files.config.read_text(encoding="utf-8"))
-    except (json.JSONDecodeError, UnicodeDecodeError) as error:
+        raw = load_json(read_text(files.config, MAX_CONFIG_BYTES, "encoder config"))
+    except BoundedReadError as error:
         raise EncoderError(f"{files.config}: not valid JSON ({error})") from None
     try:
         shape = BertShape.from_config(raw if isinstance(raw, dict) else {})

@@ -1,90 +1,150 @@
 """A MiniLM NLU directory on disk: how it is written and read back.
 
-    model_card.json        kind `dialog-agent-minilm-nlu`, how it was trained, its metrics
+    model_card.json        kind `dialog-agent-minilm-nlu`, how it was trained, its metrics,
+                           and the sha256 of decoder.safetensors (`decoder.weights_sha256`)
     config.json            the PointerConfig (decoder shape, verb ids, encoder layers used)
     decoder.safetensors    the decoder weights (the encoder comes from the pinned wheel)
+
+Every file is read through the bounded readers (a regular file, a size limit), the card
+and config are validated against `schema.py`, the weights must have the card's sha256, and
+their names and shapes are compared with a decoder built on the meta device before a real
+one is built: a foreign, damaged or hostile directory is one CheckpointError line.
 """
 from __future__ import annotations
 
+import hashlib
 import json
 from pathlib import Path
+from typing import Any
 
 import torch
 
+from dialog_agent.bounded_io import BoundedReadError, load_json, read_bytes, read_text
 from dialog_agent.nlu.errors import CheckpointError
 from dialog_agent.nlu.minilm.encoder import EncoderError, MiniLmEncoder
 from dialog_agent.nlu.minilm.model import MiniLmNLU
 from dialog_agent.nlu.minilm.pointer import PointerConfig, PointerDecoder
+from dialog_agent.nlu.minilm.schema import CARD_KIND, check_card, check_config, check_encoder_fit
 
-CARD_KIND = "dialog-agent-minilm-nlu"
 CARD_FILE = "model_card.json"
 CONFIG_FILE = "config.json"
 WEIGHTS_FILE = "decoder.safetensors"
+MAX_JSON_BYTES = 1 << 20  # a card or config is a few kB
+MAX_WEIGHTS_BYTES = 64 << 20  # the shipped decoder is 4.6 MB
+MAX_DECODER_PARAMETERS = 32_000_000  # what 64 MiB of fp16 holds
+
+__all__ = ["CARD_KIND", "load_decoder", "load_minilm_nlu", "is_minilm_dir", "save_model"]
 
 
 def save_model(decoder: PointerDecoder, card: dict, out_dir: Path) -> None:
-    """Write the three files (weights last, via a temporary name)."""
-    from safetensors.torch import save_file
+    """Write the three files; the card records the weights' sha256, the weights go last
+    via a temporary name."""
+    from safetensors.torch import save
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    (out_dir / CONFIG_FILE).write_text(json.dumps(decoder.config.to_dict(), indent=2) + "\n", encoding="utf-8")
-    card = {"kind": CARD_KIND, **card}
-    (out_dir / CARD_FILE).write_text(json.dumps(card, indent=2, sort_keys=True) + "\n", encoding="utf-8")
     state = {k: v.detach().to(torch.float16).contiguous().clone() for k, v in decoder.state_dict().items()}
+    weights = save(state, metadata={"format": "pt"})
+    (out_dir / CONFIG_FILE).write_text(json.dumps(decoder.config.to_dict(), indent=2) + "\n", encoding="utf-8")
+    card = {"kind": CARD_KIND, **card,
+            "decoder": {**card.get("decoder", {}), "weights_sha256": hashlib.sha256(weights).hexdigest()}}
+    (out_dir / CARD_FILE).write_text(json.dumps(card, indent=2, sort_keys=True) + "\n", encoding="utf-8")
     tmp = out_dir / (WEIGHTS_FILE + ".tmp")
-    save_file(state, str(tmp), metadata={"format": "pt"})
+    tmp.write_bytes(weights)
     tmp.replace(out_dir / WEIGHTS_FILE)
+
+
+def _read_json(path: Path, what: str) -> Any:
+    try:
+        return load_json(read_text(path, MAX_JSON_BYTES, what))
+    except BoundedReadError as error:
+        raise CheckpointError(f"{path}: {error}") from None
 
 
 def is_minilm_dir(model_dir: Path) -> bool:
     """True when `model_dir` holds a card of this kind (so `load_nlu` can pick the loader)."""
     try:
-        card = json.loads((Path(model_dir) / CARD_FILE).read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError, UnicodeDecodeError):
+        card = _read_json(Path(model_dir) / CARD_FILE, CARD_FILE)
+    except CheckpointError:
         return False
     return isinstance(card, dict) and card.get("kind") == CARD_KIND
 
 
+def _read_weights(path: Path, sha256: str) -> dict[str, torch.Tensor]:
+    """The tensors of decoder.safetensors, whose bytes must have the card's sha256."""
+    from safetensors import SafetensorError
+    from safetensors.torch import load
+
+    try:
+        data = read_bytes(path, MAX_WEIGHTS_BYTES, WEIGHTS_FILE)
+    except BoundedReadError as error:
+        raise CheckpointError(f"{path}: {error}") from None
+    actual = hashlib.sha256(data).hexdigest()
+    if actual != sha256:
+        raise CheckpointError(f"{path}: sha256 {actual} is not the {sha256} of {CARD_FILE}: a damaged or "
+                              "replaced file; refusing to load it")
+    try:
+        return load(data)
+    except (SafetensorError, OSError, ValueError, RuntimeError) as error:
+        raise CheckpointError(f"{path}: unreadable safetensors ({str(error)[:120]})") from None
+
+
+def _check_shapes(config: PointerConfig, state: dict[str, torch.Tensor], path: Path) -> None:
+    """The weights are exactly the decoder's tensors, in a float type (meta device: no memory)."""
+    with torch.device("meta"):
+        expected = {k: tuple(v.shape) for k, v in PointerDecoder(config).state_dict().items()}
+    size = sum(int(torch.Size(shape).numel()) for shape in expected.values())
+    if size > MAX_DECODER_PARAMETERS:
+        raise CheckpointError(f"{path.parent / CONFIG_FILE}: describes {size} decoder weights; at most "
+                              f"{MAX_DECODER_PARAMETERS} are accepted")
+    missing = sorted(set(expected) - set(state))
+    unexpected = sorted(set(state) - set(expected))
+    if missing or unexpected:
+        which = f"missing {missing[:3]}" if missing else f"unexpected {unexpected[:3]}"
+        raise CheckpointError(f"{path}: weights do not fit {CONFIG_FILE} ({which})")
+    for key, shape in expected.items():
+        tensor = state[key]
+        if tuple(tensor.shape) != shape or not tensor.dtype.is_floating_point:
+            raise CheckpointError(f"{path}: weights do not fit {CONFIG_FILE} ({key}: {tensor.dtype} "
+                                  f"{tuple(tensor.shape)}, expected a float {shape})")
+
+
+def _read_directory(model_dir: Path):
+    model_dir = Path(model_dir)
+    if not model_dir.is_dir():
+        raise CheckpointError(f"{model_dir} is not a directory (expected a MiniLM NLU directory)")
+    for name in (CARD_FILE, CONFIG_FILE, WEIGHTS_FILE):
+        if not (model_dir / name).exists():
+            raise CheckpointError(f"{model_dir} lacks {name}: incomplete MiniLM NLU directory")
+    card = _read_json(model_dir / CARD_FILE, CARD_FILE)
+    card_doc = check_card(card, model_dir / CARD_FILE)
+    config_doc = check_config(_read_json(model_dir / CONFIG_FILE, CONFIG_FILE), model_dir / CONFIG_FILE)
+    return card, card_doc, config_doc
+
+
 def load_decoder(model_dir: Path) -> tuple[PointerDecoder, dict]:
     """The decoder (fp32) and card of a model directory (raises CheckpointError)."""
-    from safetensors import SafetensorError
-    from safetensors.torch import load_file
-
     model_dir = Path(model_dir)
-    for name in (CARD_FILE, CONFIG_FILE, WEIGHTS_FILE):
-        if not (model_dir / name).is_file():
-            raise CheckpointError(f"{model_dir} lacks {name}: incomplete MiniLM NLU directory")
-    try:
-        card = json.loads((model_dir / CARD_FILE).read_text(encoding="utf-8"))
-        raw = json.loads((model_dir / CONFIG_FILE).read_text(encoding="utf-8"))
-    except (json.JSONDecodeError, UnicodeDecodeError) as error:
-        raise CheckpointError(f"{model_dir}: card or config is not valid JSON ({error})") from None
-    if card.get("kind") != CARD_KIND:
-        raise CheckpointError(f"{model_dir / CARD_FILE}: kind is {card.get('kind')!r}, expected {CARD_KIND!r}")
-    try:
-        config = PointerConfig(**raw)
-    except TypeError as error:
-        raise CheckpointError(f"{model_dir / CONFIG_FILE}: not a pointer decoder config ({error})") from None
+    card, card_doc, config_doc = _read_directory(model_dir)
+    config = PointerConfig(**config_doc.model_dump())
+    state = _read_weights(model_dir / WEIGHTS_FILE, card_doc.decoder.weights_sha256)
+    _check_shapes(config, state, model_dir / WEIGHTS_FILE)
     decoder = PointerDecoder(config)
-    try:
-        state = load_file(str(model_dir / WEIGHTS_FILE))
-    except (SafetensorError, OSError) as error:
-        raise CheckpointError(f"{model_dir / WEIGHTS_FILE}: unreadable safetensors ({error})") from None
-    try:
-        decoder.load_state_dict({k: v.float() for k, v in state.items()})
-    except RuntimeError as error:
-        raise CheckpointError(f"{model_dir / WEIGHTS_FILE}: weights do not fit {CONFIG_FILE} ({str(error)[:120]})") from None
+    decoder.load_state_dict({k: v.float() for k, v in state.items()})
     return decoder.eval(), card
 
 
 def load_minilm_nlu(model_dir: Path, encoder: MiniLmEncoder | None = None) -> MiniLmNLU:
     """A MiniLM NLU directory plus the verified encoder of the pinned wheel."""
     decoder, card = load_decoder(model_dir)
-    layers = tuple(card.get("encoder_layers", (-1,)))
+    card_doc = check_card(card, Path(model_dir) / CARD_FILE)
+    layers = tuple(card_doc.encoder_layers)
     if encoder is None:
         try:
             encoder = MiniLmEncoder.from_files(layers=layers)
         except EncoderError as error:
             raise CheckpointError(str(error)) from None
+    config_doc = check_config(decoder.config.to_dict(), Path(model_dir) / CONFIG_FILE)
+    check_encoder_fit(card_doc, config_doc, encoder.bert.shape.hidden, encoder.bert.shape.layers,
+                      Path(model_dir) / CARD_FILE)
     return MiniLmNLU(encoder, decoder, card)
