@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 import time
 
 from cli.errors import CliError
@@ -40,19 +41,18 @@ def _stamp(seconds: float) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
+    """Read-only: a store in a folder without write access is read, and never changed.
+    A damaged store (quick_check) is an error; unreadable rows are named on stderr, the
+    others still listed or exported, and the exit code is 1."""
     from dialog_agent.chat.safe_text import clean
-    from dialog_agent.dialog.store import StoreError
+    from dialog_agent.dialog.store import PartialExport, StoreError
     from dialog_agent.dialog.stores import open_store
 
+    problems: list[str] = []
     try:
-        with open_store(args.store, create=False) as store:
+        with open_store(args.store, read_only=True) as store:
             if args.action == "list":
-                rows = store.list()
-                if not rows:
-                    print(f"{clean(args.store)}: no conversations")
-                for item in rows:
-                    print(f"{clean(item.id)}\t{clean(item.state)}\t{item.turns} turns\t"
-                          f"{_stamp(item.updated_at)}\t{clean(item.original_query or '', limit=60)}")
+                problems = _list(store, args.store, clean)
             elif args.action == "show":
                 conversation = store.load(args.id)
                 if conversation is None:
@@ -61,13 +61,43 @@ def run(args: argparse.Namespace) -> int:
                       f"{len(conversation.turns)} turns)")
                 for line in transcript(conversation):
                     print(clean(line))
-            elif args.out:
-                store.write_json(args.out, args.id)
-                print(f"wrote {clean(args.out)}")
             else:
-                print(json.dumps(store.export_json(args.id), indent=2, ensure_ascii=True))
+                problems = _export(store, args, clean, PartialExport)
     except StoreError as error:
         raise CliError(clean(error, limit=300)) from None
     except OSError as error:
         raise CliError(clean(f"{args.out or args.store}: {error.strerror or error}")) from None
-    return 0
+    for problem in problems:
+        print(clean(f"error: {args.store}: {problem}", limit=300), file=sys.stderr)
+    return 1 if problems else 0
+
+
+def _list(store, name: str, clean) -> list[str]:  # noqa: ANN001 (a Store, safe_text.clean)
+    store.check_integrity()
+    rows = store.list()
+    if not rows:
+        print(f"{clean(name)}: no conversations")
+    problems = []
+    for item in rows:
+        if item.problem is not None:
+            problems.append(f"conversation {item.id!r} cannot be read ({item.problem})")
+            continue
+        print(f"{clean(item.id)}\t{clean(item.state)}\t{item.turns} turns\t"
+              f"{_stamp(item.updated_at)}\t{clean(item.original_query or '', limit=60)}")
+    return problems
+
+
+def _export(store, args: argparse.Namespace, clean, partial: type) -> list[str]:  # noqa: ANN001
+    from dialog_agent.dialog.store import write_export
+
+    problems: list[str] = []
+    try:
+        exported = store.export_json(args.id)
+    except partial as error:  # the readable ones are exported, the others named
+        exported, problems = error.exported, error.problems
+    if args.out:
+        write_export(args.out, exported)
+        print(f"wrote {clean(args.out)}")
+    else:
+        print(json.dumps(exported, indent=2, ensure_ascii=True))
+    return problems

@@ -50,6 +50,9 @@ class MemoryStore:
     def list(self) -> list:
         return []  # this fake keeps no StoredConversation lines
 
+    def check_integrity(self) -> None:
+        pass  # nothing on disk to be damaged
+
     def export_json(self, conversation_id=None) -> dict:
         if conversation_id is not None:
             return self.rows[conversation_id]

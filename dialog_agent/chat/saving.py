@@ -7,11 +7,12 @@ writer) is kept as news (`take_news`) and the conversation is remembered as unsa
 next save writes the whole conversation again, so the turns in between are not lost once
 the store can be written. At the end `rescue` writes what could never be saved to a JSON
 file beside the store file (in the temp folder for a database server), so quitting never
-hides unsaved turns.
+hides unsaved turns; a rescue file is complete or absent (`write_complete`).
 """
 from __future__ import annotations
 
 import json
+import os
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -113,7 +114,7 @@ class SaveGuard:
             for folder in folders:
                 target = folder / name
                 try:
-                    target.write_text(text, encoding="utf-8")
+                    write_complete(target, text)
                     rescued.append(Rescue(cid, self.unsaved_turns(cid), reason, path=target))
                     break
                 except OSError as failed:
@@ -121,6 +122,24 @@ class SaveGuard:
             else:
                 rescued.append(Rescue(cid, self.unsaved_turns(cid), reason, error=error))
         return rescued
+
+
+def write_complete(target: Path, text: str) -> None:
+    """Write `text` to `target` so that it is complete or absent: a temporary file in the
+    same folder, flushed to disk, then renamed (a full disk leaves no truncated file)."""
+    temporary = target.with_name(f".{target.name}.{os.getpid()}.tmp")
+    try:
+        with open(temporary, "wb") as handle:
+            handle.write(text.encode("utf-8"))
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(temporary, target)
+    except BaseException:
+        try:
+            temporary.unlink()
+        except OSError:
+            pass
+        raise
 
 
 def _safe_name(cid: str) -> str:

@@ -11,7 +11,12 @@ What the store promises:
 - a locked, broken or foreign file is a `StoreError` with a one-line message (its `kind`
   says which), raised on the call where it happens;
 - two writers to one conversation are refused: each row has a version, and a save only
-  replaces the version this store last read or wrote (an optimistic check).
+  replaces the version this store last read or wrote (an optimistic check);
+- every row is checked when read (`store_rows.py`): a bad row is named by its id, the
+  others are still listed; an export first runs `PRAGMA quick_check`, so a damaged file is
+  reported instead of exported as fewer (or no) conversations;
+- `read_only=True` (the reading tools) opens the file read-only: it reads in a folder
+  without write access and never upgrades or otherwise writes the file.
 """
 from __future__ import annotations
 
@@ -23,8 +28,10 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+from urllib.parse import quote
 
 from dialog_agent.dialog.state import ConversationState
+from dialog_agent.dialog.store_rows import listed_row_problem, version_problem
 
 MEMORY = ":memory:"  # the path of an in-memory store (`ConversationStore(None)`)
 SCHEMA_VERSION = 2  # 1: no version column (still read, and upgraded on open)
@@ -71,6 +78,18 @@ class StoredConversation:
     updated_at: float  # wall-clock seconds since the epoch
     version: int = 0
     turns: int = 0
+    problem: str | None = None  # why the row cannot be read (its other fields are blanks)
+
+
+class PartialExport(ValueError):
+    """An export of all conversations that could not read some rows: `exported` holds the
+    readable ones, `problems` one line per unreadable row (its id and why)."""
+
+    def __init__(self, path: Path | str, exported: dict[str, Any], problems: list[str]) -> None:
+        super().__init__(f"{path}: {len(problems)} of {len(problems) + len(exported['conversations'])} "
+                         f"conversations cannot be read: {problems[0]}")
+        self.exported = exported
+        self.problems = problems
 
 
 def _is_locked(error: sqlite3.Error) -> bool:
@@ -86,35 +105,55 @@ class ConversationStore:
     `create=False` opens an existing store only (for reading tools). `busy_timeout_s` is how
     long a call waits for another process's lock before it is reported as LOCKED."""
 
-    def __init__(self, path: str | Path | None, *, create: bool = True,
+    def __init__(self, path: str | Path | None, *, create: bool = True, read_only: bool = False,
                  busy_timeout_s: float = DEFAULT_BUSY_TIMEOUT_S) -> None:
         self.in_memory = path is None or str(path) == MEMORY  # gone when closed
         self.path = Path(MEMORY if path is None else path)
         self.busy_timeout_s = busy_timeout_s
         self._versions: dict[str, int] = {}  # the version of each row this store last saw
         self._lock = threading.RLock()
+        self.read_only = read_only and not self.in_memory
+        self._no_table = False  # a read-only store of an empty file: nothing stored
+        self._version_sql = "version"  # "0" for a schema-1 store read without upgrading it
         if self.in_memory:
             self._db = sqlite3.connect(MEMORY, isolation_level=None, check_same_thread=False)
             self._open()
             return
-        if not create and not self.path.is_file():
+        if (not create or self.read_only) and not self.path.is_file():
             raise StoreError(f"{self.path}: no such store file", MISSING)
         if self.path.parent and not self.path.parent.exists():
             raise StoreError(f"{self.path}: the folder {self.path.parent} does not exist",
                              MISSING)
         if self.path.exists() and not self.path.is_file():
             raise StoreError(f"{self.path}: not a file", FOREIGN)
+        self._connect_and_open()
+        self._inode = os.stat(self.path).st_ino
+
+    def _connect(self, mode: str = "") -> None:
+        target, uri = str(self.path), False
+        if mode:  # a URI, so SQLite opens the file read-only (or as immutable)
+            target, uri = f"file:{quote(str(self.path.resolve()))}?{mode}", True
         try:
-            self._db = sqlite3.connect(str(self.path), timeout=busy_timeout_s,
+            self._db = sqlite3.connect(target, timeout=self.busy_timeout_s, uri=uri,
                                        isolation_level=None, check_same_thread=False)
         except sqlite3.Error as error:
             raise StoreError(f"{self.path}: cannot open the store ({error})", BROKEN) from None
-        try:
-            self._open()
-        except StoreError:
-            self._db.close()
-            raise
-        self._inode = os.stat(self.path).st_ino
+
+    def _connect_and_open(self) -> None:
+        """Open read-write, or read-only; a WAL store in a folder without write access
+        cannot make its `-shm` file, so it is then read as immutable (nobody can be writing
+        it there)."""
+        modes = ("mode=ro", "immutable=1") if self.read_only else ("",)
+        for number, mode in enumerate(modes):
+            self._connect(mode)
+            try:
+                self._open()
+                return
+            except StoreError as error:
+                self._db.close()
+                if number + 1 == len(modes) or not any(
+                        text in str(error) for text in ("unable to open", "readonly database")):
+                    raise
 
     def _check_file(self) -> None:
         """SQLite would go on writing to a deleted or replaced file: refuse instead."""
@@ -157,6 +196,9 @@ class ConversationStore:
             names = ", ".join(sorted(tables)[:5])
             raise StoreError(f"{self.path}: a SQLite database of another program (tables: "
                              f"{names}), not a conversation store", FOREIGN)
+        if self.read_only:
+            self._open_read_only(tables)
+            return
         try:
             if self._db.execute("PRAGMA journal_mode").fetchone()[0].lower() != "wal":
                 self._db.execute("PRAGMA journal_mode = WAL")
@@ -174,6 +216,37 @@ class ConversationStore:
                             "DEFAULT 0", f"PRAGMA user_version = {SCHEMA_VERSION}")
         except sqlite3.Error as error:
             raise self._fail(error, "opening it") from None
+
+    def _open_read_only(self, tables: list[str]) -> None:
+        """Check the layout without changing it (no WAL switch, no table, no upgrade)."""
+        if TABLE not in tables:
+            self._no_table = True
+            return
+        try:
+            columns = {row[1] for row in self._db.execute(f"PRAGMA table_info({TABLE})")}
+        except sqlite3.Error as error:
+            raise self._fail(error, "opening it") from None
+        missing = [c for c in COLUMNS if c not in columns and c != "version"]
+        if missing:
+            raise StoreError(f"{self.path}: its {TABLE} table has another layout (no column "
+                             f"{', '.join(missing)}), not a conversation store", FOREIGN)
+        if "version" not in columns:
+            self._version_sql = "0"
+
+    def check_integrity(self) -> None:
+        """`PRAGMA quick_check`: StoreError (BROKEN) naming the first problem when pages of
+        the file are damaged, so a damaged store is never read as fewer conversations."""
+        if self._no_table:
+            return
+        try:
+            found = [row[0] for row in self._query("PRAGMA quick_check", doing="checking it")]
+        except StoreError as error:
+            raise StoreError(f"{self.path}: the store is damaged ({str(error).split(': ', 1)[-1]})",
+                             BROKEN) from None
+        if found != ["ok"]:
+            lines = [line for line in "\n".join(found).splitlines() if not line.startswith("***")]
+            raise StoreError(f"{self.path}: the store is damaged (SQLite's quick_check: "
+                             f"{(lines or ['?'])[0][:120]}; {len(lines)} problems)", BROKEN)
 
     def _write(self, *statements: str) -> None:
         self._db.execute("BEGIN IMMEDIATE")
@@ -251,28 +324,38 @@ class ConversationStore:
     def load(self, conversation_id: str) -> ConversationState | None:
         """The stored conversation, or None when the id is not in the store. Raises
         StoreError (UNREADABLE) for a row whose JSON is broken."""
-        rows = self._query(f"SELECT data, version FROM {TABLE} WHERE id = ?",
+        if self._no_table:
+            return None
+        rows = self._query(f"SELECT data, {self._version_sql} FROM {TABLE} WHERE id = ?",
                            (conversation_id,), f"loading conversation {conversation_id!r}")
         if not rows:
+            self.check_integrity()  # a damaged page hides a row: not "no such conversation"
             return None
         data, version = rows[0]
+        problem = version_problem(version)
+        if problem is not None:
+            raise StoreError(f"{self.path}: conversation {conversation_id!r} cannot be read "
+                             f"({problem})", UNREADABLE)
         conversation = decode_conversation(self.path, conversation_id, data)
         self._versions[conversation_id] = version
         return conversation
 
     def __contains__(self, conversation_id: object) -> bool:
+        if self._no_table:
+            return False
         return bool(self._query(f"SELECT 1 FROM {TABLE} WHERE id = ?", (conversation_id,)))
 
     def list(self) -> list[StoredConversation]:
-        """All stored conversations, the most recently changed first."""
+        """All stored conversations, the most recently changed first; a row whose columns
+        do not fit is listed with its `problem` (and blanks)."""
+        if self._no_table:
+            return []
         rows = self._query(
-            f"SELECT id, state, original_query, updated_at, version, "
+            f"SELECT id, state, original_query, updated_at, {self._version_sql}, "
             f"CASE WHEN json_valid(data) THEN json_array_length(data, '$.turns') END "
             f"FROM {TABLE} "
-            "ORDER BY updated_at DESC, id", doing="listing")
-        return [StoredConversation(str(cid), str(state), query, float(updated or 0),
-                                   int(version or 0), int(turns or 0))
-                for cid, state, query, updated, version, turns in rows]
+            "ORDER BY typeof(updated_at) = 'text', updated_at DESC, id", doing="listing")
+        return [listed_row(row) for row in rows]
 
     def export_json(self, conversation_id: str | None = None) -> dict[str, Any]:
         """One conversation as `ConversationState.to_dict()`, or all of them under
@@ -293,15 +376,43 @@ class ConversationStore:
         self.close()
 
 
+def listed_row(row: tuple) -> StoredConversation:
+    """One `list()` row (id, state, query, updated_at, version, turns), checked."""
+    cid, state, query, updated, version, turns = row
+    problem = listed_row_problem(cid, state, query, updated, version, turns)
+    if problem is not None:
+        return StoredConversation(str(cid), "?", None, 0.0, 0, 0, problem=problem)
+    return StoredConversation(cid, state, query, float(updated), version, int(turns or 0))
+
+
 def export_conversations(store: Any, conversation_id: str | None) -> dict[str, Any]:
-    """What `export_json` gives, for any store with `load`, `list` and `path`."""
+    """What `export_json` gives, for any store with `load`, `list`, `check_integrity` and
+    `path`. All conversations: a damaged store is a StoreError (BROKEN) before anything is
+    read, unreadable rows a PartialExport that holds the readable ones."""
     if conversation_id is not None:
         conversation = store.load(conversation_id)
         if conversation is None:
             raise StoreError(f"{store.path}: no conversation {conversation_id!r}", MISSING)
         return conversation.to_dict()
-    conversations = [store.load(item.id) for item in store.list()]
-    return {"conversations": [c.to_dict() for c in conversations if c is not None]}
+    store.check_integrity()
+    exported, problems = [], []
+    for item in store.list():
+        if item.problem is not None:
+            problems.append(f"conversation {item.id!r} cannot be read ({item.problem})")
+            continue
+        try:
+            conversation = store.load(item.id)
+        except StoreError as error:
+            if error.kind != UNREADABLE:
+                raise
+            problems.append(str(error).split(": ", 1)[-1])
+            continue
+        if conversation is not None:
+            exported.append(conversation.to_dict())
+    result = {"conversations": exported}
+    if problems:
+        raise PartialExport(store.path, result, problems)
+    return result
 
 
 def write_export(out_path: str | Path, exported: dict[str, Any]) -> Path:

@@ -30,7 +30,7 @@ from dialog_agent.dialog.state import ConversationState
 from dialog_agent.dialog.store import (BROKEN, CONFLICT, DEFAULT_BUSY_TIMEOUT_S, FOREIGN, LOCKED,
                                 MISSING, TABLE, StoredConversation, StoreError,
                                 conflict_message, decode_conversation, encode_conversation,
-                                export_conversations, write_export)
+                                export_conversations, listed_row, write_export)
 
 SCHEMA_VERSION = 1
 SCHEMA_TABLE = "conversation_store_schema"  # one row: the schema version of the store
@@ -105,7 +105,7 @@ class PostgresConversationStore:
     `busy_timeout_s` is how long a save waits for another process's row lock before it is
     reported as LOCKED."""
 
-    def __init__(self, url: str, *, create: bool = True,
+    def __init__(self, url: str, *, create: bool = True, read_only: bool = False,
                  busy_timeout_s: float = DEFAULT_BUSY_TIMEOUT_S,
                  connect_timeout_s: int = DEFAULT_CONNECT_TIMEOUT_S) -> None:
         if not is_postgres_url(url):
@@ -118,7 +118,7 @@ class PostgresConversationStore:
         self._lock = threading.RLock()
         self._db: psycopg.Connection | None = None
         try:
-            self._run(lambda db: self._open(db, create), "opening it")
+            self._run(lambda db: self._open(db, create and not read_only), "opening it")
         except StoreError:
             self.close()
             raise
@@ -289,9 +289,10 @@ class PostgresConversationStore:
         rows = self._query(f"SELECT id, state, original_query, updated_at, version, turns "
                            f'FROM {TABLE} ORDER BY updated_at DESC, id COLLATE "C"',
                            doing="listing")
-        return [StoredConversation(str(cid), str(state), query, float(updated or 0),
-                                   int(version or 0), int(turns or 0))
-                for cid, state, query, updated, version, turns in rows]
+        return [listed_row(row) for row in rows]
+
+    def check_integrity(self) -> None:
+        """Nothing to do: PostgreSQL checks its own pages (a damaged one fails the query)."""
 
     def export_json(self, conversation_id: str | None = None) -> dict[str, Any]:
         """One conversation as `ConversationState.to_dict()`, or all of them under

@@ -34,6 +34,10 @@ class Store(Protocol):
         """All stored conversations, the most recently changed first."""
         ...
 
+    def check_integrity(self) -> None:
+        """StoreError (BROKEN) when the store's pages are damaged (before an export)."""
+        ...
+
     def export_json(self, conversation_id: str | None = None) -> dict[str, Any]:
         """One conversation as `to_dict()`, or all under {"conversations": [...]}."""
         ...
