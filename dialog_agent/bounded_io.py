@@ -24,18 +24,23 @@ class BoundedReadError(ValueError):
 
 
 def read_bytes(path: Path, max_bytes: int, what: str) -> bytes:
-    """The bytes of a regular file of at most `max_bytes`. A pipe, device or socket (or a
+    """The bytes of a regular file of at most `max_bytes`. A folder, pipe, device or socket (or a
     link to one, such as /dev/zero) is refused before a byte is read, and at most
     `max_bytes + 1` bytes are ever read, so an endless or growing file cannot hang us."""
     try:
         fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))  # a FIFO opens at once
     except OSError as error:
         raise BoundedReadError(f"cannot read the {what} ({error.strerror or error})") from None
+    try:
+        regular = stat.S_ISREG(os.fstat(fd).st_mode)
+    except OSError:
+        regular = False
+    if not regular:
+        os.close(fd)
+        raise BoundedReadError(f"the {what} is not a regular file (a folder, device, pipe or socket)")
     with os.fdopen(fd, "rb", buffering=0) as handle:
         try:
             info = os.fstat(handle.fileno())
-            if not stat.S_ISREG(info.st_mode):
-                raise BoundedReadError(f"the {what} is not a regular file (a device, pipe or socket)")
             if info.st_size > max_bytes:
                 raise BoundedReadError(f"{what} is {info.st_size} bytes; at most {max_bytes} are accepted")
             chunks, size = [], 0

@@ -1,7 +1,8 @@
 """Seeded fuzzing of every reader (a short run; python -m tools.fuzz readers runs 10,000 each):
 no input gives a traceback, a timeout or a multi-line/oversized error; predict keeps one
 output line per input line and writes only grammatical targets; accepted scenes are drawn,
-accepted stories run, and every numeric flag is refused outside its range."""
+accepted stories run, every numeric flag is refused outside its range, the default model's
+directory (config, card, weights, special files) and the store's rows and pages are mutated."""
 from pathlib import Path
 
 import pytest
@@ -23,6 +24,8 @@ def _mutate_the_checkouts_stories(monkeypatch):
     ("models", 25),
     ("predict", 48),
     ("flags", 150),
+    ("minilm", 60),
+    ("store", 150),
 ])
 def test_fuzzed_inputs_are_accepted_or_refused_in_one_line(reader, count):
     tally = fuzzing.READERS[reader](count, seed=1)

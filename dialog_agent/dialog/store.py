@@ -320,6 +320,10 @@ class ConversationStore:
                 return self._db.execute(sql, args).fetchall()
             except sqlite3.Error as error:
                 raise self._fail(error, doing) from None
+            except UnicodeDecodeError as error:  # text SQLite hands over is not UTF-8
+                raise StoreError(f"{self.path}: a damaged store: text that is not UTF-8 "
+                                 f"(byte 0x{error.object[error.start]:02x}) while {doing}",
+                                 BROKEN) from None
 
     def load(self, conversation_id: str) -> ConversationState | None:
         """The stored conversation, or None when the id is not in the store. Raises
@@ -446,8 +450,12 @@ def conflict_message(path: Path | str, cid: str, expected: int | None, found: in
 def decode_conversation(path: Path | str, cid: str, data: Any) -> ConversationState:
     """A stored row's JSON as a conversation; StoreError (UNREADABLE) when it is broken."""
     try:
-        return ConversationState.from_dict(json.loads(data))
+        conversation = ConversationState.from_dict(json.loads(data))
     except (ValueError, KeyError, TypeError, AttributeError, RecursionError) as error:
         reason = str(error).splitlines()[0][:80] if str(error) else type(error).__name__
         raise StoreError(f"{path}: conversation {cid!r} cannot be read ({reason})",
                          UNREADABLE) from None
+    if conversation.id != cid:
+        raise StoreError(f"{path}: conversation {cid!r} cannot be read (its data is of "
+                         f"conversation {str(conversation.id)[:40]!r})", UNREADABLE)
+    return conversation

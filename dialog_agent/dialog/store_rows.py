@@ -14,6 +14,7 @@ from dialog_agent.dialog.state import DialogState
 
 _STATES = frozenset(state.value for state in DialogState)
 _QUOTE = 40
+MAX_VERSION = 2**62  # the next save adds one; SQLite integers end at 2**63 - 1
 
 
 def _shown(value: Any) -> str:
@@ -22,9 +23,9 @@ def _shown(value: Any) -> str:
 
 
 def version_problem(version: Any) -> str | None:
-    """Why `version` is not a row version (a whole number >= 0), or None."""
-    if isinstance(version, bool) or not isinstance(version, int) or version < 0:
-        return f"version is {_shown(version)}, not a whole number >= 0"
+    """Why `version` is not a row version (a whole number the next save can increase), or None."""
+    if isinstance(version, bool) or not isinstance(version, int) or not 0 <= version < MAX_VERSION:
+        return f"version is {_shown(version)}, not a whole number from 0 to {MAX_VERSION - 1}"
     return None
 
 

@@ -2,7 +2,8 @@
 
     nice -n 5 python -m tools.fuzz TARGET [TARGET ...] [--count N] [--seed S] [--model embedded|DIR]
 
-TARGET is a reader (predict, stories, scenes, models, flags), `readers` (all of them),
+TARGET is a reader (predict, stories, scenes, models: the scratch T5's directory, minilm:
+the default model's directory, flags, store: store rows and pages), `readers` (all of them),
 `chat` (the chat's input; --model puts the real NLU behind it) or `store-faults` (kill -9,
 locks, corruption with real chat processes; --count is the number of kill rounds). Each
 reader runs in a child process, so a signal that kills it (a segfault) is counted too; the
@@ -24,7 +25,7 @@ from pathlib import Path
 from tools.fuzz.tally import FuzzTally, table
 
 ROOT = Path(__file__).resolve().parents[2]
-READER_NAMES = ("predict", "stories", "scenes", "models", "flags")
+READER_NAMES = ("predict", "stories", "scenes", "models", "minilm", "flags", "store")
 TARGETS = ("readers", *READER_NAMES, "chat", "store-faults")
 
 

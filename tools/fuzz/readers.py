@@ -1,4 +1,6 @@
-"""Seeded fuzzing of the readers: predict sources, stories, scenes, model directories, flags.
+"""Seeded fuzzing of the readers: predict sources, stories, scenes, model directories (the
+scratch T5's here, the default MiniLM's in minilm_dirs.py), flags, store rows and pages
+(store_rows.py).
 
 Each reader gets inputs made from real seeds (the stories, the demo scenes, the embedded
 checkpoint's config) by random mutations: hostile characters, spans deleted or repeated,
@@ -27,6 +29,8 @@ from typing import Any, Callable
 import yaml
 
 from tools.fuzz.flags import fuzz_flags
+from tools.fuzz.minilm_dirs import fuzz_minilm_dirs
+from tools.fuzz.store_rows import fuzz_store_rows
 from tools.fuzz.mutations import HOSTILE_VALUES, dump_json, dump_yaml, mutate_bytes, mutate_data, mutate_text
 from tools.fuzz.tally import MAX_MESSAGE, FuzzTally, judge, judge_file
 
@@ -316,6 +320,8 @@ READERS: dict[str, Callable[..., FuzzTally]] = {
     "scenes": fuzz_scenes,
     "models": fuzz_model_dirs,
     "flags": fuzz_flags,
+    "minilm": fuzz_minilm_dirs,
+    "store": fuzz_store_rows,
 }
 
 

@@ -33,7 +33,7 @@ MAX_JSON_BYTES = 1 << 20  # a card or config is a few kB
 MAX_WEIGHTS_BYTES = 64 << 20  # the shipped decoder is 4.6 MB
 MAX_DECODER_PARAMETERS = 32_000_000  # what 64 MiB of fp16 holds
 
-__all__ = ["CARD_KIND", "load_decoder", "load_minilm_nlu", "is_minilm_dir", "save_model"]
+__all__ = ["CARD_KIND", "load_decoder", "read_checked", "load_minilm_nlu", "is_minilm_dir", "save_model"]
 
 
 def save_model(decoder: PointerDecoder, card: dict, out_dir: Path) -> None:
@@ -122,13 +122,20 @@ def _read_directory(model_dir: Path):
     return card, card_doc, config_doc
 
 
-def load_decoder(model_dir: Path) -> tuple[PointerDecoder, dict]:
-    """The decoder (fp32) and card of a model directory (raises CheckpointError)."""
+def read_checked(model_dir: Path) -> tuple[PointerConfig, dict[str, torch.Tensor], dict]:
+    """Everything a model directory holds, checked, before a decoder is built: its config,
+    weights (the card's sha256, the config's names and shapes) and card (CheckpointError)."""
     model_dir = Path(model_dir)
     card, card_doc, config_doc = _read_directory(model_dir)
     config = PointerConfig(**config_doc.model_dump())
     state = _read_weights(model_dir / WEIGHTS_FILE, card_doc.decoder.weights_sha256)
     _check_shapes(config, state, model_dir / WEIGHTS_FILE)
+    return config, state, card
+
+
+def load_decoder(model_dir: Path) -> tuple[PointerDecoder, dict]:
+    """The decoder (fp32) and card of a model directory (raises CheckpointError)."""
+    config, state, card = read_checked(model_dir)
     decoder = PointerDecoder(config)
     decoder.load_state_dict({k: v.float() for k, v in state.items()})
     return decoder.eval(), card
