@@ -139,3 +139,17 @@ def test_a_store_in_a_folder_without_write_access_is_listed(tmp_path, capsys):
         assert [line.split("\t")[0] for line in capsys.readouterr().out.splitlines()] == ["c", "b", "a"]
     finally:
         folder.chmod(stat.S_IRWXU)
+
+
+def test_bytes_that_are_not_utf8_in_a_row_are_named_and_the_others_listed(tmp_path, capsys):
+    path = _store(tmp_path / "s.db")
+    with sqlite3.connect(str(path)) as db:
+        db.execute("UPDATE conversations SET original_query = CAST(x'6869ff' AS TEXT), "
+                   "data = CAST(x'7b91' AS TEXT) WHERE id = 'a'")
+    db.close()
+    assert main(["conversations", "list", "--store", str(path)]) == 1
+    out, err = capsys.readouterr()
+    assert [line.split("\t")[0] for line in out.splitlines()] == ["c", "b"]
+    assert "conversation 'a' cannot be read (original_query holds bytes that are not UTF-8" in err
+    with pytest.raises(StoreError, match="'a' cannot be read .its data holds bytes that are not UTF-8"):
+        ConversationStore(path).load("a")

@@ -31,7 +31,7 @@ from typing import Any
 from urllib.parse import quote
 
 from dialog_agent.dialog.state import ConversationState
-from dialog_agent.dialog.store_rows import listed_row_problem, version_problem
+from dialog_agent.dialog.store_rows import is_utf8, listed_row_problem, version_problem
 
 MEMORY = ":memory:"  # the path of an in-memory store (`ConversationStore(None)`)
 SCHEMA_VERSION = 2  # 1: no version column (still read, and upgraded on open)
@@ -92,6 +92,18 @@ class PartialExport(ValueError):
         self.problems = problems
 
 
+def _one_line(error: BaseException) -> str:
+    """SQLite quotes a damaged schema's SQL in its message: one line, cut."""
+    text = " ".join(str(error).split())
+    return text if len(text) <= 160 else text[:160] + "..."
+
+
+def _text(data: bytes) -> str:
+    """TEXT as str; bytes that are not UTF-8 (only a damaged file has them) become lone
+    surrogates, which the row checks report (`store_rows.is_utf8`)."""
+    return data.decode("utf-8", "surrogateescape")
+
+
 def _is_locked(error: sqlite3.Error) -> bool:
     code = getattr(error, "sqlite_errorcode", None)
     if code is not None:
@@ -137,7 +149,8 @@ class ConversationStore:
             self._db = sqlite3.connect(target, timeout=self.busy_timeout_s, uri=uri,
                                        isolation_level=None, check_same_thread=False)
         except sqlite3.Error as error:
-            raise StoreError(f"{self.path}: cannot open the store ({error})", BROKEN) from None
+            raise StoreError(f"{self.path}: cannot open the store ({_one_line(error)})", BROKEN) from None
+        self._db.text_factory = _text  # a damaged page may hold bytes that are not UTF-8
 
     def _connect_and_open(self) -> None:
         """Open read-write, or read-only; a WAL store in a folder without write access
@@ -169,8 +182,11 @@ class ConversationStore:
 
     # ----------------------------------------------------------------- opening
 
-    def _fail(self, error: sqlite3.Error, doing: str) -> StoreError:
+    def _fail(self, error: sqlite3.Error | UnicodeDecodeError, doing: str) -> StoreError:
         """The one-line StoreError for an sqlite error met while `doing` something."""
+        if isinstance(error, UnicodeDecodeError):  # SQLite quoted a damaged schema's bytes
+            return StoreError(f"{self.path}: not a conversation store, or a damaged one (bytes "
+                              f"that are not UTF-8 while {doing})", BROKEN)
         if _is_locked(error):
             return StoreError(
                 f"{self.path}: the store is locked by another program (waited "
@@ -178,8 +194,8 @@ class ConversationStore:
         if isinstance(error, sqlite3.DatabaseError) and (
                 "not a database" in str(error) or "malformed" in str(error)):
             return StoreError(f"{self.path}: not a conversation store, or a damaged one "
-                              f"({error})", BROKEN)
-        return StoreError(f"{self.path}: store error while {doing} ({error})", BROKEN)
+                              f"({_one_line(error)})", BROKEN)
+        return StoreError(f"{self.path}: store error while {doing} ({_one_line(error)})", BROKEN)
 
     def _open(self) -> None:
         """Check the schema (create it in an empty file, upgrade version 1), turn on WAL."""
@@ -187,7 +203,7 @@ class ConversationStore:
             tables = [row[0] for row in self._db.execute(
                 "SELECT name FROM sqlite_master WHERE type = 'table'")]
             user_version = self._db.execute("PRAGMA user_version").fetchone()[0]
-        except sqlite3.Error as error:
+        except (sqlite3.Error, UnicodeDecodeError) as error:
             raise self._fail(error, "opening it") from None
         if user_version > SCHEMA_VERSION:
             raise StoreError(f"{self.path}: written by a newer dialog-agent (store schema "
@@ -214,7 +230,7 @@ class ConversationStore:
             if "version" not in columns:  # a schema-1 store: add the row versions
                 self._write(f"ALTER TABLE {TABLE} ADD COLUMN version INTEGER NOT NULL "
                             "DEFAULT 0", f"PRAGMA user_version = {SCHEMA_VERSION}")
-        except sqlite3.Error as error:
+        except (sqlite3.Error, UnicodeDecodeError) as error:
             raise self._fail(error, "opening it") from None
 
     def _open_read_only(self, tables: list[str]) -> None:
@@ -224,7 +240,7 @@ class ConversationStore:
             return
         try:
             columns = {row[1] for row in self._db.execute(f"PRAGMA table_info({TABLE})")}
-        except sqlite3.Error as error:
+        except (sqlite3.Error, UnicodeDecodeError) as error:
             raise self._fail(error, "opening it") from None
         missing = [c for c in COLUMNS if c not in columns and c != "version"]
         if missing:
@@ -291,7 +307,7 @@ class ConversationStore:
                 self._db.execute("COMMIT")
             except BaseException as error:
                 self._rollback()
-                if isinstance(error, sqlite3.Error):
+                if isinstance(error, (sqlite3.Error, UnicodeDecodeError)):
                     raise self._fail(error, "saving") from None
                 raise
             self._versions[cid] = version
@@ -307,7 +323,7 @@ class ConversationStore:
             try:
                 cursor = self._db.execute(f"DELETE FROM {TABLE} WHERE id = ?",
                                           (conversation_id,))
-            except sqlite3.Error as error:
+            except (sqlite3.Error, UnicodeDecodeError) as error:
                 raise self._fail(error, "deleting") from None
             self._versions.pop(conversation_id, None)
             return cursor.rowcount > 0
@@ -318,12 +334,8 @@ class ConversationStore:
         with self._lock:
             try:
                 return self._db.execute(sql, args).fetchall()
-            except sqlite3.Error as error:
+            except (sqlite3.Error, UnicodeDecodeError) as error:
                 raise self._fail(error, doing) from None
-            except UnicodeDecodeError as error:  # text SQLite hands over is not UTF-8
-                raise StoreError(f"{self.path}: a damaged store: text that is not UTF-8 "
-                                 f"(byte 0x{error.object[error.start]:02x}) while {doing}",
-                                 BROKEN) from None
 
     def load(self, conversation_id: str) -> ConversationState | None:
         """The stored conversation, or None when the id is not in the store. Raises
@@ -449,9 +461,12 @@ def conflict_message(path: Path | str, cid: str, expected: int | None, found: in
 
 def decode_conversation(path: Path | str, cid: str, data: Any) -> ConversationState:
     """A stored row's JSON as a conversation; StoreError (UNREADABLE) when it is broken."""
+    if isinstance(data, str) and not is_utf8(data):
+        raise StoreError(f"{path}: conversation {cid!r} cannot be read (its data holds bytes "
+                         "that are not UTF-8: a damaged row)", UNREADABLE)
     try:
         conversation = ConversationState.from_dict(json.loads(data))
-    except (ValueError, KeyError, TypeError, AttributeError, RecursionError) as error:
+    except (ValueError, KeyError, TypeError, AttributeError, RecursionError, OverflowError) as error:
         reason = str(error).splitlines()[0][:80] if str(error) else type(error).__name__
         raise StoreError(f"{path}: conversation {cid!r} cannot be read ({reason})",
                          UNREADABLE) from None

@@ -29,11 +29,23 @@ def version_problem(version: Any) -> str | None:
     return None
 
 
+def is_utf8(text: str) -> bool:
+    """False when `text` holds the lone surrogates that stand for bytes that were not UTF-8."""
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        return False
+    return True
+
+
 def listed_row_problem(cid: Any, state: Any, query: Any, updated_at: Any, version: Any,
                        turns: Any) -> str | None:
     """Why a row cannot be listed (the first bad column), or None when every column fits."""
     if not isinstance(cid, str):
         return f"id is {_shown(cid)}, not text"
+    for name, value in (("id", cid), ("state", state), ("original_query", query)):
+        if isinstance(value, str) and not is_utf8(value):
+            return f"{name} holds bytes that are not UTF-8 (a damaged row)"
     if state not in _STATES:
         return f"state is {_shown(state)}, not one of {', '.join(sorted(_STATES))}"
     if query is not None and not isinstance(query, str):
