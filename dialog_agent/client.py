@@ -4,6 +4,7 @@
         cid = client.start(scene="kitchen_table")
         client.perceive(cid, pointed=[3, 4])
         reply = client.say(cid, "bring me that")       # {"kind": "question", ...}
+        reply = client.say_audio(cid, wav_bytes)        # the same, spoken: + {"heard": ...}
         for event in client.events(cid):                # WebSocket: every event, in order
             ...
 
@@ -61,6 +62,12 @@ class DialogClient:
         """One utterance; the reply {"kind", "text", "state", "call"}."""
         return self._call("POST", f"/conversations/{conversation_id}/messages", {"text": text})
 
+    def say_audio(self, conversation_id: str, wav_bytes: bytes) -> dict[str, Any]:
+        """One utterance as a WAV recording; the reply to what was heard, with `heard` (the
+        words; "" and `kind` "not_caught" when nothing was heard)."""
+        return self._call("POST", f"/conversations/{conversation_id}/audio",
+                          content=wav_bytes, headers={"Content-Type": "audio/wav"})
+
     def events(self, conversation_id: str) -> "EventStream":
         """The conversation's events from now on (WebSocket), connected before this returns,
         so nothing said afterwards is missed. Iterate it (blocks); it ends when the
@@ -82,9 +89,13 @@ class DialogClient:
     def health(self) -> dict[str, Any]:
         return self._call("GET", "/health")
 
-    def _call(self, method: str, path: str, body: Any = None) -> Any:
+    def _call(self, method: str, path: str, body: Any = None, *, content: bytes | None = None,
+              headers: dict[str, str] | None = None) -> Any:
         try:
-            response = self._http.request(method, path, json=body)
+            if content is not None:
+                response = self._http.request(method, path, content=content, headers=headers)
+            else:
+                response = self._http.request(method, path, json=body)
         except httpx.HTTPError as error:
             raise DialogClientError(0, f"{self.base_url}{path}: {error}") from None
         if response.status_code >= 400:

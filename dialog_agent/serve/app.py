@@ -11,7 +11,7 @@ import asyncio
 import re
 from typing import Annotated, Any
 
-from fastapi import FastAPI, Path, Response, WebSocket
+from fastapi import FastAPI, Path, Request, Response, WebSocket
 from fastapi.middleware.cors import CORSMiddleware
 from starlette.concurrency import run_in_threadpool
 
@@ -19,6 +19,7 @@ from dialog_agent import __version__
 from dialog_agent.serve import errors
 from dialog_agent.serve.conversations import ConversationService, ManagerFactory, Store
 from dialog_agent.serve.events import EventHub
+from dialog_agent.serve.listening import SharedRecognizer
 from dialog_agent.serve.replies import public, rasa_out, reply_out
 from dialog_agent.serve.schemas import (
     ConversationList,
@@ -27,6 +28,7 @@ from dialog_agent.serve.schemas import (
     CreatedOut,
     ErrorOut,
     HealthOut,
+    HeardOut,
     MessageIn,
     NewConversation,
     PerceptionIn,
@@ -37,17 +39,23 @@ from dialog_agent.serve.schemas import (
     VersionOut,
 )
 from dialog_agent.serve.security import BodyLimitMiddleware, TokenMiddleware
-from dialog_agent.serve.settings import CONVERSATION_ID_PATTERN, ServeSettings
+from dialog_agent.serve.settings import AUDIO_TYPES, CONVERSATION_ID_PATTERN, ServeSettings
 from dialog_agent.dialog.transcript import transcript
 
 Cid = Annotated[str, Path(pattern=CONVERSATION_ID_PATTERN, description="conversation id")]
 _ERRORS: dict[int | str, dict[str, Any]] = {
     code: {"model": ErrorOut} for code in (401, 404, 409, 413, 422, 500)}
+_WAV_BODY = {"requestBody": {"required": True, "content": {
+    "audio/wav": {"schema": {"type": "string", "format": "binary"}}}}}
+NOT_CAUGHT = "not_caught"  # the reply kind of a recording in which nothing was heard
 
 
 def create_app(make_manager: ManagerFactory, store: Store,
-               settings: ServeSettings | None = None) -> FastAPI:
-    """The service app. `store` stays the caller's to close."""
+               settings: ServeSettings | None = None,
+               recognizer: SharedRecognizer | None = None) -> FastAPI:
+    """The service app. `store` stays the caller's to close. `recognizer` hears the
+    recordings sent to `/conversations/{id}/audio` (default: pocketsphinx with the domain
+    model, loaded on the first recording)."""
     settings = settings or ServeSettings()
     hub = EventHub()
     service = ConversationService(make_manager, store, settings, hub)
@@ -56,12 +64,14 @@ def create_app(make_manager: ManagerFactory, store: Store,
     app.state.service = service
     errors.install(app)
     _routes(app, service)
+    _audio_route(app, service, recognizer or SharedRecognizer())
     _websocket(app, service)
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=list(settings.cors_origins),
                            allow_methods=["GET", "POST", "DELETE"],
                            allow_headers=["Authorization", "Content-Type"])
-    app.add_middleware(BodyLimitMiddleware, limit=settings.max_body_bytes)
+    app.add_middleware(BodyLimitMiddleware, limit=settings.max_body_bytes,
+                       audio_limit=settings.max_audio_bytes)
     if settings.token:
         app.add_middleware(TokenMiddleware, token=settings.token)
     return app
@@ -120,6 +130,33 @@ def _routes(app: FastAPI, service: ConversationService) -> None:
     def version() -> VersionOut:
         return VersionOut(version=__version__, model=settings.model_name,
                           store=settings.store_name)
+
+
+def _audio_route(app: FastAPI, service: ConversationService,
+                 recognizer: SharedRecognizer) -> None:
+    from fastapi import HTTPException
+
+    def hear_and_answer(cid: str, wav: bytes) -> HeardOut:
+        conv, _ = service.show(cid)  # 404 before any decoding; the labels in view
+        labels = [*conv.gesture.labels, *conv.cache.labels]
+        heard = recognizer.hear(wav, labels, service.settings.max_audio_seconds).text
+        if not heard:  # never an empty request to the NLU
+            import prompts
+
+            return HeardOut(kind=NOT_CAUGHT, text=prompts.sentence("speech", "not_caught"),
+                            state=conv.state.value, heard="")
+        return HeardOut(**reply_out(service.say(cid, heard)).model_dump(), heard=heard)
+
+    @app.post("/conversations/{cid}/audio", response_model=HeardOut, openapi_extra=_WAV_BODY,
+              responses={415: {"model": ErrorOut}, 503: {"model": ErrorOut}})
+    async def say_audio(cid: Cid, request: Request) -> HeardOut:
+        """One utterance as a WAV recording (any rate, channels, PCM or float): heard, then
+        answered like a typed message."""
+        kind = request.headers.get("content-type", "").split(";")[0].strip().lower()
+        if kind not in AUDIO_TYPES:
+            raise HTTPException(415, f"Content-Type: expected audio/wav, got {kind or 'none'}")
+        wav = await request.body()
+        return await run_in_threadpool(hear_and_answer, cid, wav)
 
 
 def _websocket(app: FastAPI, service: ConversationService) -> None:

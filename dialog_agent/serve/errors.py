@@ -16,6 +16,7 @@ from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException
 
 from dialog_agent.serve.conversations import BadField, Exists, NotFound
+from dialog_agent.serve.listening import BadRecording, NoRecognizer
 from dialog_agent.serve.locks import ConversationBusy
 from dialog_agent.dialog.store import CONFLICT, LOCKED, StoreError
 
@@ -72,6 +73,14 @@ def install(app: FastAPI) -> None:
     @app.exception_handler(BadField)
     async def bad_field(request: Request, error: BadField) -> JSONResponse:
         return _error(422, str(error))
+
+    @app.exception_handler(BadRecording)
+    async def bad_recording(request: Request, error: BadRecording) -> JSONResponse:
+        return _error(422, str(error))
+
+    @app.exception_handler(NoRecognizer)
+    async def no_recognizer(request: Request, error: NoRecognizer) -> JSONResponse:
+        return _error(503, str(error))
 
     @app.exception_handler(NotFound)
     async def not_found(request: Request, error: NotFound) -> JSONResponse:

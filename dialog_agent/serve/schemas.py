@@ -125,6 +125,14 @@ class ReplyOut(BaseModel):
     candidate: ObjectOut | None = None
 
 
+class HeardOut(ReplyOut):
+    """The reply to a recording: what the robot heard (`heard`) and its answer to that, as
+    to a typed message. Nothing heard: `kind` "not_caught", the "Sorry, I did not catch
+    that." prompt as `text`, `heard` "", and the conversation unchanged."""
+
+    heard: str
+
+
 class PerceptionOut(BaseModel):
     """The conversation's state after a perception update; `reply` when the gesture answered
     an open question, else `note` may say why it did not."""

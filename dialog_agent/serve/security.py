@@ -68,24 +68,33 @@ class TokenMiddleware:
         await _answer(send, 401, message, [(b"www-authenticate", b"Bearer")])
 
 
-class BodyLimitMiddleware:
-    """413 for a body over `limit` bytes, by its Content-Length or as it streams in."""
+AUDIO_PATH_SUFFIX = "/audio"  # the one route whose body is a recording, not JSON
 
-    def __init__(self, app: ASGIApp, limit: int) -> None:
+
+class BodyLimitMiddleware:
+    """413 for a body over `limit` bytes (`audio_limit` for a recording sent to an
+    `.../audio` route), by its Content-Length or as it streams in."""
+
+    def __init__(self, app: ASGIApp, limit: int, audio_limit: int | None = None) -> None:
         self.app = app
         self.limit = limit
+        self.audio_limit = limit if audio_limit is None else audio_limit
+
+    def limit_for(self, path: str) -> int:
+        return self.audio_limit if path.endswith(AUDIO_PATH_SUFFIX) else self.limit
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
-        too_big = f"request body over {self.limit} bytes"
+        limit = self.limit_for(str(scope.get("path", "")))
+        too_big = f"request body over {limit} bytes"
         length = dict(scope.get("headers") or ()).get(b"content-length")
         if length is not None:
             try:
                 declared = int(length)
             except ValueError:
                 return await _answer(send, 400, "Content-Length is not a number")
-            if declared > self.limit:
+            if declared > limit:
                 return await _answer(send, 413, too_big)
         # Read the (small) body here, so an oversized one is refused before any parsing.
         chunks, seen = [], 0
@@ -95,7 +104,7 @@ class BodyLimitMiddleware:
                 return
             chunk = message.get("body", b"")
             seen += len(chunk)
-            if seen > self.limit:
+            if seen > limit:
                 return await _answer(send, 413, too_big)
             chunks.append(chunk)
             if not message.get("more_body", False):

@@ -9,6 +9,9 @@ TOKEN_ENV = "DIALOG_AGENT_TOKEN"
 LOOPBACK_HOSTS = frozenset({"127.0.0.1", "::1", "localhost"})
 
 MAX_BODY_BYTES = 64 * 1024  # a perception update of a few hundred objects fits easily
+MAX_AUDIO_BYTES = 4 * 1024 * 1024  # a WAV for one message: 2 min at 16 kHz mono, 20 s at 48 kHz stereo
+MAX_AUDIO_SECONDS = 30.0  # one spoken command; longer is not one utterance
+AUDIO_TYPES = frozenset({"audio/wav", "audio/x-wav", "audio/wave", "audio/vnd.wave"})
 MAX_TEXT_CHARS = 1_000  # one spoken command; a longer "utterance" is a client bug
 MAX_OBJECTS = 256
 MAX_ATTRIBUTES = 16
@@ -27,6 +30,8 @@ class ServeSettings:
     """
 
     max_body_bytes: int = MAX_BODY_BYTES
+    max_audio_bytes: int = MAX_AUDIO_BYTES
+    max_audio_seconds: float = MAX_AUDIO_SECONDS
     lock_timeout_s: float = 5.0
     conflict_retries: int = 5
     token: str | None = None

@@ -1,0 +1,90 @@
+"""Speech in for the service: a recording sent for a message is decoded, transcribed with
+the words of the conversation's objects, and then handled exactly like a typed message.
+
+Why one shared recognizer behind a lock: a pocketsphinx decoder holds the state of one
+utterance at a time and is not safe to call from two threads, while loading it (the domain
+language model, built once and cached) takes seconds to a minute. So the server loads it
+on the first recording, not at start (a robot that never sends audio never pays for it),
+and decodes one recording at a time; a decode is a fraction of the audio's length, so
+the queue stays short for a few robots. Labels added for one conversation stay known to
+the decoder (its dictionary only grows), which is harmless: a word the language model
+gives no context still needs the audio to match it.
+"""
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass
+from typing import Callable, Iterable, Protocol
+
+from dialog_agent.speech.audio import Audio, decode_wav
+from dialog_agent.speech.errors import SpeechError, SpeechUnavailable
+
+
+class Transcribing(Protocol):
+    """What the service needs of a recognizer (`dialog_agent.speech.asr.Recognizer`)."""
+
+    def add_labels(self, labels: Iterable[str]) -> list[str]: ...
+    def transcribe(self, audio: Audio) -> "Heard": ...
+
+
+class Heard(Protocol):
+    text: str
+
+
+class BadRecording(ValueError):
+    """The body is not a usable recording (422), or too long for one utterance."""
+
+
+class NoRecognizer(RuntimeError):
+    """Speech recognition cannot run on this server (503): pocketsphinx is missing."""
+
+
+@dataclass(frozen=True)
+class Hearing:
+    """What one recording gave: the words ("" when nothing was heard)."""
+
+    text: str
+
+
+def _default_recognizer() -> Transcribing:
+    import logging
+
+    from dialog_agent.speech.asr import Recognizer
+
+    log = logging.getLogger("dialog_agent.serve")
+    return Recognizer(announce=lambda: log.warning(
+        "building the speech language model (once, about a minute)"))
+
+
+class SharedRecognizer:
+    """One recognizer per server, made on first use by `make`, called by one thread at a time."""
+
+    def __init__(self, make: Callable[[], Transcribing] = _default_recognizer) -> None:
+        self._make = make
+        self._recognizer: Transcribing | None = None
+        self._lock = threading.Lock()
+
+    def hear(self, wav: bytes, labels: Iterable[str], max_seconds: float) -> Hearing:
+        """The words of the WAV in `wav`, the words of `labels` added first.
+        BadRecording (one line) for a body that is not a WAV or is too long;
+        NoRecognizer when recognition is not installed."""
+        try:
+            audio = decode_wav(wav, "body")
+        except SpeechError as error:
+            raise BadRecording(str(error)) from None
+        if audio.seconds > max_seconds:
+            raise BadRecording(f"body: {audio.seconds:.1f} s of audio; one message is at most "
+                               f"{max_seconds:g} s")
+        with self._lock:
+            recognizer = self._loaded()
+            recognizer.add_labels(labels)
+            return Hearing(recognizer.transcribe(audio).text)
+
+    def _loaded(self) -> Transcribing:
+        if self._recognizer is None:
+            try:
+                self._recognizer = self._make()
+            except SpeechUnavailable as error:
+                raise NoRecognizer(f"speech recognition is not available on this server "
+                                   f"({error})") from None
+        return self._recognizer
