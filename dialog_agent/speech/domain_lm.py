@@ -23,7 +23,7 @@ from dialog_agent.labels import COCO_LABELS
 # validation narrations (seed 1, en-us+klatt) 65,716 gave 12.7% WER, 20,000 15.8%.
 CORPUS_SIZE = 65_716
 CORPUS_SEED = 0
-FORMAT_VERSION = "3"  # bump when the corpus or the files change
+FORMAT_VERSION = "2"  # bump when the corpus or the files change
 ARPA_FILE, DICT_FILE, META_FILE = "domain.arpa", "domain.dict", "meta.json"
 WORD = re.compile(r"[a-z]+(?:'[a-z]+)?")
 
@@ -99,10 +99,9 @@ def _language_words() -> set[str]:
 def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str]) -> list[str]:
     """One line of words per request; a request with a word that is neither in the CMU
     dictionary nor a real word (a typo of the generator's noise) is left out. Then the
-    answers to the robot's questions (answers.py), every COCO label once, and requests
-    about each label (label_requests.py), so each can be recognized in a request."""
+    answers to the robot's questions (answers.py) and every COCO label once, so each can
+    be recognized."""
     from dialog_agent.speech.answers import answer_lines
-    from dialog_agent.speech.label_requests import label_request_lines
 
     lines = []
     for utterance in utterances:
@@ -111,7 +110,6 @@ def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str]) -> 
             lines.append(" ".join(words))
     lines += [" ".join(words_of(line)) for line in answer_lines()]
     lines += [" ".join(words_of(label)) for label in COCO_LABELS]
-    lines += [" ".join(words_of(line)) for line in label_request_lines()]
     return lines
 
 
