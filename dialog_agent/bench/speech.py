@@ -27,7 +27,9 @@ from dialog_agent.bench.support import BenchError, script_main
 from dialog_agent.paths import MODEL_HELP
 
 HUMAN_REQUESTS = Path(__file__).resolve().parents[2] / "testsets" / "human_requests.jsonl"
-VOICES = ("en-us+klatt", "en-us+f2")  # two synthesisers (klatt; the default formant one) and voices
+# The two voices heard best of ten on 100 requests generated from the validation
+# narrations at 140 and 180 words/min (docs/speech.md): 13.2% and 13.5% WER, clean.
+VOICES = ("en-us+klatt3", "en-us+klatt4")
 SPEEDS = (140, 180)  # words per minute; eSpeak's default is 175
 NOISE_DB = (None, 20.0, 10.0)  # SNR of white noise over the speech; None: clean
 
