@@ -11,7 +11,7 @@ import asyncio
 import re
 from typing import Annotated, Any
 
-from fastapi import FastAPI, Path, Request, Response, WebSocket
+from fastapi import FastAPI, HTTPException, Path, Request, Response, WebSocket
 from fastapi.middleware.cors import CORSMiddleware
 from starlette.concurrency import run_in_threadpool
 
@@ -134,8 +134,6 @@ def _routes(app: FastAPI, service: ConversationService) -> None:
 
 def _audio_route(app: FastAPI, service: ConversationService,
                  recognizer: SharedRecognizer) -> None:
-    from fastapi import HTTPException
-
     def hear_and_answer(cid: str, wav: bytes) -> HeardOut:
         conv, _ = service.show(cid)  # 404 before any decoding; the labels in view
         labels = [*conv.gesture.labels, *conv.cache.labels]
@@ -154,7 +152,7 @@ def _audio_route(app: FastAPI, service: ConversationService,
         answered like a typed message."""
         kind = request.headers.get("content-type", "").split(";")[0].strip().lower()
         if kind not in AUDIO_TYPES:
-            raise HTTPException(415, f"Content-Type: expected audio/wav, got {kind or 'none'}")
+            raise HTTPException(415, f"Content-Type: expected audio/wav, got {kind[:60] or 'none'}")
         wav = await request.body()
         return await run_in_threadpool(hear_and_answer, cid, wav)
 
