@@ -88,7 +88,7 @@ def test_nothing_heard_is_not_caught_and_never_reaches_the_nlu(client, nlu):
     reply = _json(client.post("/conversations/r2/audio", content=silence, headers=WAV))
     assert reply == {"kind": "not_caught", "text": "Sorry, I did not catch that.",
                      "state": "awaiting_clarification", "call": None, "candidate": None,
-                     "heard": ""}
+                     "calls": [], "note": None, "heard": ""}
     assert len(nlu.calls) == calls
     assert len(_json(client.get("/conversations/r2"))["turns"]) == turns
 
