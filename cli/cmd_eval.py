@@ -8,6 +8,7 @@ import json
 from cli.errors import CliError
 from cli.progress import Progress, add_progress_option, status, wanted
 from dialog_agent.flag_ranges import BEAMS, count, threads
+from dialog_agent.nlu.precision import add_precision_flag
 from dialog_agent.paths import MODEL_HELP, model_name
 
 
@@ -33,6 +34,7 @@ def register(subparsers) -> None:
     parser.add_argument("--no-fit-checks", action="store_true",
                         help="take the best hypothesis that parses, without the fit re-ranking and "
                         "whole-phrase mending (dialog_agent/nlu/consistency.py): to measure what they add")
+    add_precision_flag(parser)
     add_progress_option(parser)
     parser.set_defaults(func=run)
 
@@ -63,7 +65,7 @@ def run(args) -> int:
 
     try:
         with status(f"loading the NLU model ({model_name(args.model)})...", show):
-            nlu = load_nlu(args.model)
+            nlu = load_nlu(args.model, args.encoder_precision)
         data = load_eval_set(args.data, source=args.source, target=args.target, split=args.split,
                              limit=args.limit)
         if args.no_fit_checks:

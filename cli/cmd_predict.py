@@ -11,6 +11,7 @@ import sys
 
 from cli.errors import CliError
 from dialog_agent.flag_ranges import BEAMS, threads
+from dialog_agent.nlu.precision import add_precision_flag
 from dialog_agent.nlu_io import MAX_SOURCE_CHARS, excerpt
 from dialog_agent.paths import MODEL_HELP
 
@@ -25,6 +26,7 @@ def register(subparsers) -> None:
     parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
     parser.add_argument("--beams", type=BEAMS, default=4, help="beam size (1 = greedy)")
     parser.add_argument("--threads", type=threads(), default=2, help="torch CPU threads")
+    add_precision_flag(parser)
     parser.set_defaults(func=run)
 
 
@@ -80,7 +82,7 @@ def run(args) -> int:
 
     torch.set_num_threads(args.threads)
     try:
-        nlu = load_nlu(args.model)
+        nlu = load_nlu(args.model, args.encoder_precision)
     except CheckpointError as error:
         raise CliError(str(error)) from None
     failures = 0

@@ -14,6 +14,8 @@ from dataclasses import dataclass
 import torch
 import torch.nn.functional as F
 
+from dialog_agent.nlu.minilm.dense import Dense
+
 
 class BertWeightsError(ValueError):
     """A config or state dict that is not the BERT variant this forward pass computes."""
@@ -90,12 +92,13 @@ def checked_state(state: dict[str, torch.Tensor], shape: BertShape) -> dict[str,
 class PlainBert:
     """The forward pass on transposed weights (see module doc)."""
 
-    def __init__(self, state: dict[str, torch.Tensor], shape: BertShape) -> None:
-        """`state` as `checked_state` returns it."""
+    def __init__(self, state: dict[str, torch.Tensor], shape: BertShape, precision: str = "fp32") -> None:
+        """`state` as `checked_state` returns it; `precision` of the linear layers (`dense.PRECISIONS`)."""
         self.parameter_count = sum(value.numel() for value in state.values())
+        self.precision = precision
 
-        def t(name: str) -> tuple[torch.Tensor, torch.Tensor]:
-            return state[name + ".weight"].t().contiguous(), state[name + ".bias"]
+        def t(name: str) -> Dense:
+            return Dense(state[name + ".weight"].t().contiguous(), state[name + ".bias"], precision)
 
         def norm(name: str) -> tuple[torch.Tensor, torch.Tensor]:
             return state[name + ".weight"], state[name + ".bias"]
@@ -109,9 +112,10 @@ class PlainBert:
         self.layers = []
         for i in range(shape.layers):
             p = f"encoder.layer.{i}."
-            q, k, v = t(p + "attention.self.query"), t(p + "attention.self.key"), t(p + "attention.self.value")
+            q, k, v = (state[p + f"attention.self.{name}.weight"].t() for name in ("query", "key", "value"))
+            bias = torch.cat([state[p + f"attention.self.{name}.bias"] for name in ("query", "key", "value")])
             self.layers.append({
-                "qkv": (torch.cat([q[0], k[0], v[0]], dim=1), torch.cat([q[1], k[1], v[1]])),
+                "qkv": Dense(torch.cat([q, k, v], dim=1).contiguous(), bias, precision),
                 "out": t(p + "attention.output.dense"), "norm1": norm(p + "attention.output.LayerNorm"),
                 "ff1": t(p + "intermediate.dense"), "ff2": t(p + "output.dense"),
                 "norm2": norm(p + "output.LayerNorm"),
@@ -129,11 +133,11 @@ class PlainBert:
         hidden = [x]
         dk = d // self.heads
         for w in self.layers[:depth]:
-            qkv = torch.matmul(x, w["qkv"][0]) + w["qkv"][1]
+            qkv = w["qkv"](x)
             q, k, v = qkv.view(n, length, 3, self.heads, dk).permute(2, 0, 3, 1, 4).unbind(0)
             attn = F.scaled_dot_product_attention(q, k, v, attn_mask=bias).transpose(1, 2).reshape(n, length, d)
-            x = F.layer_norm(x + torch.matmul(attn, w["out"][0]) + w["out"][1], (d,), *w["norm1"], self.eps)
-            h = F.gelu(torch.matmul(x, w["ff1"][0]) + w["ff1"][1])
-            x = F.layer_norm(x + torch.matmul(h, w["ff2"][0]) + w["ff2"][1], (d,), *w["norm2"], self.eps)
+            x = F.layer_norm(w["out"](attn, x), (d,), *w["norm1"], self.eps)
+            h = F.gelu(w["ff1"](x))
+            x = F.layer_norm(w["ff2"](h, x), (d,), *w["norm2"], self.eps)
             hidden.append(x)
         return hidden

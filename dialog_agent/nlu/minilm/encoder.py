@@ -90,9 +90,10 @@ def load_tokenizer(path: Path):
     return tokenizer
 
 
-def load_bert(files: EncoderFiles) -> PlainBert:
-    """The verified encoder, fp32, straight from the safetensors file into the plain forward
-    pass (no `transformers`; raises EncoderError)."""
+def load_bert(files: EncoderFiles, precision: str = "fp32") -> PlainBert:
+    """The verified encoder, straight from the safetensors file into the plain forward pass
+    (no `transformers`), its linear layers in `precision` (`dense.PRECISIONS`; the weights
+    are fp32); raises EncoderError."""
     from safetensors import SafetensorError
     from safetensors.torch import load_file
 
@@ -112,7 +113,7 @@ def load_bert(files: EncoderFiles) -> PlainBert:
     except (SafetensorError, OSError) as error:
         raise EncoderError(f"{files.weights}: unreadable safetensors ({error})") from None
     try:
-        return PlainBert(checked_state(state, shape), shape)
+        return PlainBert(checked_state(state, shape), shape, precision)
     except BertWeightsError as error:
         raise EncoderError(f"{files.weights}: {error} ({files.config})") from None
 
@@ -141,9 +142,10 @@ class MiniLmEncoder:
         self.layers = layers
 
     @classmethod
-    def from_files(cls, files: EncoderFiles | None = None, layers: tuple[int, ...] = (-1,)) -> "MiniLmEncoder":
+    def from_files(cls, files: EncoderFiles | None = None, layers: tuple[int, ...] = (-1,),
+                   precision: str = "fp32") -> "MiniLmEncoder":
         files = files or package_files()
-        return cls(load_bert(files), load_tokenizer(files.tokenizer), layers)
+        return cls(load_bert(files, precision), load_tokenizer(files.tokenizer), layers)
 
     @property
     def width(self) -> int:

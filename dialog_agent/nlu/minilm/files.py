@@ -12,6 +12,7 @@ from pathlib import Path
 import torch
 
 from dialog_agent.nlu.errors import CheckpointError
+from dialog_agent.nlu.precision import DEFAULT_ENCODER_PRECISION, PrecisionError, check_precision
 from dialog_agent.nlu.minilm.encoder import EncoderError, MiniLmEncoder
 from dialog_agent.nlu.minilm.model import MiniLmNLU
 from dialog_agent.nlu.minilm.pointer import PointerConfig, PointerDecoder
@@ -78,13 +79,26 @@ def load_decoder(model_dir: Path) -> tuple[PointerDecoder, dict]:
     return decoder.eval(), card
 
 
-def load_minilm_nlu(model_dir: Path, encoder: MiniLmEncoder | None = None) -> MiniLmNLU:
-    """A MiniLM NLU directory plus the verified encoder of the pinned wheel."""
+def encoder_precision(card: dict, precision: str | None = None) -> str:
+    """`precision` if given, else the card's `encoder_precision`, else the default (raises
+    CheckpointError for a name `dense.PRECISIONS` lacks)."""
+    chosen = precision if precision is not None else card.get("encoder_precision", DEFAULT_ENCODER_PRECISION)
+    try:
+        return check_precision(chosen)
+    except PrecisionError as error:
+        raise CheckpointError(f"encoder {error}") from None
+
+
+def load_minilm_nlu(model_dir: Path, encoder: MiniLmEncoder | None = None,
+                    precision: str | None = None) -> MiniLmNLU:
+    """A MiniLM NLU directory plus the verified encoder of the pinned wheel, its linear layers
+    in `precision` (None: `encoder_precision(card)`; ignored when `encoder` is given)."""
     decoder, card = load_decoder(model_dir)
     layers = tuple(card.get("encoder_layers", (-1,)))
     if encoder is None:
+        chosen = encoder_precision(card, precision)
         try:
-            encoder = MiniLmEncoder.from_files(layers=layers)
+            encoder = MiniLmEncoder.from_files(layers=layers, precision=chosen)
         except EncoderError as error:
             raise CheckpointError(str(error)) from None
     return MiniLmNLU(encoder, decoder, card)
