@@ -25,6 +25,11 @@ def _int8_packed(weight: torch.Tensor, bias: torch.Tensor):
     return torch.ops.quantized.linear_prepack(quantized, bias.contiguous())
 
 
+# The op's overload itself: calling `torch.ops.quantized.linear_dynamic` resolves it in Python
+# at every call (a tenth of the layer's time at one request's shapes).
+_LINEAR_DYNAMIC = torch.ops.quantized.linear_dynamic.default
+
+
 class Dense:
     """`x @ weight + bias` for x (..., in); `weight` is the (in, out) transpose of a Linear's."""
 
@@ -37,7 +42,7 @@ class Dense:
         """The layer's output, added to `residual` when given (fp32 sums in the order the plain
         forward pass always did: residual + product + bias, so its bits are unchanged)."""
         if self._packed is not None:
-            out = torch.ops.quantized.linear_dynamic(x, self._packed, False)
+            out = _LINEAR_DYNAMIC(x, self._packed, False)
             return out if residual is None else residual + out
         if residual is None:
             if x.dim() == 2:  # the decoder's rows: one fused call, as its fast step always did

@@ -190,18 +190,20 @@ class PointerDecoder(nn.Module):
         """tokens (N, T) in output-id space -> (N, T, d), positions from `start`."""
         fixed = self.config.fixed
         is_copy = tokens >= fixed
-        fixed_part = self.fixed_embed(tokens.clamp(max=fixed - 1))
+        fixed_part = F.embedding(tokens.clamp(max=fixed - 1), self.fixed_embed.weight)
         index = (tokens - fixed).clamp(min=0)
         copy_part = torch.gather(state["copy"], 1, index[..., None].expand(-1, -1, state["copy"].shape[-1]))
         x = torch.where(is_copy[..., None], copy_part, fixed_part)
         positions = torch.arange(start, start + tokens.shape[1], device=tokens.device)
-        return x + self.positions(positions)[None]
+        return x + F.embedding(positions, self.positions.weight)[None]
 
     def logits(self, h: torch.Tensor, state: dict) -> torch.Tensor:
         """(N, T, d) -> (N, T, fixed + L): fixed ids, then one score per encoder piece."""
-        h = self.final_norm(h)
-        fixed = self.fixed_head(h)
-        pointer = torch.matmul(self.pointer_q(h), state["keys"].transpose(1, 2)) / math.sqrt(h.shape[-1])
+        norm = self.final_norm  # functional calls: the modules' own ops, without their call overhead
+        h = F.layer_norm(h, norm.normalized_shape, norm.weight, norm.bias, norm.eps)
+        fixed = F.linear(h, self.fixed_head.weight, self.fixed_head.bias)
+        query = F.linear(h, self.pointer_q.weight, self.pointer_q.bias)
+        pointer = torch.matmul(query, state["keys"].transpose(1, 2)) / math.sqrt(h.shape[-1])
         pointer = pointer + state["pointer_bias"]
         return torch.cat([fixed, pointer], dim=-1)
 

@@ -14,12 +14,10 @@ def beam_search(decoder: PointerDecoder, features: torch.Tensor, mask: torch.Ten
     END), best first."""
     k = max(1, num_beams)
     batch = features.shape[0]
-    copyable = torch.zeros(mask.shape, dtype=torch.bool)
-    for row, rule in enumerate(rules):
-        for j in range(min(len(rule.view.spans), mask.shape[1])):
-            copyable[row, j] = rule.view.is_piece(j)
+    copyable = torch.tensor([[rule.view.is_piece(j) for j in range(mask.shape[1])] for rule in rules],
+                            dtype=torch.bool).view(mask.shape)
     state = decoder.expand(decoder.encode(features, mask, copyable), k)
-    width = decoder.config.fixed + features.shape[1]
+    width = decoder.config.fixed + features.shape[1]  # the output ids: fixed ones, then one per piece
     caches = [[] for _ in decoder.blocks]
     tokens = torch.full((batch * k,), START, dtype=torch.long)
     scores = torch.full((batch, k), NEG_INF)
