@@ -65,6 +65,10 @@ T5_LARGE = dict(d_model=1024, d_ff=4096, d_kv=64, num_heads=16, num_layers=24, n
                 vocab_size=32128)
 
 
+# Beam-4 p95 of t5-large over ours that the verdict asks for (issue 21: twice the 50x before).
+TARGET_RATIO = 100
+
+
 def _percentile(values: list[float], q: float) -> float:
     ordered = sorted(values)
     return ordered[min(len(ordered) - 1, int(round(q * (len(ordered) - 1))))]
@@ -222,7 +226,7 @@ def _verdict(rows: list, ours: dict, ours_beside: dict[str, float], with_large: 
         for name, _, numbers in rows[-2:]:
             ratio = numbers[4]["p95"] / ours_beside[name]
             verdict += (f"; {ratio:.0f}x faster than {name} at beam-4 p95 (ours {ours_beside[name] * 1e3:.1f} ms "
-                        f"beside it; {'meets' if ratio >= 50 else 'misses'} >= 50x)")
+                        f"beside it; {'meets' if ratio >= TARGET_RATIO else 'misses'} >= {TARGET_RATIO}x)")
     return verdict
 
 

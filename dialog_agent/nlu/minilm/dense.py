@@ -35,8 +35,9 @@ class Dense:
 
     def __init__(self, weight: torch.Tensor, bias: torch.Tensor, precision: str = "fp32") -> None:
         self.precision = check_precision(precision)
-        self.weight, self.bias = weight, bias
         self._packed = _int8_packed(weight.t(), bias) if precision == "int8" else None
+        # int8 keeps only the packed copy: the fp32 one would be 4x its memory, unused
+        self.weight, self.bias = (weight, bias) if self._packed is None else (None, None)
 
     def __call__(self, x: torch.Tensor, residual: torch.Tensor | None = None) -> torch.Tensor:
         """The layer's output, added to `residual` when given (fp32 sums in the order the plain

@@ -102,16 +102,17 @@ def _t(linear: nn.Linear) -> tuple[torch.Tensor, torch.Tensor]:
 
 
 def _fast_block_step(block: _Block, w: dict, x: torch.Tensor, memory_kv, memory_mask, cache: list) -> torch.Tensor:
-    """`_Block.forward` for one position in eval mode, on (N, d) rows, without module calls."""
+    """`_Block.forward` for one position in eval mode, on (N, d) rows, without module calls.
+    `cache`: [keys and values of the earlier positions] (its own layout), extended in place."""
     n, d = x.shape
     heads, dk = block.heads, d // block.heads
     h = F.layer_norm(x, (d,), block.norm1.weight, block.norm1.bias, block.norm1.eps)
-    q, k, v = (torch.addmm(w["qkv"][1], h, w["qkv"][0]).view(n, 3, heads, 1, dk)).unbind(1)
-    if cache:
-        k = torch.cat([cache[0], k], dim=2)
-        v = torch.cat([cache[1], v], dim=2)
-    cache[:] = [k, v]
-    attn = F.scaled_dot_product_attention(q, k, v).reshape(n, d)
+    qkv = torch.addmm(w["qkv"][1], h, w["qkv"][0]).view(n, 3, heads, 1, dk)
+    # keys and values of all positions as one (n, 2, heads, positions, dk) tensor: one cat per
+    # step here and one reorder per step in the beam search, instead of two each
+    kv = torch.cat([cache[0], qkv[:, 1:]], dim=3) if cache else qkv[:, 1:]
+    cache[:] = [kv]
+    attn = F.scaled_dot_product_attention(qkv[:, 0], kv[:, 0], kv[:, 1]).reshape(n, d)
     x = x + torch.addmm(w["out"][1], attn, w["out"][0])
     h = F.layer_norm(x, (d,), block.norm2.weight, block.norm2.bias, block.norm2.eps)
     q = torch.addmm(w["cross_q"][1], h, w["cross_q"][0]).view(n, heads, 1, dk)

@@ -27,11 +27,13 @@ def beam_search(decoder: PointerDecoder, features: torch.Tensor, mask: torch.Ten
     open_rows = [True] * batch
     for position in range(decoder.config.max_length):
         logp = decoder.step(tokens, position, state, caches)
-        allowed = torch.full((batch * k, width), NEG_INF)
         live = scores.view(-1).tolist()
-        for row in range(batch * k):
-            if open_rows[row // k] and live[row] > NEG_INF:  # dead beams hold filler tokens
-                allowed[row, rules[row // k].allowed(histories[row])] = 0.0
+        flat = [row * width + token for row in range(batch * k)
+                if open_rows[row // k] and live[row] > NEG_INF  # dead beams hold filler tokens
+                for token in rules[row // k].allowed(histories[row])]
+        allowed = torch.full((batch * k * width,), NEG_INF)
+        allowed[torch.tensor(flat, dtype=torch.long)] = 0.0  # one call for all rows
+        allowed = allowed.view(batch * k, width)
         total = (scores.view(-1, 1) + logp + allowed).view(batch, k * width)
         top_scores, top_index = total.topk(2 * k, dim=1)
         step = next_beams(top_scores.tolist(), top_index.tolist(), width, k, END, END, open_rows)
@@ -42,8 +44,7 @@ def beam_search(decoder: PointerDecoder, features: torch.Tensor, mask: torch.Ten
                 open_rows[b] = False
         if not any(open_rows):
             break
-        index = torch.tensor(step.rows)
-        tokens = torch.tensor(step.tokens)
+        index, tokens = torch.tensor([step.rows, step.tokens]).unbind(0)  # one tensor call for both
         scores = torch.tensor(step.scores).view(batch, k)
         histories = [histories[r] + [t] for r, t in zip(step.rows, step.tokens)]
         for cache in caches:
