@@ -58,6 +58,17 @@ def test_precision_comes_from_the_caller_then_the_card_then_the_default():
         check_precision(8)
 
 
+def test_a_torch_without_int8_kernels_defaults_to_fp32_and_refuses_int8(monkeypatch):
+    from dialog_agent.nlu.minilm import dense
+
+    monkeypatch.setattr(dense, "int8_available", lambda: False)
+    assert encoder_precision({}) == "fp32"
+    with pytest.raises(CheckpointError, match="int8 needs torch's quantized CPU kernels"):
+        encoder_precision({}, "int8")
+    with pytest.raises(PrecisionError, match="int8 needs"):
+        Dense(torch.zeros(4, 4), torch.zeros(4), "int8")
+
+
 def test_a_t5_model_refuses_an_encoder_precision():
     with pytest.raises(CheckpointError, match="a T5 model has no encoder precision"):
         load_nlu("scratch", encoder_precision="int8")

@@ -12,10 +12,11 @@ from pathlib import Path
 import torch
 
 from dialog_agent.nlu.errors import CheckpointError
-from dialog_agent.nlu.precision import DEFAULT_ENCODER_PRECISION, PrecisionError, check_precision
+from dialog_agent.nlu.minilm import dense
 from dialog_agent.nlu.minilm.encoder import EncoderError, MiniLmEncoder
 from dialog_agent.nlu.minilm.model import MiniLmNLU
 from dialog_agent.nlu.minilm.pointer import PointerConfig, PointerDecoder
+from dialog_agent.nlu.precision import DEFAULT_ENCODER_PRECISION, PrecisionError, check_precision
 
 CARD_KIND = "dialog-agent-minilm-nlu"
 CARD_FILE = "model_card.json"
@@ -80,13 +81,20 @@ def load_decoder(model_dir: Path) -> tuple[PointerDecoder, dict]:
 
 
 def encoder_precision(card: dict, precision: str | None = None) -> str:
-    """`precision` if given, else the card's `encoder_precision`, else the default (raises
-    CheckpointError for a name `dense.PRECISIONS` lacks)."""
-    chosen = precision if precision is not None else card.get("encoder_precision", DEFAULT_ENCODER_PRECISION)
+    """`precision` if given, else the card's `encoder_precision`, else the default: int8, or
+    fp32 on a torch without int8 kernels (`dense.int8_available`). Raises CheckpointError for
+    a name `precision.PRECISIONS` lacks, or int8 asked for where it cannot run."""
+    chosen = precision if precision is not None else card.get("encoder_precision")
+    if chosen is None:
+        return DEFAULT_ENCODER_PRECISION if dense.int8_available() else "fp32"
     try:
-        return check_precision(chosen)
+        check_precision(chosen)
     except PrecisionError as error:
         raise CheckpointError(f"encoder {error}") from None
+    if chosen == "int8" and not dense.int8_available():
+        raise CheckpointError("encoder precision int8 needs torch's quantized CPU kernels, which this torch "
+                              "lacks: use --encoder-precision fp32")
+    return chosen
 
 
 def load_minilm_nlu(model_dir: Path, encoder: MiniLmEncoder | None = None,
