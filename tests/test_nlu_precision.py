@@ -48,6 +48,18 @@ def test_int8_encoder_features_stay_close_to_the_exact_ones(tiny_files):
     assert torch.nn.functional.cosine_similarity(a, b, dim=-1).min() > 0.99
 
 
+def test_an_int8_request_reads_the_same_numbers_alone_or_in_a_batch(tiny_files):
+    """Serving batches requests of different users: one's result must not depend on another's."""
+    quantized = MiniLmEncoder.from_files(tiny_files, layers=(1, 2), precision="int8")
+    utterances = ["bring me this cup", "open the fridge please, it is the big white one over there"]
+    batch = quantized.tokenize([True, False], utterances)
+    together = quantized.features(batch)
+    for row, (flag, utterance) in enumerate(zip([True, False], utterances)):
+        alone = quantized.features(quantized.tokenize([flag], [utterance]))
+        assert torch.equal(together[row, : alone.shape[1]], alone[0])
+        assert not together[row, alone.shape[1]:].any()  # padding: zeros, masked downstream
+
+
 def test_precision_comes_from_the_caller_then_the_card_then_the_default():
     assert encoder_precision({}) == DEFAULT_ENCODER_PRECISION
     assert encoder_precision({"encoder_precision": "fp32"}) == "fp32"

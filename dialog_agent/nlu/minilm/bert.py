@@ -125,6 +125,8 @@ class PlainBert:
         """Hidden states [embeddings, layer 1, ..., layer `depth`] (default: all layers), each
         (N, L, d): a model that reads only lower layers does not pay for the upper ones."""
         n, length = input_ids.shape
+        if self.precision == "int8" and n > 1:
+            return self._rows_alone(input_ids, attention_mask, token_type_ids, depth)
         x = self.words[input_ids] + self.positions[:length][None] + self.types[token_type_ids]
         d = x.shape[-1]
         x = F.layer_norm(x, (d,), *self.embed_norm, self.eps)
@@ -140,4 +142,19 @@ class PlainBert:
             h = F.gelu(w["ff1"](x))
             x = F.layer_norm(w["ff2"](h, x), (d,), *w["norm2"], self.eps)
             hidden.append(x)
+        return hidden
+
+    def _rows_alone(self, input_ids, attention_mask, token_type_ids, depth: int | None) -> list:
+        """int8 quantises each activation tensor with one scale, so a batch would make a row's
+        numbers depend on the other rows (and their padding): each row runs alone on its own
+        pieces, and the padding positions of the result are zeros (masked downstream)."""
+        n, length = input_ids.shape
+        hidden: list = []
+        for row, size in enumerate(attention_mask.sum(dim=1).tolist()):
+            alone = self(input_ids[row : row + 1, :size], attention_mask[row : row + 1, :size],
+                         token_type_ids[row : row + 1, :size], depth)
+            if not hidden:
+                hidden = [torch.zeros((n, length, layer.shape[-1]), dtype=layer.dtype) for layer in alone]
+            for whole, layer in zip(hidden, alone):
+                whole[row, :size] = layer[0]
         return hidden
