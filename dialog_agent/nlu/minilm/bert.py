@@ -93,12 +93,16 @@ class PlainBert:
     """The forward pass on transposed weights (see module doc)."""
 
     def __init__(self, state: dict[str, torch.Tensor], shape: BertShape, precision: str = "fp32") -> None:
-        """`state` as `checked_state` returns it; `precision` of the linear layers (`dense.PRECISIONS`)."""
+        """`state` as `checked_state` returns it; `precision` (`precision.PRECISIONS`) of the
+        linear layers that read a layer norm's output (query/key/value and the first
+        feed-forward one, 58% of the weights): one scale per activation tensor fits those.
+        The attention output and the GELU output (BERT's outlier activations) stay fp32: all
+        four in int8 changed 1 of the 302 human-style requests, these two none (docs/nlu.md)."""
         self.parameter_count = sum(value.numel() for value in state.values())
         self.precision = precision
 
-        def t(name: str) -> Dense:
-            return Dense(state[name + ".weight"].t().contiguous(), state[name + ".bias"], precision)
+        def t(name: str, chosen: str = "fp32") -> Dense:
+            return Dense(state[name + ".weight"].t().contiguous(), state[name + ".bias"], chosen)
 
         def norm(name: str) -> tuple[torch.Tensor, torch.Tensor]:
             return state[name + ".weight"], state[name + ".bias"]
@@ -117,7 +121,7 @@ class PlainBert:
             self.layers.append({
                 "qkv": Dense(torch.cat([q, k, v], dim=1).contiguous(), bias, precision),
                 "out": t(p + "attention.output.dense"), "norm1": norm(p + "attention.output.LayerNorm"),
-                "ff1": t(p + "intermediate.dense"), "ff2": t(p + "output.dense"),
+                "ff1": t(p + "intermediate.dense", precision), "ff2": t(p + "output.dense"),
                 "norm2": norm(p + "output.LayerNorm"),
             })
 
