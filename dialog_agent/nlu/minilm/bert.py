@@ -14,6 +14,8 @@ from dataclasses import dataclass
 import torch
 import torch.nn.functional as F
 
+from dialog_agent.nlu.minilm.dense import Dense
+
 
 class BertWeightsError(ValueError):
     """A config or state dict that is not the BERT variant this forward pass computes."""
@@ -90,12 +92,17 @@ def checked_state(state: dict[str, torch.Tensor], shape: BertShape) -> dict[str,
 class PlainBert:
     """The forward pass on transposed weights (see module doc)."""
 
-    def __init__(self, state: dict[str, torch.Tensor], shape: BertShape) -> None:
-        """`state` as `checked_state` returns it."""
+    def __init__(self, state: dict[str, torch.Tensor], shape: BertShape, precision: str = "fp32") -> None:
+        """`state` as `checked_state` returns it; `precision` (`precision.PRECISIONS`) of the
+        linear layers that read a layer norm's output (query/key/value and the first
+        feed-forward one, 58% of the weights): one scale per activation tensor fits those.
+        The attention output and the GELU output (BERT's outlier activations) stay fp32: all
+        four in int8 changed 1 of the 302 human-style requests, these two none (docs/nlu.md)."""
         self.parameter_count = sum(value.numel() for value in state.values())
+        self.precision = precision
 
-        def t(name: str) -> tuple[torch.Tensor, torch.Tensor]:
-            return state[name + ".weight"].t().contiguous(), state[name + ".bias"]
+        def t(name: str, chosen: str = "fp32") -> Dense:
+            return Dense(state[name + ".weight"].t().contiguous(), state[name + ".bias"], chosen)
 
         def norm(name: str) -> tuple[torch.Tensor, torch.Tensor]:
             return state[name + ".weight"], state[name + ".bias"]
@@ -109,11 +116,12 @@ class PlainBert:
         self.layers = []
         for i in range(shape.layers):
             p = f"encoder.layer.{i}."
-            q, k, v = t(p + "attention.self.query"), t(p + "attention.self.key"), t(p + "attention.self.value")
+            q, k, v = (state[p + f"attention.self.{name}.weight"].t() for name in ("query", "key", "value"))
+            bias = torch.cat([state[p + f"attention.self.{name}.bias"] for name in ("query", "key", "value")])
             self.layers.append({
-                "qkv": (torch.cat([q[0], k[0], v[0]], dim=1), torch.cat([q[1], k[1], v[1]])),
+                "qkv": Dense(torch.cat([q, k, v], dim=1).contiguous(), bias, precision),
                 "out": t(p + "attention.output.dense"), "norm1": norm(p + "attention.output.LayerNorm"),
-                "ff1": t(p + "intermediate.dense"), "ff2": t(p + "output.dense"),
+                "ff1": t(p + "intermediate.dense", precision), "ff2": t(p + "output.dense"),
                 "norm2": norm(p + "output.LayerNorm"),
             })
 
@@ -121,6 +129,8 @@ class PlainBert:
         """Hidden states [embeddings, layer 1, ..., layer `depth`] (default: all layers), each
         (N, L, d): a model that reads only lower layers does not pay for the upper ones."""
         n, length = input_ids.shape
+        if self.precision == "int8" and n > 1:
+            return self._rows_alone(input_ids, attention_mask, token_type_ids, depth)
         x = self.words[input_ids] + self.positions[:length][None] + self.types[token_type_ids]
         d = x.shape[-1]
         x = F.layer_norm(x, (d,), *self.embed_norm, self.eps)
@@ -129,11 +139,26 @@ class PlainBert:
         hidden = [x]
         dk = d // self.heads
         for w in self.layers[:depth]:
-            qkv = torch.matmul(x, w["qkv"][0]) + w["qkv"][1]
+            qkv = w["qkv"](x)
             q, k, v = qkv.view(n, length, 3, self.heads, dk).permute(2, 0, 3, 1, 4).unbind(0)
             attn = F.scaled_dot_product_attention(q, k, v, attn_mask=bias).transpose(1, 2).reshape(n, length, d)
-            x = F.layer_norm(x + torch.matmul(attn, w["out"][0]) + w["out"][1], (d,), *w["norm1"], self.eps)
-            h = F.gelu(torch.matmul(x, w["ff1"][0]) + w["ff1"][1])
-            x = F.layer_norm(x + torch.matmul(h, w["ff2"][0]) + w["ff2"][1], (d,), *w["norm2"], self.eps)
+            x = F.layer_norm(w["out"](attn, x), (d,), *w["norm1"], self.eps)
+            h = F.gelu(w["ff1"](x))
+            x = F.layer_norm(w["ff2"](h, x), (d,), *w["norm2"], self.eps)
             hidden.append(x)
+        return hidden
+
+    def _rows_alone(self, input_ids, attention_mask, token_type_ids, depth: int | None) -> list:
+        """int8 quantises each activation tensor with one scale, so a batch would make a row's
+        numbers depend on the other rows (and their padding): each row runs alone on its own
+        pieces, and the padding positions of the result are zeros (masked downstream)."""
+        n, length = input_ids.shape
+        hidden: list = []
+        for row, size in enumerate(attention_mask.sum(dim=1).tolist()):
+            alone = self(input_ids[row : row + 1, :size], attention_mask[row : row + 1, :size],
+                         token_type_ids[row : row + 1, :size], depth)
+            if not hidden:
+                hidden = [torch.zeros((n, length, layer.shape[-1]), dtype=layer.dtype) for layer in alone]
+            for whole, layer in zip(hidden, alone):
+                whole[row, :size] = layer[0]
         return hidden

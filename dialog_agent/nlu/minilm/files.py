@@ -21,10 +21,12 @@ import torch
 
 from dialog_agent.bounded_io import BoundedReadError, load_json, read_bytes, read_text
 from dialog_agent.nlu.errors import CheckpointError
+from dialog_agent.nlu.minilm import dense
 from dialog_agent.nlu.minilm.encoder import EncoderError, MiniLmEncoder
 from dialog_agent.nlu.minilm.model import MiniLmNLU
 from dialog_agent.nlu.minilm.pointer import PointerConfig, PointerDecoder
 from dialog_agent.nlu.minilm.schema import CARD_KIND, check_card, check_config, check_encoder_fit
+from dialog_agent.nlu.precision import DEFAULT_ENCODER_PRECISION, PrecisionError, check_precision
 
 CARD_FILE = "model_card.json"
 CONFIG_FILE = "config.json"
@@ -141,14 +143,34 @@ def load_decoder(model_dir: Path) -> tuple[PointerDecoder, dict]:
     return decoder.eval(), card
 
 
-def load_minilm_nlu(model_dir: Path, encoder: MiniLmEncoder | None = None) -> MiniLmNLU:
-    """A MiniLM NLU directory plus the verified encoder of the pinned wheel."""
+def encoder_precision(card: dict, precision: str | None = None) -> str:
+    """`precision` if given, else the card's `encoder_precision`, else the default: int8, or
+    fp32 on a torch without int8 kernels (`dense.int8_available`). Raises CheckpointError for
+    a name `precision.PRECISIONS` lacks, or int8 asked for where it cannot run."""
+    chosen = precision if precision is not None else card.get("encoder_precision")
+    if chosen is None:
+        return DEFAULT_ENCODER_PRECISION if dense.int8_available() else "fp32"
+    try:
+        check_precision(chosen)
+    except PrecisionError as error:
+        raise CheckpointError(f"encoder {error}") from None
+    if chosen == "int8" and not dense.int8_available():
+        raise CheckpointError("encoder precision int8 needs torch's quantized CPU kernels, which this torch "
+                              "lacks: use --encoder-precision fp32")
+    return chosen
+
+
+def load_minilm_nlu(model_dir: Path, encoder: MiniLmEncoder | None = None,
+                    precision: str | None = None) -> MiniLmNLU:
+    """A MiniLM NLU directory plus the verified encoder of the pinned wheel, its linear layers
+    in `precision` (None: `encoder_precision(card)`; ignored when `encoder` is given)."""
     decoder, card = load_decoder(model_dir)
     card_doc = check_card(card, Path(model_dir) / CARD_FILE)
     layers = tuple(card_doc.encoder_layers)
     if encoder is None:
+        chosen = encoder_precision(card, precision)
         try:
-            encoder = MiniLmEncoder.from_files(layers=layers)
+            encoder = MiniLmEncoder.from_files(layers=layers, precision=chosen)
         except EncoderError as error:
             raise CheckpointError(str(error)) from None
     config_doc = check_config(decoder.config.to_dict(), Path(model_dir) / CONFIG_FILE)

@@ -102,16 +102,17 @@ def _t(linear: nn.Linear) -> tuple[torch.Tensor, torch.Tensor]:
 
 
 def _fast_block_step(block: _Block, w: dict, x: torch.Tensor, memory_kv, memory_mask, cache: list) -> torch.Tensor:
-    """`_Block.forward` for one position in eval mode, on (N, d) rows, without module calls."""
+    """`_Block.forward` for one position in eval mode, on (N, d) rows, without module calls.
+    `cache`: [keys and values of the earlier positions] (its own layout), extended in place."""
     n, d = x.shape
     heads, dk = block.heads, d // block.heads
     h = F.layer_norm(x, (d,), block.norm1.weight, block.norm1.bias, block.norm1.eps)
-    q, k, v = (torch.addmm(w["qkv"][1], h, w["qkv"][0]).view(n, 3, heads, 1, dk)).unbind(1)
-    if cache:
-        k = torch.cat([cache[0], k], dim=2)
-        v = torch.cat([cache[1], v], dim=2)
-    cache[:] = [k, v]
-    attn = F.scaled_dot_product_attention(q, k, v).reshape(n, d)
+    qkv = torch.addmm(w["qkv"][1], h, w["qkv"][0]).view(n, 3, heads, 1, dk)
+    # keys and values of all positions as one (n, 2, heads, positions, dk) tensor: one cat per
+    # step here and one reorder per step in the beam search, instead of two each
+    kv = torch.cat([cache[0], qkv[:, 1:]], dim=3) if cache else qkv[:, 1:]
+    cache[:] = [kv]
+    attn = F.scaled_dot_product_attention(qkv[:, 0], kv[:, 0], kv[:, 1]).reshape(n, d)
     x = x + torch.addmm(w["out"][1], attn, w["out"][0])
     h = F.layer_norm(x, (d,), block.norm2.weight, block.norm2.bias, block.norm2.eps)
     q = torch.addmm(w["cross_q"][1], h, w["cross_q"][0]).view(n, heads, 1, dk)
@@ -190,18 +191,20 @@ class PointerDecoder(nn.Module):
         """tokens (N, T) in output-id space -> (N, T, d), positions from `start`."""
         fixed = self.config.fixed
         is_copy = tokens >= fixed
-        fixed_part = self.fixed_embed(tokens.clamp(max=fixed - 1))
+        fixed_part = F.embedding(tokens.clamp(max=fixed - 1), self.fixed_embed.weight)
         index = (tokens - fixed).clamp(min=0)
         copy_part = torch.gather(state["copy"], 1, index[..., None].expand(-1, -1, state["copy"].shape[-1]))
         x = torch.where(is_copy[..., None], copy_part, fixed_part)
         positions = torch.arange(start, start + tokens.shape[1], device=tokens.device)
-        return x + self.positions(positions)[None]
+        return x + F.embedding(positions, self.positions.weight)[None]
 
     def logits(self, h: torch.Tensor, state: dict) -> torch.Tensor:
         """(N, T, d) -> (N, T, fixed + L): fixed ids, then one score per encoder piece."""
-        h = self.final_norm(h)
-        fixed = self.fixed_head(h)
-        pointer = torch.matmul(self.pointer_q(h), state["keys"].transpose(1, 2)) / math.sqrt(h.shape[-1])
+        norm = self.final_norm  # functional calls: the modules' own ops, without their call overhead
+        h = F.layer_norm(h, norm.normalized_shape, norm.weight, norm.bias, norm.eps)
+        fixed = F.linear(h, self.fixed_head.weight, self.fixed_head.bias)
+        query = F.linear(h, self.pointer_q.weight, self.pointer_q.bias)
+        pointer = torch.matmul(query, state["keys"].transpose(1, 2)) / math.sqrt(h.shape[-1])
         pointer = pointer + state["pointer_bias"]
         return torch.cat([fixed, pointer], dim=-1)
 

@@ -14,12 +14,10 @@ def beam_search(decoder: PointerDecoder, features: torch.Tensor, mask: torch.Ten
     END), best first."""
     k = max(1, num_beams)
     batch = features.shape[0]
-    copyable = torch.zeros(mask.shape, dtype=torch.bool)
-    for row, rule in enumerate(rules):
-        for j in range(min(len(rule.view.spans), mask.shape[1])):
-            copyable[row, j] = rule.view.is_piece(j)
+    copyable = torch.tensor([[rule.view.is_piece(j) for j in range(mask.shape[1])] for rule in rules],
+                            dtype=torch.bool).view(mask.shape)
     state = decoder.expand(decoder.encode(features, mask, copyable), k)
-    width = decoder.config.fixed + features.shape[1]
+    width = decoder.config.fixed + features.shape[1]  # the output ids: fixed ones, then one per piece
     caches = [[] for _ in decoder.blocks]
     tokens = torch.full((batch * k,), START, dtype=torch.long)
     scores = torch.full((batch, k), NEG_INF)
@@ -29,11 +27,13 @@ def beam_search(decoder: PointerDecoder, features: torch.Tensor, mask: torch.Ten
     open_rows = [True] * batch
     for position in range(decoder.config.max_length):
         logp = decoder.step(tokens, position, state, caches)
-        allowed = torch.full((batch * k, width), NEG_INF)
         live = scores.view(-1).tolist()
-        for row in range(batch * k):
-            if open_rows[row // k] and live[row] > NEG_INF:  # dead beams hold filler tokens
-                allowed[row, rules[row // k].allowed(histories[row])] = 0.0
+        flat = [row * width + token for row in range(batch * k)
+                if open_rows[row // k] and live[row] > NEG_INF  # dead beams hold filler tokens
+                for token in rules[row // k].allowed(histories[row])]
+        allowed = torch.full((batch * k * width,), NEG_INF)
+        allowed[torch.tensor(flat, dtype=torch.long)] = 0.0  # one call for all rows
+        allowed = allowed.view(batch * k, width)
         total = (scores.view(-1, 1) + logp + allowed).view(batch, k * width)
         top_scores, top_index = total.topk(2 * k, dim=1)
         step = next_beams(top_scores.tolist(), top_index.tolist(), width, k, END, END, open_rows)
@@ -44,8 +44,7 @@ def beam_search(decoder: PointerDecoder, features: torch.Tensor, mask: torch.Ten
                 open_rows[b] = False
         if not any(open_rows):
             break
-        index = torch.tensor(step.rows)
-        tokens = torch.tensor(step.tokens)
+        index, tokens = torch.tensor([step.rows, step.tokens]).unbind(0)  # one tensor call for both
         scores = torch.tensor(step.scores).view(batch, k)
         histories = [histories[r] + [t] for r, t in zip(step.rows, step.tokens)]
         for cache in caches:
