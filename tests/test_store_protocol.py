@@ -15,9 +15,14 @@ OBJECTS = (entry(1, "cup", "red", x=0), entry(2, "cup", "green", x=100))
 
 
 def _methods(cls: type) -> dict[str, inspect.Signature]:
-    names = [n for n in vars(cls) if callable(vars(cls)[n])
+    """The public methods a class of ours defines or inherits from another class of ours."""
+    own: dict = {}
+    for klass in reversed(cls.__mro__):
+        if klass.__module__.startswith("dialog_agent"):
+            own.update(vars(klass))
+    names = [n for n in own if callable(own[n])
              and (not n.startswith("_") or n in ("__contains__", "__enter__", "__exit__"))]
-    return {n: inspect.signature(vars(cls)[n]) for n in names}
+    return {n: inspect.signature(own[n]) for n in names}
 
 
 def test_the_protocol_has_exactly_the_public_methods_of_the_sqlite_store(tmp_path):

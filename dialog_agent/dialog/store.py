@@ -111,7 +111,21 @@ def _is_locked(error: sqlite3.Error) -> bool:
     return "locked" in str(error) or "busy" in str(error)
 
 
-class ConversationStore:
+class ExportsConversations:
+    """`export_json` and `write_json`, the same for every store: built on the store's own
+    `load`, `list`, `check_integrity` and `path` (`export_conversations`)."""
+
+    def export_json(self, conversation_id: str | None = None) -> dict[str, Any]:
+        """One conversation as `ConversationState.to_dict()`, or all of them under
+        {"conversations": [...]} when no id is given."""
+        return export_conversations(self, conversation_id)
+
+    def write_json(self, out_path: str | Path, conversation_id: str | None = None) -> Path:
+        """`export_json` written to a file (UTF-8, indented)."""
+        return write_export(out_path, self.export_json(conversation_id))
+
+
+class ConversationStore(ExportsConversations):
     """Save, load, list and export conversations in one SQLite file.
 
     `create=False` opens an existing store only (for reading tools). `busy_timeout_s` is how
@@ -372,15 +386,6 @@ class ConversationStore:
             f"FROM {TABLE} "
             "ORDER BY typeof(updated_at) = 'text', updated_at DESC, id", doing="listing")
         return [listed_row(row) for row in rows]
-
-    def export_json(self, conversation_id: str | None = None) -> dict[str, Any]:
-        """One conversation as `ConversationState.to_dict()`, or all of them under
-        {"conversations": [...]} when no id is given."""
-        return export_conversations(self, conversation_id)
-
-    def write_json(self, out_path: str | Path, conversation_id: str | None = None) -> Path:
-        """`export_json` written to a file (UTF-8, indented)."""
-        return write_export(out_path, self.export_json(conversation_id))
 
     def close(self) -> None:
         self._db.close()

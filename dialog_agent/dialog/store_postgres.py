@@ -30,7 +30,7 @@ from dialog_agent.dialog.state import ConversationState
 from dialog_agent.dialog.store import (BROKEN, CONFLICT, DEFAULT_BUSY_TIMEOUT_S, FOREIGN, LOCKED,
                                 MISSING, TABLE, StoredConversation, StoreError,
                                 conflict_message, decode_conversation, encode_conversation,
-                                export_conversations, listed_row, write_export)
+                                ExportsConversations, listed_row)
 
 SCHEMA_VERSION = 1
 SCHEMA_TABLE = "conversation_store_schema"  # one row: the schema version of the store
@@ -97,7 +97,7 @@ def _column_text(text: str | None) -> str | None:
     return text.encode("utf-8", "replace").decode("utf-8").replace("\x00", "\ufffd")
 
 
-class PostgresConversationStore:
+class PostgresConversationStore(ExportsConversations):
     """Save, load, list and export conversations in one PostgreSQL database.
 
     `url` is a libpq URL (`postgresql://user:password@host:port/dbname`). `create=False`
@@ -293,15 +293,6 @@ class PostgresConversationStore:
 
     def check_integrity(self) -> None:
         """Nothing to do: PostgreSQL checks its own pages (a damaged one fails the query)."""
-
-    def export_json(self, conversation_id: str | None = None) -> dict[str, Any]:
-        """One conversation as `ConversationState.to_dict()`, or all of them under
-        {"conversations": [...]} when no id is given."""
-        return export_conversations(self, conversation_id)
-
-    def write_json(self, out_path: str | Path, conversation_id: str | None = None) -> Path:
-        """`export_json` written to a file (UTF-8, indented)."""
-        return write_export(out_path, self.export_json(conversation_id))
 
     def close(self) -> None:
         with self._lock:

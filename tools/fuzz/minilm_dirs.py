@@ -13,12 +13,11 @@ from __future__ import annotations
 import copy
 import hashlib
 import json
-import os
 import random
 import tempfile
 from pathlib import Path
 
-from tools.fuzz.mutations import HOSTILE_VALUES, dump_json, mutate_data, mutate_text
+from tools.fuzz.mutations import HOSTILE_VALUES, dump_json, make_special, mutate_data, mutate_text
 from tools.fuzz.tally import FuzzTally, judge
 
 FILES = ("config.json", "model_card.json", "decoder.safetensors")
@@ -30,21 +29,6 @@ CARD_KEYS = ("encoder_layers", "length_penalty", "fit_margin", "mend_phrases", "
              "model_input", "target_field", "decoding")
 SPECIAL_FILES = ("/dev/zero", "/dev/urandom", "/dev/null", "fifo", "folder", "dangling", "loop")
 PROBES = ["no |  | open the fridge", "yes | cup, bowl | wash that", "no | knife | put the knife in the sink"]
-
-
-def _special(path: Path, kind: str) -> None:
-    """Replace `path` by a special file of `kind`."""
-    path.unlink()
-    if kind == "fifo":
-        os.mkfifo(path)
-    elif kind == "folder":
-        path.mkdir()
-    elif kind == "dangling":
-        path.symlink_to(path.with_name("no-such-file"))
-    elif kind == "loop":
-        path.symlink_to(path.name)
-    else:
-        path.symlink_to(kind)
 
 
 def _reset(directory: Path, originals: dict[str, bytes]) -> None:
@@ -111,7 +95,7 @@ def _mutate(rng: random.Random, directory: Path, config: dict, card: dict, weigh
     (directory / "model_card.json").write_text(card_text, encoding="utf-8", errors="surrogatepass")
     if roll >= 0.93:
         name, kind = rng.choice(FILES), rng.choice(SPECIAL_FILES)
-        _special(directory / name, kind)
+        make_special(directory / name, kind)
         what = f"{name} is {kind}"
     return what
 

@@ -6,7 +6,9 @@ from __future__ import annotations
 
 import copy
 import json
+import os
 import random
+from pathlib import Path
 from typing import Any
 
 import yaml
@@ -149,3 +151,20 @@ def dump_json(data: Any) -> str:
         return "{}"
 
 
+
+
+def make_special(path: Path, kind: str) -> None:
+    """Replace the file `path` by a special file of `kind`: "fifo", "folder", "dangling" (a
+    link to nothing), "loop" (a link to itself), or else a link to the path `kind`
+    ("/dev/zero", "/dev/null", ...): what a reader must refuse unread."""
+    path.unlink()
+    if kind == "fifo":
+        os.mkfifo(path)
+    elif kind == "folder":
+        path.mkdir()
+    elif kind == "dangling":
+        path.symlink_to(path.with_name(f"no-such-{path.name}"))
+    elif kind == "loop":
+        path.symlink_to(path.name)
+    else:
+        path.symlink_to(kind)

@@ -13,13 +13,12 @@ from __future__ import annotations
 
 import copy
 import json
-import os
 import random
 import sqlite3
 import tempfile
 from pathlib import Path
 
-from tools.fuzz.mutations import HOSTILE_VALUES, dump_json, mutate_data, mutate_text
+from tools.fuzz.mutations import HOSTILE_VALUES, dump_json, make_special, mutate_data, mutate_text
 from tools.fuzz.tally import FuzzTally, judge
 
 COLUMNS = ("state", "original_query", "updated_at", "version", "data")
@@ -105,15 +104,7 @@ def _damage_pages(rng: random.Random, path: Path) -> str:
 
 def _special(rng: random.Random, path: Path) -> str:
     kind = rng.choice(SPECIAL)
-    path.unlink()
-    if kind == "fifo":
-        os.mkfifo(path)
-    elif kind == "folder":
-        path.mkdir()
-    elif kind == "dangling":
-        path.symlink_to(path.with_name("no-such.db"))
-    else:
-        path.symlink_to(kind)
+    make_special(path, kind)
     return f"store is {kind}"
 
 
