@@ -44,6 +44,26 @@ class FakeNLU(MeaningNLU):
         return self.overrides.get(source.format(), meaning_of(source.utterance))
 
 
+class TableNLU(MeaningNLU):
+    """Reads each utterance by a table (`meanings`: utterance -> meaning, or None) and keeps
+    the sources it was asked (`calls`); `fold_case` looks the utterance up in lower case.
+    A test module subclasses it with its own table."""
+
+    meanings: dict[str, str] = {}
+    fold_case = False
+
+    def __init__(self) -> None:
+        self.calls: list[str] = []
+
+    def predict_detailed(self, sources, *, num_beams=4):
+        self.calls.extend(sources)
+        return super().predict_detailed(sources, num_beams=num_beams)
+
+    def meaning(self, source):
+        said = source.utterance.lower() if self.fold_case else source.utterance
+        return self.meanings.get(said)
+
+
 class BrokenNLU(MeaningNLU):
     """An NLU whose meaning is always the same, e.g. one outside the meaning grammar."""
 

@@ -8,10 +8,10 @@ import prompts
 from dialog_agent.clarifiers.attribute import AttributeClarifier
 from dialog_agent.dialog.manager import DialogManager, DialogState
 from dialog_agent.dialog.state import ConversationState, EventKind, Turn, TurnKind
-from dialog_agent.nlu.base import MeaningNLU
 from dialog_agent.nlu_io import parse_meaning
 from dialog_agent.perception.base import PointingUpdate
 from dialog_agent.perception.timeline import TimelineProvider
+import dialog_fakes
 from dialog_fakes import FakeClock, entry
 
 RED_CUP = entry(1, "cup", "red", x=0)
@@ -49,16 +49,9 @@ MEANINGS = {
 }
 
 
-class TableNLU(MeaningNLU):
-    def __init__(self) -> None:
-        self.calls: list[str] = []
-
-    def predict_detailed(self, sources, *, num_beams=4):
-        self.calls.extend(sources)
-        return super().predict_detailed(sources, num_beams=num_beams)
-
-    def meaning(self, source):
-        return MEANINGS.get(source.utterance.lower())
+class TableNLU(dialog_fakes.TableNLU):
+    meanings = MEANINGS
+    fold_case = True
 
 
 def make(pointed, **options):

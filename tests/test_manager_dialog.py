@@ -8,9 +8,9 @@ import prompts
 from dialog_agent.clarifiers.attribute import AttributeClarifier
 from dialog_agent.dialog.manager import DialogManager, DialogState
 from dialog_agent.dialog.utterances import narrowed_question
-from dialog_agent.nlu.base import MeaningNLU
 from dialog_agent.perception.timeline import TimelineProvider
 from dialog_agent.dialog.state import ConversationState, DialogSettings, EventKind, TurnKind
+import dialog_fakes
 from dialog_fakes import FakeClock, entry
 
 RED_CUP = entry(1, "cup", "red", x=0)
@@ -36,16 +36,8 @@ MEANINGS = {
 }
 
 
-class TableNLU(MeaningNLU):
-    def __init__(self) -> None:
-        self.calls: list[str] = []
-
-    def predict_detailed(self, sources, *, num_beams=4):
-        self.calls.extend(sources)
-        return super().predict_detailed(sources, num_beams=num_beams)
-
-    def meaning(self, source):
-        return MEANINGS.get(source.utterance)
+class TableNLU(dialog_fakes.TableNLU):
+    meanings = MEANINGS
 
 
 OBJECTS = (RED_CUP, GREEN_CUP, APPLE, WHITE_BOWL, BLUE_BOWL, OTHER_WHITE_BOWL, GREEN_BOTTLE)
