@@ -1,4 +1,4 @@
-"""Object labels: the COCO class names, their plurals, articles and counted lists.
+"""Object labels: their plurals, articles and counted lists.
 
 The clarification responses of DESIGN §3 talk about labels ("I see an apple", "I only see
 a cup and bowls"); this module is the one place that knows English morphology for them.
@@ -6,21 +6,7 @@ a cup and bowls"); this module is the one place that knows English morphology fo
 from __future__ import annotations
 
 from collections import Counter
-from typing import Iterable
-
-COCO_LABELS: tuple[str, ...] = (
-    "person", "bicycle", "car", "motorcycle", "airplane", "bus", "train", "truck", "boat",
-    "traffic light", "fire hydrant", "stop sign", "parking meter", "bench", "bird", "cat",
-    "dog", "horse", "sheep", "cow", "elephant", "bear", "zebra", "giraffe", "backpack",
-    "umbrella", "handbag", "tie", "suitcase", "frisbee", "skis", "snowboard", "sports ball",
-    "kite", "baseball bat", "baseball glove", "skateboard", "surfboard", "tennis racket",
-    "bottle", "wine glass", "cup", "fork", "knife", "spoon", "bowl", "banana", "apple",
-    "sandwich", "orange", "broccoli", "carrot", "hot dog", "pizza", "donut", "cake", "chair",
-    "couch", "potted plant", "bed", "dining table", "toilet", "tv", "laptop", "mouse",
-    "remote", "keyboard", "cell phone", "microwave", "oven", "toaster", "sink",
-    "refrigerator", "book", "clock", "vase", "scissors", "teddy bear", "hair drier",
-    "toothbrush",
-)
+from typing import Any, Iterable
 
 # Nouns that are already plural (or have no singular use): no article, no extra "s".
 PLURAL_ONLY = frozenset({
@@ -126,3 +112,13 @@ def counted_list(labels: Iterable[str]) -> str:
     counts = Counter(labels)
     parts = [with_article(label) if n == 1 else pluralize(label) for label, n in counts.items()]
     return join_words(parts)
+
+
+def __getattr__(name: str) -> Any:
+    """`COCO_LABELS`: the kitchen domain's labels (the 80 COCO classes, in COCO order), read
+    from its domain file (dialog_agent/domains/kitchen/domain.yaml) when first asked for."""
+    if name == "COCO_LABELS":
+        from dialog_agent.domains import kitchen_domain
+
+        return kitchen_domain().labels
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

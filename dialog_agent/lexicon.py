@@ -1,102 +1,110 @@
-"""Which COCO class does a noun the user said name? ("mug" -> "cup", "prong" -> "fork").
+"""Which object label does a noun the user said name? ("mug" -> "cup", "prong" -> "fork").
 
-The decision of DESIGN §3 needs it to tell whether a hint names a candidate. The table holds
-the COCO labels, their plurals and the synonyms of `data/coco_synonyms.yaml` (EPIC nouns and
-everyday words). A longer phrase falls back on its head noun ("red mug" -> "cup",
-"bottle of water" -> "bottle"), because people qualify objects ("the big cup") but the
-detector only knows the class.
+The decision of DESIGN §3 needs it to tell whether a hint names a candidate. A `Lexicon` is
+built from a domain (dialog_agent/domains): its labels, their plurals and the synonyms the
+domain file lists (for the kitchen: EPIC nouns and everyday words for the COCO labels). A
+longer phrase falls back on its head noun ("red mug" -> "cup", "bottle of water" ->
+"bottle"), because people qualify objects ("the big cup") but the detector only knows the
+class. The words that point without naming a kind ("thing", "this") are general English
+(`data/generic_references.yaml`); a domain may add its own.
+
+The module-level functions are the default (kitchen) domain's lexicon, for code that has no
+domain in hand; code serving a domain asks `domain.lexicon`.
 """
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from pathlib import Path
+from typing import TYPE_CHECKING, Iterable, Mapping
 
 import yaml
 
-from dialog_agent.labels import COCO_LABELS, pluralize
+from dialog_agent.labels import pluralize
 from dialog_agent.words import DETERMINERS
 
-SYNONYMS_FILE = Path(__file__).resolve().parent / "data" / "coco_synonyms.yaml"
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
+
 GENERIC_FILE = Path(__file__).resolve().parent / "data" / "generic_references.yaml"
-ROOMS_FILE = Path(__file__).resolve().parent / "data" / "rooms.yaml"
-CATEGORIES_FILE = Path(__file__).resolve().parent / "data" / "category_words.yaml"
-
-
-@lru_cache(maxsize=1)
-def synonyms() -> dict[str, tuple[str, ...]]:
-    """COCO label -> the other nouns that name it (from `data/coco_synonyms.yaml`)."""
-    data = yaml.safe_load(SYNONYMS_FILE.read_text(encoding="utf-8")) or {}
-    table = data.get("synonyms", {})
-    return {label: tuple(str(word) for word in words) for label, words in table.items()}
-
-
-@lru_cache(maxsize=1)
-def _table() -> dict[str, str]:
-    table: dict[str, str] = {}
-    for label, words in synonyms().items():
-        for word in words:
-            word = " ".join(word.lower().replace(":", " ").split()) if ":" in word else word
-            table[word] = label
-            table[pluralize(word)] = label
-    for label in COCO_LABELS:  # a COCO label always names itself
-        table[label] = label
-        table[pluralize(label)] = label
-    return table
 
 
 def _normalise(noun: str) -> str:
     return " ".join(noun.lower().replace("-", " ").split())
 
 
-def resolve_hint(noun: str) -> str | None:
-    """The COCO label a noun names, or None when it names none."""
-    phrase = _normalise(noun)
-    table = _table()
-    if phrase in table:
-        return table[phrase]
-    words = phrase.split(" ")
-    if "of" in words[1:]:  # "bottle of water": the head comes before "of"
-        head = " ".join(words[: words.index("of", 1)])
-        return resolve_hint(head) if head != phrase else None
-    for start in range(1, len(words)):  # "big red mug" -> "red mug" -> "mug"
-        tail = " ".join(words[start:])
-        if tail in table:
-            return table[tail]
-    return None
-
-
 @lru_cache(maxsize=1)
-def category_words() -> dict[str, frozenset[str]]:
-    """Clarification noun -> the COCO labels it covers ("fruit" -> apple, banana, orange), from
-    `data/category_words.yaml`."""
-    data = yaml.safe_load(CATEGORIES_FILE.read_text(encoding="utf-8")) or {}
-    return {str(word): frozenset(str(label) for label in labels)
-            for word, labels in data.get("categories", {}).items()}
-
-
-@lru_cache(maxsize=1)
-def rooms() -> tuple[str, ...]:
-    """The rooms of a home a robot can be sent to (`data/rooms.yaml`), in file order."""
-    data = yaml.safe_load(ROOMS_FILE.read_text(encoding="utf-8")) or {}
-    return tuple(_normalise(str(room)) for room in data.get("rooms", []))
-
-
-def is_room(noun: str) -> bool:
-    """"the kitchen", "kids room": a place to send things to, not a container."""
-    return _without_determiners(noun) in rooms()
-
-
-@lru_cache(maxsize=1)
-def _generic_words() -> frozenset[str]:
+def general_generic_words() -> frozenset[str]:
+    """The words of any domain that refer without naming a kind (`data/generic_references.yaml`)."""
     data = yaml.safe_load(GENERIC_FILE.read_text(encoding="utf-8")) or {}
     return frozenset(_normalise(str(word)) for word in data.get("generic", []))
 
 
-def is_generic_reference(noun: str) -> bool:
-    """True for words that point without naming a kind ("thing", "that fruit", "this drink").
-    A phrase that names a COCO class ("soft toy" -> teddy bear) is never generic."""
-    phrase = _without_determiners(noun)
-    return phrase in _generic_words() and resolve_hint(phrase) is None
+class Lexicon:
+    """The nouns of one domain: labels, synonyms, places, generic and group words."""
+
+    def __init__(self, labels: Iterable[str], synonyms: Mapping[str, tuple[str, ...]],
+                 rooms: Iterable[str] = (), generic: Iterable[str] = (),
+                 group_words: Mapping[str, Iterable[str]] | None = None) -> None:
+        self.labels = tuple(labels)
+        self.synonyms: dict[str, tuple[str, ...]] = {label: tuple(words) for label, words in synonyms.items()}
+        self.rooms: tuple[str, ...] = tuple(_normalise(str(room)) for room in rooms)
+        self._generic = general_generic_words() | {_normalise(w) for w in generic}
+        if group_words is None:  # each category word (and its plural) covers its labels
+            group_words = {}
+        self.group_words: dict[str, frozenset[str]] = {
+            str(word): frozenset(str(label) for label in covered) for word, covered in group_words.items()}
+
+    @classmethod
+    def of_domain(cls, domain: "Domain") -> "Lexicon":
+        synonyms = {obj.label: obj.synonyms for obj in domain.objects if obj.synonyms}
+        groups = domain.group_words
+        if groups is None:
+            derived: dict[str, list[str]] = {}
+            for obj in domain.objects:
+                for word in obj.category:
+                    for form in (word, pluralize(word)):
+                        derived.setdefault(form, []).append(obj.label)
+            groups = derived
+        return cls(domain.labels, synonyms, domain.places, domain.generic, groups)
+
+    @cached_property
+    def _table(self) -> dict[str, str]:
+        table: dict[str, str] = {}
+        for label, words in self.synonyms.items():
+            for word in words:
+                word = " ".join(word.lower().replace(":", " ").split()) if ":" in word else word
+                table[word] = label
+                table[pluralize(word)] = label
+        for label in self.labels:  # a label always names itself
+            table[label] = label
+            table[pluralize(label)] = label
+        return table
+
+    def resolve_hint(self, noun: str) -> str | None:
+        """The label a noun names, or None when it names none."""
+        phrase = _normalise(noun)
+        table = self._table
+        if phrase in table:
+            return table[phrase]
+        words = phrase.split(" ")
+        if "of" in words[1:]:  # "bottle of water": the head comes before "of"
+            head = " ".join(words[: words.index("of", 1)])
+            return self.resolve_hint(head) if head != phrase else None
+        for start in range(1, len(words)):  # "big red mug" -> "red mug" -> "mug"
+            tail = " ".join(words[start:])
+            if tail in table:
+                return table[tail]
+        return None
+
+    def is_room(self, noun: str) -> bool:
+        """"the kitchen", "kids room": a place to send things to, not a container."""
+        return _without_determiners(noun) in self.rooms
+
+    def is_generic_reference(self, noun: str) -> bool:
+        """True for words that point without naming a kind ("thing", "that fruit", "this drink").
+        A phrase that names a label ("soft toy" -> teddy bear) is never generic."""
+        phrase = _without_determiners(noun)
+        return phrase in self._generic and self.resolve_hint(phrase) is None
 
 
 def _without_determiners(noun: str) -> str:
@@ -106,3 +114,37 @@ def _without_determiners(noun: str) -> str:
         words = words[1:]
     return " ".join(words)
 
+
+def default_lexicon() -> Lexicon:
+    """The lexicon of the default (kitchen) domain."""
+    from dialog_agent.domains import kitchen_domain
+
+    return kitchen_domain().lexicon
+
+
+def synonyms() -> dict[str, tuple[str, ...]]:
+    """Kitchen label -> the other nouns that name it."""
+    return default_lexicon().synonyms
+
+
+def resolve_hint(noun: str) -> str | None:
+    """The kitchen label a noun names, or None when it names none."""
+    return default_lexicon().resolve_hint(noun)
+
+
+def category_words() -> dict[str, frozenset[str]]:
+    """Clarification noun -> the kitchen labels it covers ("fruit" -> apple, banana, orange)."""
+    return default_lexicon().group_words
+
+
+def rooms() -> tuple[str, ...]:
+    """The rooms of a home the kitchen robot can be sent to, in file order."""
+    return default_lexicon().rooms
+
+
+def is_room(noun: str) -> bool:
+    return default_lexicon().is_room(noun)
+
+
+def is_generic_reference(noun: str) -> bool:
+    return default_lexicon().is_generic_reference(noun)

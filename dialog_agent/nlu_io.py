@@ -25,11 +25,9 @@ import re
 import unicodedata
 from dataclasses import dataclass, field
 from functools import lru_cache
-from pathlib import Path
+from typing import Mapping
 
 import prompts
-
-VERB_CLASSES_FILE = Path(__file__).resolve().parent / "data" / "verb_classes.txt"
 
 MAX_SOURCE_CHARS = 4096  # a source line longer than this is refused (the model reads 128 tokens)
 MAX_LABEL_CHARS = 60
@@ -129,11 +127,12 @@ def parse_source(text: str) -> Source:
     return Source(pointing=flag == "yes", labels=labels, utterance=utterance)
 
 
-@lru_cache(maxsize=1)
 def verb_classes() -> frozenset[str]:
-    """The EPIC-KITCHENS-100 verb class keys allowed as API call verbs."""
-    words = VERB_CLASSES_FILE.read_text(encoding="utf-8").split()
-    return frozenset(words)
+    """The API verbs of the default (kitchen) domain: the EPIC-KITCHENS-100 verb class keys
+    (a call's verb must be one; a domain's own are `Domain.verbs`)."""
+    from dialog_agent.domains import kitchen_domain
+
+    return kitchen_domain().verbs
 
 
 @dataclass(frozen=True)
@@ -168,10 +167,10 @@ class Response:
 _ARG_RE = re.compile(r"#?[A-Za-z0-9][A-Za-z0-9 '\-./&:]*|#")
 
 
-def _parse_call(text: str, *, allow_bare_hash: bool) -> ApiCall:
+def _parse_call(text: str, *, allow_bare_hash: bool, verbs: frozenset[str] | None = None) -> ApiCall:
     stripped = text.strip()
     verb, _, rest = stripped.partition(" ")
-    if verb not in verb_classes():
+    if verb not in (verbs if verbs is not None else verb_classes()):
         raise TargetGrammarError(f"unknown verb {excerpt(verb)} in {excerpt(stripped)}")
     args = tuple(arg.strip() for arg in rest.split(","))
     if not rest.strip() or len(args) > 2 or any(not arg for arg in args):
@@ -184,11 +183,23 @@ def _parse_call(text: str, *, allow_bare_hash: bool) -> ApiCall:
     return ApiCall(verb=verb, args=args)
 
 
-@lru_cache(maxsize=1)
-def _response_patterns() -> tuple[tuple[str, re.Pattern[str], tuple[str, ...]], ...]:
+def _response_patterns(
+        responses: Mapping[str, str] | None = None) -> tuple[tuple[str, re.Pattern[str], tuple[str, ...]], ...]:
     """A regex per response template; placeholder groups become named captures."""
+    if responses is None:
+        return _default_response_patterns()
+    return _patterns_of(tuple(responses.items()))
+
+
+@lru_cache(maxsize=1)
+def _default_response_patterns() -> tuple[tuple[str, re.Pattern[str], tuple[str, ...]], ...]:
+    return _patterns_of(tuple(prompts.load("responses").items()))
+
+
+@lru_cache(maxsize=8)
+def _patterns_of(templates: tuple[tuple[str, str], ...]) -> tuple[tuple[str, re.Pattern[str], tuple[str, ...]], ...]:
     patterns = []
-    for key, template in prompts.load("responses").items():
+    for key, template in templates:
         names: list[str] = []
         regex = ""
         for literal, name, _, _ in _formatter_parse(template):
@@ -209,10 +220,11 @@ def _formatter_parse(template: str):
     return string.Formatter().parse(template)
 
 
-def parse_response(text: str) -> Response | None:
-    """Match one of the seven responses; None when `text` is none of them."""
+def parse_response(text: str, responses: Mapping[str, str] | None = None) -> Response | None:
+    """Match one of the seven responses (of `responses`, default prompts/responses.yaml);
+    None when `text` is none of them."""
     stripped = text.strip()
-    for key, pattern, names in _response_patterns():
+    for key, pattern, names in _response_patterns(responses):
         match = pattern.match(stripped)
         if match:
             slots = tuple(match.group(name) for name in names if name != "X_plural")
@@ -220,19 +232,23 @@ def parse_response(text: str) -> Response | None:
     return None
 
 
-def parse_target(text: str) -> ApiCall | Response:
-    """Validate a final NLU output (DESIGN §3). Raises TargetGrammarError when malformed."""
+def parse_target(text: str, verbs: frozenset[str] | None = None,
+                 responses: Mapping[str, str] | None = None) -> ApiCall | Response:
+    """Validate a final NLU output (DESIGN §3). Raises TargetGrammarError when malformed.
+    `verbs`: the API verbs of the domain (default: the kitchen's); `responses`: its
+    response templates (default: prompts/responses.yaml)."""
     if text is None or not text.strip():
         raise TargetGrammarError("empty NLU output")
-    response = parse_response(text)
+    response = parse_response(text, responses)
     if response is not None:
         return response
-    return _parse_call(text, allow_bare_hash=False)
+    return _parse_call(text, allow_bare_hash=False, verbs=verbs)
 
 
-def parse_meaning(text: str) -> ApiCall:
+def parse_meaning(text: str, verbs: frozenset[str] | None = None) -> ApiCall:
     """Validate a model output in the meaning grammar (an API call where `#` may stand alone
-    or carry the user's hint noun). Raises TargetGrammarError when malformed."""
+    or carry the user's hint noun). Raises TargetGrammarError when malformed. `verbs`: the
+    API verbs of the domain (default: the kitchen's)."""
     if text is None or not text.strip():
         raise TargetGrammarError("empty NLU output")
-    return _parse_call(text, allow_bare_hash=True)
+    return _parse_call(text, allow_bare_hash=True, verbs=verbs)

@@ -104,6 +104,7 @@ def test_the_wheel_holds_every_file_of_its_packages(installed):
     names = set(zipfile.ZipFile(wheel).namelist())
     expected = tracked_package_files()
     for must in ("dialog_agent/data/epic/train_narrations.csv", "dialog_agent/data/epic/LICENSE.txt",
+                 "dialog_agent/domains/kitchen/domain.yaml",
                  "dialog_agent/embedded/nlu/model.safetensors", "prompts/responses.yaml",
                  "nlu_data/language.yaml"):
         assert must in expected, must

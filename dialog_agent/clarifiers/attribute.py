@@ -42,7 +42,7 @@ SIZE_TOLERANCE = 0.15  # relative area difference that still counts as "the same
 NEGATIONS = frozenset({"not", "no", "isn't", "isnt", "aren't", "arent", "without", "except",
                        "don't", "dont", "never", "nor"})
 # Nouns that name a group of COCO labels or a label the lexicon does not know (yet):
-# dialog_agent/data/category_words.yaml.
+# the group_words of the domain file (dialog_agent/domains/kitchen/domain.yaml).
 CATEGORY_WORDS: dict[str, frozenset[str]] = category_words()
 # word -> (axis, direction): axis 'x'/'y' centre or 'area'/'height'; direction +1 = largest.
 RELATION_WORDS: dict[str, tuple[str, int]] = {

@@ -1,5 +1,5 @@
 # What counts as evidence that an utterance asks the robot to do something (dialog_agent/dialog/scope.py).
-# The API verb classes (verb_classes.txt) count as action words already; these are the other
+# The API verbs of the domain (its skills) count as action words already; these are the other
 # words people use for the same actions, and the frames that ask for an object without a verb.
 verbs: [bring, give, hand, pass, fetch, get, grab, pick, put, place, set, lay, leave, take,
         carry, move, fill, empty, hold, lift, drop, throw, toss, clean, wash, rinse, wipe,

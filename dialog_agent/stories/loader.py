@@ -30,6 +30,7 @@ from pydantic import ValidationError
 
 from dialog_agent.bounded_io import BoundedReadError, load_yaml, read_text
 from dialog_agent.schema_errors import first_problem
+from dialog_agent.yaml_lines import line_of
 from dialog_agent.stories.model import (
     Expectation,
     PointEvent,
@@ -60,24 +61,7 @@ class _Where:
         self.root = root
 
     def line_of(self, *keys: str | int) -> int:
-        node = self.root
-        line = node.start_mark.line + 1 if node is not None else 0
-        for key in keys:
-            child = None
-            if isinstance(node, yaml.MappingNode):
-                for key_node, value_node in node.value:
-                    if key_node.value == key:
-                        child = value_node
-                        line = key_node.start_mark.line + 1
-                        break
-            elif isinstance(node, yaml.SequenceNode) and isinstance(key, int):
-                if 0 <= key < len(node.value):
-                    child = node.value[key]
-                    line = child.start_mark.line + 1
-            if child is None:
-                break
-            node = child
-        return line
+        return line_of(self.root, *keys)
 
     def error(self, field: str, message: str, *keys: str | int) -> StoryError:
         line = self.line_of(*keys) if keys else 0

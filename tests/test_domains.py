@@ -1,0 +1,127 @@
+"""The domain file: the shipped kitchen is today's kitchen, and a hand-written domain file
+with a mistake is refused with one line naming the file, the line and the field."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from dialog_agent.domains import DomainError, kitchen_domain, load_domain, shipped_domains
+from dialog_agent.lexicon import Lexicon
+
+TINY = Path(__file__).resolve().parent / "data" / "tiny_domain" / "domain.yaml"
+GOOD = """\
+domain: shop
+skills:
+  carry: {say: [give, hand], second: [person]}
+  scan: {say: [scan, read the barcode of]}
+objects:
+  can: {synonyms: [tin]}
+  box: {container: true}
+activities: [scan the can, give the box]
+"""
+
+
+def write(tmp_path: Path, text: str, name: str = "domain.yaml") -> Path:
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def refused(path: Path) -> str:
+    with pytest.raises(DomainError) as caught:
+        load_domain(path)
+    message = str(caught.value)
+    assert "\n" not in message and "Traceback" not in message
+    return message
+
+
+def test_the_kitchen_ships_its_skills_objects_and_rooms():
+    kitchen = kitchen_domain()
+    assert "kitchen" in shipped_domains()
+    assert len(kitchen.skills) == 97 and {"carry", "turn-on", "insert"} <= kitchen.verbs
+    assert kitchen.labels[:3] == ("person", "bicycle", "car") and len(kitchen.labels) == 80
+    assert kitchen.skill("take").say[:2] == ("take", "grab")
+    assert "living room" in kitchen.places
+    assert kitchen.activities.epic_dir is not None and (kitchen.activities.epic_dir / "verb_classes.csv").is_file()
+    assert kitchen.lexicon.resolve_hint("red mug") == "cup"
+    assert kitchen.lexicon.group_words["fruit"] == frozenset({"apple", "banana", "orange"})
+
+
+def test_a_tiny_domain_loads_with_its_activities_split_and_responses():
+    tiny = load_domain(TINY)
+    assert tiny.name == "tiny" and tiny.verbs == {"carry", "charge", "recycle"}
+    assert tiny.skill("carry").second == ("person", "place")
+    assert tiny.skill("charge").say == ("charge", "recharge", "plug in")
+    assert len(tiny.activities.phrases["train"]) == 16 and len(tiny.activities.phrases["validation"]) == 4
+    assert tiny.sentence("which_one_class", A="lamp") == "Which of the lamps do you mean?"
+    assert tiny.sentence("which_one_class", A="lamp") != kitchen_domain().sentence("which_one_class", A="lamp")
+    assert tiny.lexicon.resolve_hint("desk lamp") == "lamp" and tiny.lexicon.resolve_hint("mug") is None
+    assert tiny.lexicon.group_words["gadgets"] == frozenset({"stapler", "lamp", "phone"})
+    assert load_domain(TINY) is tiny  # an unchanged file is read once
+    assert tiny.files[-1].name == "activities.txt" and len(tiny.sha256) == 64
+
+
+def test_a_good_file_loads_and_a_domain_is_handed_back_as_it_is(tmp_path):
+    shop = load_domain(write(tmp_path, GOOD))
+    assert load_domain(shop) is shop and shop.activities.phrases["train"] == ("scan the can", "give the box")
+    assert load_domain(tmp_path).name == "shop"  # a folder holding domain.yaml
+
+
+def test_a_bad_skill_is_named_with_its_line(tmp_path):
+    path = write(tmp_path, GOOD.replace("second: [person]", "second: [planet]"))
+    message = refused(path)
+    assert message.startswith(f"{path}:3: skills.carry.second")
+    assert "place, container, person, instrument" in message
+    path = write(tmp_path, GOOD.replace("  scan:", "  Scan It:"))
+    assert refused(path).startswith(f"{path}:4: skills.'Scan It': a skill name is an API verb")
+
+
+def test_an_unknown_key_is_named(tmp_path):
+    path = write(tmp_path, GOOD.replace("can: {synonyms: [tin]}", "can: {synonym: [tin]}"))
+    message = refused(path)
+    assert message.startswith(f"{path}:6: objects.can.synonym: unknown field; expected one of synonyms")
+    path = write(tmp_path, "skils: {}\n" + GOOD)
+    assert refused(path).startswith(f"{path}:1: skils: unknown field")
+
+
+def test_a_label_listed_twice_is_refused(tmp_path):
+    path = write(tmp_path, GOOD.replace("  box: {container: true}", "  box: {container: true}\n  can: {}"))
+    assert "duplicate key" in refused(path) and refused(path).startswith(f"{path}:")
+    path = write(tmp_path, GOOD.replace("box: {container: true}", "box: {synonyms: [tin]}"))
+    message = refused(path)
+    assert message.startswith(f"{path}:7: objects.box.synonyms[0]: 'tin' is listed under 'can' too")
+    path = write(tmp_path, GOOD.replace("box: {container: true}", "box: {synonyms: [can]}"))
+    assert "'can' is the label of another object" in refused(path)
+
+
+def test_bad_yaml_is_one_line_with_its_line(tmp_path):
+    path = write(tmp_path, GOOD.replace("  scan: {say: [scan, read the barcode of]}", "  scan: {say: [scan"))
+    message = refused(path)
+    assert message.startswith(f"{path}:") and "not valid YAML" in message
+
+
+def test_a_missing_activities_file_is_named(tmp_path):
+    path = write(tmp_path, GOOD.replace("activities: [scan the can, give the box]", "activities: things.txt"))
+    message = refused(path)
+    assert message.startswith(f"{path}:8: activities: no file 'things.txt' beside the domain file")
+
+
+def test_bad_activities_responses_and_missing_keys(tmp_path):
+    write(tmp_path, "scan the can\nGive The Box!\n", "acts.txt")
+    path = write(tmp_path, GOOD.replace("activities: [scan the can, give the box]", "activities: acts.txt"))
+    assert refused(path).startswith(f"{tmp_path / 'acts.txt'}:2: expected a \"verb noun\" phrase")
+    path = write(tmp_path, GOOD + "responses: {which_one: 'Which?'}\n")
+    assert refused(path).startswith(f"{path}:9: responses.which_one: unknown response; expected one of")
+    path = write(tmp_path, GOOD + "responses: {which_one_class: 'Which {B}?'}\n")
+    assert "unknown placeholder {B}; this response may use {A}" in refused(path)
+    path = write(tmp_path, GOOD.replace("domain: shop\n", ""))
+    assert refused(path) == f"{path}:1: domain: missing: expected the domain's name: lower-case letters, digits, _ or - (like workbench)"
+    assert "no such domain file" in refused(tmp_path / "nowhere.yaml")
+
+
+def test_a_lexicon_resolves_only_its_own_labels():
+    lexicon = Lexicon(["drill"], {"drill": ("power drill",)}, ["garage"])
+    assert lexicon.resolve_hint("that cordless power drill") == "drill"
+    assert lexicon.resolve_hint("cup") is None and lexicon.is_room("the garage")
+    assert lexicon.is_generic_reference("that thing") and not lexicon.is_generic_reference("drill")
