@@ -6,6 +6,7 @@ import sys
 import time
 from pathlib import Path
 
+from cli.domain_option import add_domain_option, load_domain_option
 from cli.errors import CliError
 from dialog_agent.flag_ranges import MAX_SAMPLES, SEED, count, float_in
 
@@ -15,8 +16,10 @@ def register(subparsers) -> None:
     sub = parser.add_subparsers(dest="data_command", metavar="ACTION")
     parser.set_defaults(func=lambda args: parser.print_help() or 2)
 
-    gen = sub.add_parser("generate", help="build train/validation sets from the EPIC narrations")
+    gen = sub.add_parser("generate", help="build train/validation sets from the domain's activities "
+                         "(the kitchen's: the EPIC narrations)")
     gen.add_argument("--out", required=True, type=Path, help="output directory")
+    add_domain_option(gen)
     gen.add_argument("--seed", type=SEED, default=0)
     gen.add_argument("--size", type=count(1, MAX_SAMPLES), default=None,
                      help="training samples (default 65,716 as the published set)")
@@ -24,8 +27,8 @@ def register(subparsers) -> None:
                      help="validation samples (default 3,000; for --size below 65,716 the same "
                      "share of it, e.g. 91 for 2,000)")
     gen.add_argument("--epic-dir", type=Path, default=None,
-                     help="directory of the EPIC-KITCHENS-100 CSV files (default: the copy shipped "
-                     "in dialog_agent/data/epic/)")
+                     help="directory of the EPIC-KITCHENS-100 CSV files of an EPIC-style domain "
+                     "(default: the domain's own, for the kitchen the copy in dialog_agent/data/epic/)")
     gen.add_argument("--verb-balance", type=float_in(0, 1), default=1.0,
                      help="a verb class's share goes with (its narrations)**B: 1 = EPIC frequency "
                      "(default), 0 = every verb class alike; lower gives rare requests more samples")
@@ -36,6 +39,7 @@ def register(subparsers) -> None:
     slices = sub.add_parser("slices", help="write one test-set slice per failure class (from the "
                             "validation narrations) as DIR/<class>.jsonl, for `dialog-agent eval --data`")
     slices.add_argument("--out", required=True, type=Path, help="output directory")
+    add_domain_option(slices)
     slices.add_argument("--seed", type=SEED, default=0)
     slices.add_argument("--size", type=count(1, MAX_SAMPLES), default=None,
                         help="samples per slice (default 300)")
@@ -58,7 +62,6 @@ def register(subparsers) -> None:
 def generate_command(args) -> int:
     from rich.console import Console
 
-    from dialog_agent.paths import epic_dir
     from nlu_data.generate import DEFAULT_TRAIN_SIZE, check_out, default_val_size, generate_split, write_dataset
     from nlu_data.narrations import NarrationFileError
     from nlu_data.stats import dataset_stats, render_tables
@@ -68,7 +71,8 @@ def generate_command(args) -> int:
         check_out(out, args.overwrite)  # before the generation, not after it
     except FileExistsError as error:
         raise CliError(f"--out {error}") from None
-    epic = args.epic_dir or epic_dir()
+    domain = load_domain_option(args.domain)
+    epic = args.epic_dir
     size = args.size or DEFAULT_TRAIN_SIZE
     val_size = default_val_size(size) if args.val_size is None else args.val_size
     console = Console()
@@ -77,16 +81,16 @@ def generate_command(args) -> int:
               file=sys.stderr)
     start = time.perf_counter()
     try:
-        splits = {"train": generate_split(epic, "train", size, args.seed, args.verb_balance)}
-        splits["validation"] = (generate_split(epic, "validation", val_size, args.seed, args.verb_balance)
+        splits = {"train": generate_split(epic, "train", size, args.seed, args.verb_balance, domain)}
+        splits["validation"] = (generate_split(epic, "validation", val_size, args.seed, args.verb_balance, domain)
                                 if val_size else [])
     except NarrationFileError as error:
         raise CliError(str(error)) from None
     except (ValueError, RuntimeError) as error:
-        raise CliError(f"cannot generate from {epic}: {error}") from None
+        raise CliError(f"cannot generate from {epic or domain.path}: {error}") from None
     try:
         write_dataset(out, splits, args.seed, overwrite=args.overwrite, with_hf=not args.no_hf,
-                      verb_balance=args.verb_balance)
+                      verb_balance=args.verb_balance, domain=domain)
     except (FileExistsError, OSError) as error:
         raise CliError(f"--out {out}: {error}") from None
     seconds = time.perf_counter() - start
@@ -117,7 +121,6 @@ def slices_command(args) -> int:
     from rich.console import Console
     from rich.table import Table
 
-    from dialog_agent.paths import epic_dir
     from nlu_data.narrations import NarrationFileError
     from nlu_data.slices import DEFAULT_SLICE_SIZE, SLICES, write_slices
 
@@ -132,7 +135,8 @@ def slices_command(args) -> int:
     if clash and not args.overwrite:
         raise CliError(f"--out {out} already holds {clash[0]}.jsonl (use --overwrite to replace it)")
     try:
-        written = write_slices(args.epic_dir or epic_dir(), out, args.size or DEFAULT_SLICE_SIZE, args.seed, names)
+        written = write_slices(args.epic_dir, out, args.size or DEFAULT_SLICE_SIZE, args.seed, names,
+                               load_domain_option(args.domain))
     except NarrationFileError as error:
         raise CliError(str(error)) from None
     except (ValueError, RuntimeError, OSError) as error:

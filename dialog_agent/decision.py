@@ -8,13 +8,16 @@ from __future__ import annotations
 
 from collections import Counter
 from dataclasses import dataclass, replace
-from typing import Callable, Sequence
+from typing import TYPE_CHECKING, Callable, Sequence
 
 import prompts
 from dialog_agent.labels import counted_list, pluralize, singular_forms, with_article
-from dialog_agent.lexicon import is_generic_reference
+from dialog_agent.lexicon import default_lexicon
 from dialog_agent.nlu_io import ApiCall, parse_meaning, parse_target
 from dialog_agent.spelling import corrected
+
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
 HintResolver = Callable[[str], "str | None"]
 
@@ -102,6 +105,7 @@ def decide(
     resolve: HintResolver = _identity_resolver,
     *,
     ungrounded_generic: str = "object",
+    domain: "Domain | None" = None,
 ) -> Decision:
     """Render a meaning (`carry #`, `carry #apple`, `pour milk, #bowl`, `open fridge`) into the
     final target for these candidates.
@@ -122,13 +126,18 @@ def decide(
     The rendered text is checked by the target grammar before it is returned: whatever the
     candidates hold, `decide` never hands on a string that is not an API call or one of the
     responses (TargetGrammarError instead).
+
+    `domain` (default: the kitchen) gives the API verbs, the generic words, the nouns a slip
+    is read as and the wording of the responses; `resolve` is still the caller's (the
+    domain's lexicon, `domain.lexicon.resolve_hint`, in the runtime).
     """
-    typed = parse_meaning(meaning) if isinstance(meaning, str) else meaning
-    call = ApiCall(typed.verb, tuple(corrected(arg) for arg in typed.args))
-    decision = _decide(pointing, candidates, call, resolve, ungrounded_generic=ungrounded_generic)
+    verbs = domain.verbs if domain is not None else None
+    typed = parse_meaning(meaning, verbs) if isinstance(meaning, str) else meaning
+    call = ApiCall(typed.verb, tuple(corrected(arg, domain) for arg in typed.args))
+    decision = _decide(pointing, candidates, call, resolve, ungrounded_generic=ungrounded_generic, domain=domain)
     if call != typed and decision.read_as is not None:
         decision = replace(decision, read_as=_as_typed(decision.read_as, call, typed))
-    parse_target(decision.text)
+    parse_target(decision.text, verbs, domain.response_templates() if domain is not None else None)
     return decision
 
 
@@ -150,8 +159,9 @@ def _decide(
     resolve: HintResolver,
     *,
     ungrounded_generic: str,
+    domain: "Domain | None",
 ) -> Decision:
-    call = parse_meaning(meaning) if isinstance(meaning, str) else meaning
+    call = parse_meaning(meaning, domain.verbs if domain else None) if isinstance(meaning, str) else meaning
     labels = [label.strip().lower() for label in candidates]
     slot = call.grounded_index
     if slot is None:
@@ -159,7 +169,8 @@ def _decide(
             return _ground_named_argument(call, labels, resolve)
         return Decision(text=call.format(), read_as=call, call=call)
     hint = call.args[slot][1:].strip() or None
-    if hint is not None and is_generic_reference(hint):
+    lexicon = domain.lexicon if domain is not None else default_lexicon()
+    if hint is not None and lexicon.is_generic_reference(hint):
         hint = None
     if not pointing:
         args = list(call.args)
@@ -173,9 +184,10 @@ def _decide(
             args = list(call.args)
             args[slot], args[other] = hint, "#" + call.args[other]
             return _decide(pointing, labels, ApiCall(call.verb, tuple(args)), resolve,
-                           ungrounded_generic=ungrounded_generic)
+                           ungrounded_generic=ungrounded_generic, domain=domain)
     if key is not None:
-        return Decision(text=prompts.sentence("responses", key, **fields), response_key=key, read_as=call)
+        text = domain.sentence(key, **fields) if domain is not None else prompts.sentence("responses", key, **fields)
+        return Decision(text=text, response_key=key, read_as=call)
     args = list(call.args)
     args[slot] = "#" + labels[index]
     final = ApiCall(call.verb, tuple(args))

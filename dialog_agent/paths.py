@@ -39,5 +39,10 @@ def model_name(value: str | Path | None = None) -> str:
 
 def epic_dir() -> Path:
     """The EPIC-KITCHENS-100 narrations and class tables shipped as package data
-    (CC BY-NC 4.0, see its LICENSE.txt); `data generate --epic-dir` reads another copy."""
-    return PACKAGE_DIR / "data" / "epic"
+    (CC BY-NC 4.0, see its LICENSE.txt): the kitchen domain's activities (its domain file
+    names the folder); `data generate --epic-dir` reads another copy."""
+    from dialog_agent.domains import kitchen_domain
+
+    folder = kitchen_domain().activities.epic_dir
+    assert folder is not None  # the shipped kitchen domain names it
+    return folder

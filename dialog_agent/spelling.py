@@ -3,8 +3,8 @@ that is no known noun, but is one slip away from exactly one known noun, is read
 
 The model copies the words of the request, slips included; the decision reads a slipped
 noun as the noun meant, so "bring me the frigde" is `carry fridge` and "that mguu" still
-names the mug pointed at. Known nouns are the COCO labels and their synonyms, the rooms and
-the EPIC-KITCHENS nouns shipped with the package. A slip is two neighbouring letters
+names the mug pointed at. Known nouns are the domain's labels and their synonyms, its places
+and the nouns of its activities (for the kitchen: the EPIC-KITCHENS noun classes). A slip is two neighbouring letters
 swapped, a letter dropped, doubled, added or replaced. Left as they are: words under four
 letters, words with capitals (a name), plurals of known nouns, English words (pyspellchecker's
 dictionary: "friend" is no slip of "fried"), and words with two or more near nouns. The
@@ -15,10 +15,10 @@ import ast
 import csv
 import re
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
-from dialog_agent.lexicon import rooms, synonyms
-from dialog_agent.labels import COCO_LABELS
-from dialog_agent.paths import epic_dir
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
 MIN_LENGTH = 4
 _LETTERS = "abcdefghijklmnopqrstuvwxyz"
@@ -26,16 +26,26 @@ _WORD = re.compile(r"[a-z]+")
 _ANY_WORD = re.compile(r"[A-Za-z]+")
 
 
-@lru_cache(maxsize=1)
-def known_nouns() -> frozenset[str]:
-    """Every single word of the nouns the package knows."""
-    phrases: list[str] = list(COCO_LABELS) + list(rooms())
-    for label, words in synonyms().items():
+def known_nouns(domain: "Domain | None" = None) -> frozenset[str]:
+    """Every single word of the nouns the domain (default: the kitchen) knows."""
+    from dialog_agent.domains import load_domain
+
+    return _known_nouns(load_domain(domain))
+
+
+@lru_cache(maxsize=8)
+def _known_nouns(domain: "Domain") -> frozenset[str]:
+    lexicon = domain.lexicon
+    phrases: list[str] = list(domain.labels) + list(lexicon.rooms)
+    for label, words in lexicon.synonyms.items():
         phrases += [label, *words]
-    with (epic_dir() / "noun_classes.csv").open(encoding="utf-8", newline="") as handle:
-        for row in csv.DictReader(handle):
-            phrases.append(row["key"])
-            phrases += ast.literal_eval(row["instances"])
+    if domain.activities.epic_dir is not None:
+        with (domain.activities.epic_dir / "noun_classes.csv").open(encoding="utf-8", newline="") as handle:
+            for row in csv.DictReader(handle):
+                phrases.append(row["key"])
+                phrases += ast.literal_eval(row["instances"])
+    for split in domain.activities.phrases.values():
+        phrases += split
     return frozenset(w for phrase in phrases for w in _WORD.findall(phrase.lower().replace(":", " ")))
 
 
@@ -66,12 +76,18 @@ def _english():
     return SpellChecker(language="en", distance=1)
 
 
+def corrected_word(word: str, domain: "Domain | None" = None) -> str:
+    """The known noun of the domain (default: the kitchen) `word` is a slip of, or `word`."""
+    from dialog_agent.domains import load_domain
+
+    return _corrected_word(word, load_domain(domain))
+
+
 @lru_cache(maxsize=4096)
-def corrected_word(word: str) -> str:
-    """The known noun `word` is a slip of, or `word` itself."""
+def _corrected_word(word: str, domain: "Domain") -> str:
     if len(word) < MIN_LENGTH or not word.isalpha() or not word.islower():
         return word
-    nouns = known_nouns()
+    nouns = known_nouns(domain)
     if _is_known(word, nouns):
         return word
     near = [w for w in _one_slip_away(word) if len(w) >= MIN_LENGTH and w in nouns]
@@ -80,6 +96,6 @@ def corrected_word(word: str) -> str:
     return near[0]
 
 
-def corrected(phrase: str) -> str:
+def corrected(phrase: str, domain: "Domain | None" = None) -> str:
     """`phrase` with each slipped word read as the noun meant ("the frigde" -> "the fridge")."""
-    return _ANY_WORD.sub(lambda m: corrected_word(m.group()), phrase)
+    return _ANY_WORD.sub(lambda m: corrected_word(m.group(), domain), phrase)

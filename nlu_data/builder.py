@@ -11,27 +11,26 @@ from __future__ import annotations
 
 import random
 import re
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from dialog_agent.decision import decide, hint_matches
 from dialog_agent.labels import indefinite_article
-from dialog_agent.lexicon import resolve_hint
 from dialog_agent.nlu.casing import as_written
 from dialog_agent.nlu_io import ApiCall, parse_meaning
 from nlu_data.corpus import Corpus, TaskPicker
 from nlu_data.draws import some_labels
 from nlu_data.language import language
 from nlu_data.phrases import VerbForm, one_entity_clause, two_entity_clause
-from nlu_data.records import (
-    CAPABILITIES, DRINK_LABELS, FIXED_CATEGORIES, FOOD_LABELS, Draft, Objects, Sample, Task, Thing,
-)
+from nlu_data.records import CAPABILITIES, Draft, Objects, Sample, Task, Thing
 from nlu_data.references import References
 from nlu_data.surface import Surface
 from nlu_data.wording import Wording
 
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
+
 # Words a request says once: an adjunct or reason that repeats them is not used.
 _SAID_ONCE = re.compile(r"\b(now|please|again|quickly)\b.*\b\1\b")
-_FOOD_CATEGORIES = ("fruits and nuts", "prepared food", "baked goods and grains")
 # Capabilities that add words naming things that are no argument: every argument must then
 # be said once, so that the words tell which thing is meant.
 _EXTRA_NOUNS = frozenset({"background", "vocative", "benefactive", "located_person"})
@@ -41,19 +40,19 @@ _PART_CATEGORY = "object part"
 _WORD = re.compile(r"[a-z0-9']+")
 
 
-def written_meaning(meaning: str, utterance: str) -> str:
+def written_meaning(meaning: str, utterance: str, verbs: frozenset[str] | None = None) -> str:
     """The meaning with each argument as the utterance writes it (a name keeps its capitals,
     `casing.as_written`): what the runtime copies from the text, the generator writes."""
-    call = parse_meaning(meaning)
+    call = parse_meaning(meaning, verbs)
     args = tuple(("#" if a.startswith("#") else "") + as_written(a.lstrip("#").lower(), utterance)
                  for a in call.args)
     return ApiCall(call.verb, args).format()
 
 
-def said_once(meaning: str, utterance: str) -> bool:
+def said_once(meaning: str, utterance: str, verbs: frozenset[str] | None = None) -> bool:
     """Is every argument said exactly once in the utterance (as whole words)?"""
     said = _WORD.findall(utterance.lower())
-    for arg in parse_meaning(meaning).args:
+    for arg in parse_meaning(meaning, verbs).args:
         want = _WORD.findall(arg.lstrip("#").lower())
         if want and sum(said[i:i + len(want)] == want for i in range(len(said) - len(want) + 1)) != 1:
             return False
@@ -64,16 +63,27 @@ class Builder:
     """Turns (corpus, wanted outcome, rng) into a Sample or None."""
 
     def __init__(self, corpus: Corpus, verb_balance: float = 1.0, knob_set: dict[str, Any] | None = None) -> None:
-        """`knob_set` replaces language.yaml's `knobs:` (a test-set slice forces a class)."""
+        """`knob_set` replaces language.yaml's `knobs:` (a test-set slice forces a class).
+        The domain is the corpus's."""
         self.corpus = corpus
+        self.domain: "Domain" = corpus.domain
+        self.verbs = self.domain.verbs
+        self.resolve = self.domain.lexicon.resolve_hint
         self.pick_one = TaskPicker(corpus.one, verb_balance)
         self.pick_two = TaskPicker(corpus.two, verb_balance)
-        lang = language()
+        lang = language(self.domain)
         self.lang = lang
         knob_set = knob_set if knob_set is not None else lang["knobs"]
-        self.refs = References(knob_set)
-        self.wording = Wording(knob_set, tuple(corpus.one), tuple(corpus.carryable))
-        self.surface = Surface(knob_set)
+        self.refs = References(knob_set, self.domain)
+        self.wording = Wording(knob_set, tuple(corpus.one), tuple(corpus.carryable), self.domain)
+        self.surface = Surface(knob_set, self.domain)
+        self.fixed = frozenset(lang["fixed_categories"])
+        self.has_carry = "carry" in self.verbs
+        self.can_deliver = self.has_carry and bool(lang["destination_rooms"])
+        self.room_verbs = [verb for verb in lang["room_verbs"] if verb in self.verbs]
+        self.drink_labels, self.food_labels = frozenset(lang["drink_labels"]), frozenset(lang["food_labels"])
+        self.drink_categories = frozenset(lang["drink_categories"])
+        self.food_categories = frozenset(lang["food_categories"])
         self.shares = knob_set["capabilities"]
         self.one_knobs = knob_set["one_entity"]
         self.destination_knobs = knob_set["destination"]
@@ -90,28 +100,28 @@ class Builder:
         tool = rng.choice(self.instruments[base.verb])
         if tool == base.things[0].phrase:
             return None
-        thing = Thing(tool, self.lang["instrument_kinds"][tool], resolve_hint(tool))
+        thing = Thing(tool, self.lang["instrument_kinds"][tool], self.resolve(tool))
         return Task(base.verb, base.forms, (base.things[0], thing), "with", base.narration)
 
     def finish(self, draft: Draft, rng: random.Random) -> Sample | None:
         """Style the draft, add noise, write the source and let `decide` give the target."""
         try:
-            parse_meaning(draft.meaning)
+            parse_meaning(draft.meaning, self.verbs)
         except ValueError:
             return None
         utterance = self.surface.style(draft.utterance, draft.question, rng)
         if _SAID_ONCE.search(utterance.lower()):
             return None  # "can you open it right now now", "now put it back now"
         utterance, meaning = self.surface.noise(utterance, draft.meaning, draft.hint, rng, draft.used)
-        meaning = written_meaning(meaning, utterance)
-        if _EXTRA_NOUNS.intersection(draft.used) and not said_once(meaning, utterance):
+        meaning = written_meaning(meaning, utterance, self.verbs)
+        if _EXTRA_NOUNS.intersection(draft.used) and not said_once(meaning, utterance, self.verbs):
             return None
         source = self.surface.source(draft.pointing, draft.labels, utterance, rng)
-        decision = decide(draft.pointing, draft.labels, meaning, resolve_hint)
+        decision = decide(draft.pointing, draft.labels, meaning, self.resolve, domain=self.domain)
         if decision.response_key:
             category = "clarification"
         else:
-            n_args = len(parse_meaning(decision.text).args)
+            n_args = len(parse_meaning(decision.text, self.verbs).args)
             category = f"api_{'one' if n_args == 1 else 'two'}_{'point' if '#' in decision.text else 'nopoint'}"
         task = draft.task
         return Sample(
@@ -129,19 +139,19 @@ class Builder:
         response key (p=yes)."""
         k = self.one_knobs
         task = self.pick_one(rng)
-        carry = rng.random() < (k["carry_pointing"] if pointing else k["carry_unpointed"])
+        carry = self.has_carry and rng.random() < (k["carry_pointing"] if pointing else k["carry_unpointed"])
         if carry:
             task = Task("carry", self.carry_forms, (rng.choice(self.corpus.carryable),), None, task.narration)
         thing = task.things[0]
         if not pointing:
             phrase = thing.phrase
-            if rng.random() < k["label_as_noun"] and thing.category not in FIXED_CATEGORIES:
+            if rng.random() < k["label_as_noun"] and thing.category not in self.fixed:
                 phrase = self.refs.coco_for(thing, task.verb, rng)
             np = self.refs.plain_np(phrase, rng, allow_deictic=True)
             arg, hint, slot = phrase, None, None
             labels = some_labels(rng, self.refs.distractors, k["no_labels"], k["distractor_counts"])
-            kind = "food" if thing.category in _FOOD_CATEGORIES else (
-                "drink" if thing.category == "drinks" else None)
+            kind = "food" if thing.category in self.food_categories else (
+                "drink" if thing.category in self.drink_categories else None)
         else:
             ref = self.refs.pointed(
                 thing, task.verb, outcome, rng,
@@ -149,7 +159,7 @@ class Builder:
             np, arg, hint = ref.np, ref.arg, ref.hint
             labels = self.refs.candidates(ref.outcome, ref.label, hint, rng)
             slot = 0
-            kind = "drink" if ref.label in DRINK_LABELS else ("food" if ref.label in FOOD_LABELS else None)
+            kind = "drink" if ref.label in self.drink_labels else ("food" if ref.label in self.food_labels else None)
         used: list[str] = []
         if task.verb == "carry":
             form = self.carry_forms[0]
@@ -160,7 +170,7 @@ class Builder:
             clause = self.wording.adjunct(one_entity_clause(form, np, rng, task.verb), task.verb, rng, used)
             text, frame, question = self.wording.wrap(clause, rng, None, None, task.verb, used)
             delivery = form in (VerbForm("get", ()), VerbForm("grab", ())) and "for me" in text
-            if task.verb == "take" and delivery:  # "get the cup for me" is "get me the cup"
+            if task.verb == "take" and delivery and self.has_carry:  # "get the cup for me" is "get me the cup"
                 task = Task("carry", task.forms, task.things, None, task.narration)
         return self.finish(Draft(pointing=pointing, labels=labels, utterance=text, question=question,
                                  meaning=f"{task.verb} {arg}", task=task, frame=frame, form=form,
@@ -179,7 +189,7 @@ class Builder:
         else:
             room = rng.choice(lang["destination_rooms"])
             place_np, place_arg = f"{rng.choice(lang['room_determiners'])} {room}", room
-            verb = "carry" if rng.random() < k["carry_to_room"] else rng.choice(lang["room_verbs"])
+            verb = "carry" if not self.room_verbs or rng.random() < k["carry_to_room"] else rng.choice(self.room_verbs)
             clauses = lang["destination_clauses"][verb]
         thing = rng.choice(self.corpus.carryable)
         narration = rng.choice(self.corpus.one).narration
@@ -234,21 +244,21 @@ class Builder:
         """The task of a two-object request that is no delivery to a room or person: a part
         of an object, a carryable thing to a place, a task done with a tool, or a
         narration's two objects."""
-        if rng.random() < self.two_knobs["object_part"]:
+        if self.lang["object_parts"] and rng.random() < self.two_knobs["object_part"]:
             used.append("object_part")
             return self.part_task(rng)
-        if rng.random() < self.two_knobs["to_place"] and self.corpus.places:
+        if self.has_carry and rng.random() < self.two_knobs["to_place"] and self.corpus.places:
             narr = rng.choice(self.corpus.one).narration
             task = Task("carry", (VerbForm.parse("bring"),), (rng.choice(self.corpus.carryable),
                         rng.choice(self.corpus.places)), "to", narr)
             return None if task.things[0].phrase == task.things[1].phrase else task
         if self.instrument_tasks and rng.random() < self.shares["instrument_task"]:
             return self.instrument_task(rng)
-        return self.pick_two(rng)
+        return self.pick_two(rng) if self.corpus.two else None
 
     def two_entity(self, pointing: bool, outcome: str, rng: random.Random) -> Sample | None:
         """Two-object requests; the pointed object may be either one."""
-        if rng.random() < self.two_knobs["destination"]:
+        if self.can_deliver and rng.random() < self.two_knobs["destination"]:
             return self.destination(pointing, outcome, rng)
         used: list[str] = []
         task = self.two_task(rng, used)
@@ -291,7 +301,7 @@ class Builder:
         labels = self.refs.candidates(ref.outcome, ref.label, hint, rng)
         other = task.things[1 - slot]
         if ref.outcome == "api_hint" and other.coco and rng.random() < k["other_label"] \
-                and not hint_matches(hint, other.coco, resolve_hint):
+                and not hint_matches(hint, other.coco, self.resolve):
             labels.insert(rng.randrange(len(labels) + 1), other.coco)
         nps, args = [], []
         for i, t in enumerate(task.things):

@@ -14,11 +14,15 @@ import re
 import shutil
 import tempfile
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from nlu_data.builder import Builder
 from nlu_data.corpus import Corpus
 from nlu_data.narrations import read_narrations, read_noun_classes, read_verb_classes
 from nlu_data.records import CATEGORIES, RESPONSE_KEYS, Sample
+
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
 GENERATOR_VERSION = "1.0"
 PUBLISHED_TRAIN = {
@@ -114,18 +118,29 @@ class SplitGenerator:
         return samples
 
 
-def load_corpus(epic: Path, split: str) -> Corpus:
-    """The usable tasks of one split's narration file."""
+def load_corpus(epic: Path | None, split: str, domain: "Domain | str | Path | None" = None) -> Corpus:
+    """The usable tasks of one split's activities: the domain's phrases, or (the kitchen)
+    the narration file of `epic` (None: the domain's own EPIC folder)."""
+    from dialog_agent.domains import load_domain
+    from nlu_data.activities import phrase_corpus
+
+    domain = load_domain(domain)
+    if domain.activities.phrases:
+        return phrase_corpus(domain, split)
+    epic = epic if epic is not None else domain.activities.epic_dir
+    if epic is None:
+        raise ValueError(f"{domain.path}: the domain has no activities to generate requests from")
     narrations = read_narrations(epic / SPLIT_FILES[split])
     verbs = read_verb_classes(epic / "verb_classes.csv")
     nouns = read_noun_classes(epic / "noun_classes.csv")
-    return Corpus(narrations, verbs, nouns)
+    return Corpus(narrations, verbs, nouns, domain)
 
 
-def generate_split(epic: Path, split: str, size: int, seed: int, verb_balance: float = 1.0) -> list[Sample]:
-    """All samples of one split, built from that split's narration file only
-    (`verb_balance`: see corpus.TaskPicker)."""
-    corpus = load_corpus(epic, split)
+def generate_split(epic: Path | None, split: str, size: int, seed: int, verb_balance: float = 1.0,
+                   domain: "Domain | str | Path | None" = None) -> list[Sample]:
+    """All samples of one split, built from that split's activities only
+    (`verb_balance`: see corpus.TaskPicker; `domain`: default the kitchen)."""
+    corpus = load_corpus(epic, split, domain)
     rng = random.Random(f"dialog-agent-nlu/{seed}/{split}")
     return SplitGenerator(Builder(corpus, verb_balance), rng).generate(size)
 
@@ -151,7 +166,7 @@ def check_out(out: Path, overwrite: bool) -> None:
 
 
 def write_dataset(out: Path, splits: dict[str, list[Sample]], seed: int, *, overwrite: bool,
-                  with_hf: bool = True, verb_balance: float = 1.0) -> dict:
+                  with_hf: bool = True, verb_balance: float = 1.0, domain: "Domain | None" = None) -> dict:
     """Write JSONL, meta.json and the `datasets` copy into a temp dir beside `out`, then
     move it in: an interrupted run leaves no half dataset behind."""
     out = Path(out)
@@ -161,6 +176,8 @@ def write_dataset(out: Path, splits: dict[str, list[Sample]], seed: int, *, over
     try:
         meta = {"generator_version": GENERATOR_VERSION, "seed": seed, "verb_balance": verb_balance,
                 "sizes": {}, "sha256": {}, "categories": {}}
+        if domain is not None and domain.name != "kitchen":  # the kitchen's meta stays as it was
+            meta["domain"] = {"name": domain.name, "sha256": domain.sha256}
         for split, samples in splits.items():
             data = _jsonl(samples)
             (tmp / f"{split}.jsonl").write_bytes(data)

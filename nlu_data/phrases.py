@@ -10,20 +10,24 @@ import random
 import re
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
-from nlu_data.language import knobs, language
+from nlu_data.language import general_language, knobs, language
 from nlu_data.narrations import Narration
+
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
 _WORD = re.compile(r"[a-z0-9']+")
 PRONOUNS = frozenset({"it", "this", "that", "this one", "that one", "them"})
+_FIXED_PARTICLES = ("at", "for", "of")  # stay before the object: "look at", "dispose of"
 
 
 @lru_cache(maxsize=1)
 def _sets() -> dict[str, frozenset[str]]:
-    lang = language()
+    lang = general_language()
     return {key: frozenset(lang[key]) for key in (
         "skip_nouns", "part_heads", "bad_modifiers", "prepositions", "movable_particles",
-        "skip_verb_classes",
     )}
 
 
@@ -111,6 +115,18 @@ class VerbForm:
         parts = verb.split("-")
         return cls(parts[0], tuple(parts[1:]))
 
+    @classmethod
+    def of_said(cls, said: str) -> "VerbForm":
+        """A skill's `say` entry of a domain file: "charge", "plug in" (a verb and its
+        particles), "read the barcode of" (a fixed phrase before the object), "give {x} a
+        wipe"; the kitchen's hyphenated "pick-up" reads as "pick up"."""
+        words = said.split()
+        if "{x}" in said or len(words) <= 1:
+            return cls.parse(said)
+        if all(w in _sets()["movable_particles"] or w in _FIXED_PARTICLES for w in words[1:]):
+            return cls(words[0], tuple(words[1:]))  # "throw away", "look for"
+        return cls(words[0], (), f"{said} {{x}}")  # "plug in", "read the barcode of"
+
     @property
     def name(self) -> str:
         """How the dataset records it: "pick-up", "get rid of {x}"."""
@@ -138,7 +154,7 @@ def one_entity_clause(form: VerbForm, x: str, rng: random.Random, verb: str = ""
     sets = _sets()
     movable = [p for p in form.particles if p in sets["movable_particles"]
                and (p not in ("on", "off") or verb in ON_OFF_VERBS)]
-    fixed = [p for p in form.particles if p in ("at", "for", "of")]
+    fixed = [p for p in form.particles if p in _FIXED_PARTICLES]
     if fixed:
         return f"{form.base} {fixed[0]} {x}"
     if movable:
@@ -181,16 +197,20 @@ class LexiconEntry:
         return self.only is None or category in self.only
 
 
-@lru_cache(maxsize=None)
-def verb_lexicon(section: str = "verb_lexicon") -> dict[str, tuple[LexiconEntry, ...]]:
-    """`language.yaml` verb_lexicon (or rare_verbs): verb class -> the everyday words for it.
+def verb_lexicon(section: str = "verb_lexicon", domain: "Domain | None" = None) -> dict[str, tuple[LexiconEntry, ...]]:
+    """The domain's verb_lexicon (or rare_verbs): verb class -> the everyday words for it.
     A class that is no API verb is a mistake in the file and raises ValueError."""
-    from dialog_agent.nlu_io import verb_classes
+    from dialog_agent.domains import load_domain
 
+    return _verb_lexicon(section, load_domain(domain))
+
+
+@lru_cache(maxsize=16)
+def _verb_lexicon(section: str, domain: "Domain") -> dict[str, tuple[LexiconEntry, ...]]:
     table: dict[str, tuple[LexiconEntry, ...]] = {}
-    for verb, entries in language()[section].items():
-        if verb not in verb_classes():
-            raise ValueError(f"language.yaml {section}: {verb!r} is not a verb class")
+    for verb, entries in language(domain)[section].items():
+        if verb not in domain.verbs:
+            raise ValueError(f"{domain.name} generator lists: {section}: {verb!r} is not a skill of the domain")
         parsed = []
         for entry in entries:
             if isinstance(entry, dict):

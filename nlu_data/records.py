@@ -13,11 +13,6 @@ RESPONSE_KEYS = (
     "multiple_hint", "which_one_class", "point_or_describe",
 )
 HINT_RESPONSES = frozenset({"cannot_see_hint", "cannot_see_hint_but_one", "only_see_list", "multiple_hint"})
-DRINK_LABELS = frozenset({"bottle", "cup", "wine glass"})
-FOOD_LABELS = frozenset({"banana", "apple", "sandwich", "orange", "broccoli", "carrot", "hot dog",
-                         "pizza", "donut", "cake"})
-# EPIC categories of things that stay where they are (a destination, not a thing to bring).
-FIXED_CATEGORIES = frozenset({"furniture", "storage", "appliances"})
 # What a sample may use beyond the plain request (recorded in its `capabilities` field).
 CAPABILITIES = ("verb_lexicon", "adjunct", "reason", "instrument_frame", "partitive", "typo", "casing",
                 "vocative", "benefactive", "located_person", "background", "rare_verb", "name",

@@ -6,28 +6,36 @@ outcome (an API call or one of the seven clarifications)."""
 from __future__ import annotations
 
 import random
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any, Callable
 
 from dialog_agent.decision import hint_matches
 from dialog_agent.labels import indefinite_article
-from dialog_agent.lexicon import resolve_hint, synonyms
 from nlu_data.draws import weighted
 from nlu_data.language import category_words_for, language
-from nlu_data.records import FIXED_CATEGORIES, HINT_RESPONSES, Reference, Thing
+from nlu_data.records import HINT_RESPONSES, Reference, Thing
+
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
 
 class References:
     """Labels, hints, noun phrases and candidate lists, drawn from one rng."""
 
-    def __init__(self, knob_set: dict[str, Any] | None = None) -> None:
-        lang = language()
+    def __init__(self, knob_set: dict[str, Any] | None = None, domain: "Domain | None" = None) -> None:
+        from dialog_agent.domains import load_domain
+
+        domain = load_domain(domain)
+        lang = language(domain)
         self.lang = lang
         self.knobs = (knob_set if knob_set is not None else lang["knobs"])["references"]
         self.pools = {k: tuple(v) for k, v in lang["coco_pools"].items()}
         self.distractors = tuple(lang["distractors"])
         self.any_object = frozenset(lang["any_object_verbs"])
-        self.synonyms = synonyms()
-        self.categories = category_words_for()
+        self.synonyms = domain.lexicon.synonyms
+        self.resolve = domain.lexicon.resolve_hint
+        self.categories = category_words_for(domain)
+        self.fixed = frozenset(lang["fixed_categories"])
+        self.fallback = tuple(lang["fallback_distractors"])
 
     def coco_for(self, thing: Thing, verb: str, rng: random.Random, second: bool = False) -> str:
         """The COCO label a pointed object is shown as. The second object of a two-entity
@@ -37,7 +45,7 @@ class References:
             return thing.coco
         if thing.category not in self.pools:
             return rng.choice(self.pools["handheld"])
-        if (verb in self.any_object or verb == "carry") and thing.category not in FIXED_CATEGORIES \
+        if (verb in self.any_object or verb == "carry") and thing.category not in self.fixed \
                 and not second and rng.random() < k["any_handheld_label"]:
             return rng.choice(self.pools["handheld"])  # any object can be taken or brought
         return rng.choice(self.pools[thing.category])  # "cut" keeps to food, "pour" to drinks
@@ -84,10 +92,10 @@ class References:
             other = rng.choice(pool)
             if other == label:
                 continue
-            if avoid_hint and hint_matches(avoid_hint, other, resolve_hint):
+            if avoid_hint and hint_matches(avoid_hint, other, self.resolve):
                 continue
             return other
-        return "person" if label != "person" else "chair"
+        return self.fallback[0] if label != self.fallback[0] else self.fallback[-1]
 
     def candidates(self, outcome: str, label: str, hint: str | None, rng: random.Random) -> list[str] | None:
         """The candidate labels for which `decide` gives `outcome`."""

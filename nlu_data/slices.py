@@ -14,13 +14,15 @@ import json
 import random
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
-from dialog_agent.nlu_io import parse_meaning
 from nlu_data.builder import Builder
 from nlu_data.generate import load_corpus
-from nlu_data.language import language
+from nlu_data.language import general_language
 from nlu_data.records import RESPONSE_KEYS, Sample
+
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
 DEFAULT_SLICE_SIZE = 300
 # What a draw asks the builder for: (one or two objects, pointing, clarification).
@@ -36,7 +38,8 @@ def _uses(*capabilities: str) -> Callable[[Sample], bool]:
 
 
 def _multiword(sample: Sample) -> bool:
-    return any(len(a.lstrip("#").split()) >= 2 for a in parse_meaning(sample.meaning).args)
+    args = sample.meaning.partition(" ")[2].split(",")  # the meaning was checked when it was made
+    return any(len(a.strip().lstrip("#").split()) >= 2 for a in args)
 
 
 def _contents(sample: Sample) -> bool:
@@ -90,7 +93,7 @@ SLICES: dict[str, SliceSpec] = {
 
 
 def _knob_set(overrides: dict[str, dict[str, float]]) -> dict:
-    knob_set = copy.deepcopy(language()["knobs"])
+    knob_set = copy.deepcopy(general_language()["knobs"])
     for section, values in overrides.items():
         for key, value in values.items():
             if key not in knob_set[section]:
@@ -99,10 +102,11 @@ def _knob_set(overrides: dict[str, dict[str, float]]) -> dict:
     return knob_set
 
 
-def generate_slice(epic: Path, name: str, size: int, seed: int) -> list[Sample]:
-    """`size` distinct samples of one failure class from the validation narrations."""
+def generate_slice(epic: Path | None, name: str, size: int, seed: int, domain: "Domain | None" = None) -> list[Sample]:
+    """`size` distinct samples of one failure class from the validation activities
+    (`epic`: None for the domain's own; `domain`: default the kitchen)."""
     spec = SLICES[name]
-    builder = Builder(load_corpus(epic, "validation"), spec.verb_balance, _knob_set(spec.knobs))
+    builder = Builder(load_corpus(epic, "validation", domain), spec.verb_balance, _knob_set(spec.knobs))
     rng = random.Random(f"dialog-agent-nlu/{seed}/slice/{name}")
     kinds = [(weight, kind) for kind, weight in spec.draws.items()]
     out: list[Sample] = []
@@ -129,12 +133,13 @@ def _pick(rng: random.Random, pairs: list[tuple[float, str]]) -> str:
     return weighted(rng, pairs)
 
 
-def write_slices(epic: Path, out: Path, size: int, seed: int, names: list[str] | None = None) -> dict[str, int]:
+def write_slices(epic: Path | None, out: Path, size: int, seed: int, names: list[str] | None = None,
+                 domain: "Domain | None" = None) -> dict[str, int]:
     """One `<class>.jsonl` per failure class under `out` (source, meaning, target, ...)."""
     out.mkdir(parents=True, exist_ok=True)
     written = {}
     for name in names or list(SLICES):
-        samples = generate_slice(epic, name, size, seed)
+        samples = generate_slice(epic, name, size, seed, domain)
         data = "".join(json.dumps(s.as_dict(), ensure_ascii=False) + "\n" for s in samples)
         (out / f"{name}.jsonl").write_text(data, encoding="utf-8")
         written[name] = len(samples)

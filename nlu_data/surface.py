@@ -4,19 +4,26 @@ from __future__ import annotations
 
 import random
 import re
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from dialog_agent.nlu_io import ApiCall, parse_meaning
 from dialog_agent.spelling import corrected_word
 from nlu_data.language import language
 from nlu_data.noise import random_capitals, typo
 
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
+
 
 class Surface:
     """Styles an utterance and writes the source line, drawn from one rng."""
 
-    def __init__(self, knob_set: dict[str, Any] | None = None) -> None:
-        self.lang = language()
+    def __init__(self, knob_set: dict[str, Any] | None = None, domain: "Domain | None" = None) -> None:
+        from dialog_agent.domains import load_domain
+
+        self.domain = load_domain(domain)
+        self.verbs = self.domain.verbs
+        self.lang = language(self.domain)
         knob_set = knob_set if knob_set is not None else self.lang["knobs"]
         self.knobs = knob_set["surface"]
         self.shares = knob_set["capabilities"]
@@ -70,12 +77,12 @@ class Surface:
         arguments (and the hint)."""
         share = self.shares["noun_typo"]
         if share and rng.random() < share:
-            slipped = noun_slip(utterance, meaning, rng)
+            slipped = noun_slip(utterance, meaning, rng, self.domain)
             if slipped is not None:
                 utterance, meaning = slipped
                 used.append("noun_typo")
         if rng.random() < self.shares["typo"]:
-            args = [a.lstrip("#") for a in parse_meaning(meaning).args] + [hint or ""]
+            args = [a.lstrip("#") for a in parse_meaning(meaning, self.verbs).args] + [hint or ""]
             slipped = typo(utterance, {w for a in args for w in a.lower().split()}, rng)
             if slipped is not None:
                 utterance = slipped
@@ -86,16 +93,17 @@ class Surface:
         return utterance, meaning
 
 
-def noun_slip(utterance: str, meaning: str, rng: random.Random) -> tuple[str, str] | None:
+def noun_slip(utterance: str, meaning: str, rng: random.Random,
+              domain: "Domain | None" = None) -> tuple[str, str] | None:
     """One slip in one word of an argument, in the utterance and the meaning alike; None
     when no word can take one that `spelling.corrected_word` reads back."""
-    call = parse_meaning(meaning)
+    call = parse_meaning(meaning, domain.verbs if domain is not None else None)
     words = sorted({w for a in call.args for w in a.lstrip("#").split() if len(w) >= 4 and w.isalpha() and w.islower()})
     if not words:
         return None
     word = rng.choice(words)
     slipped = typo(word, set(), rng)
-    if slipped is None or corrected_word(slipped) != word:
+    if slipped is None or corrected_word(slipped, domain) != word:
         return None
     pattern = re.compile(rf"\b{re.escape(word)}\b")
     args = tuple(pattern.sub(slipped, a) for a in call.args)

@@ -4,12 +4,15 @@ from __future__ import annotations
 
 import random
 import re
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from nlu_data.draws import weighted
 from nlu_data.language import carry_np_frames, clause_frames, language
 from nlu_data.phrases import PRONOUNS, VerbForm, one_entity_clause, verb_lexicon
 from nlu_data.records import Task, Thing
+
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
 _WORDS = re.compile(r"[a-z']+")
 
@@ -19,8 +22,8 @@ class Wording:
     `things` (of the same corpus) fill the background sentences."""
 
     def __init__(self, knob_set: dict[str, Any] | None = None, tasks: tuple[Task, ...] = (),
-                 things: tuple[Thing, ...] = ()) -> None:
-        lang = language()
+                 things: tuple[Thing, ...] = (), domain: "Domain | None" = None) -> None:
+        lang = language(domain)
         knob_set = knob_set if knob_set is not None else lang["knobs"]
         self.lang = lang
         self.knobs = knob_set["wording"]
@@ -28,8 +31,8 @@ class Wording:
         self.frames = clause_frames()
         self.np_frames = carry_np_frames()
         self.carry_frames = tuple(f for f in self.frames if "for me" not in f.template)
-        self.lexicon = verb_lexicon()
-        self.rare = verb_lexicon("rare_verbs")
+        self.lexicon = verb_lexicon(domain=domain)
+        self.rare = verb_lexicon("rare_verbs", domain)
         self.adjuncts = lang["adjuncts"]
         self.reasons = lang["reasons"]
         self.tasks = tasks

@@ -112,16 +112,14 @@ def test_restricted_words_only_for_their_objects():
     assert not any("{x}" in w for w in two)
 
 
-def test_a_lexicon_class_that_is_no_verb_class_is_refused(monkeypatch):
-    import nlu_data.phrases as phrases
+def test_a_lexicon_class_that_is_no_verb_class_is_refused(tmp_path):
+    from dialog_agent.domains import load_domain
 
-    verb_lexicon.cache_clear()
-    monkeypatch.setattr(phrases, "language", lambda: {"verb_lexicon": {"jump-around": ["hop"]}})
-    try:
-        with pytest.raises(ValueError, match="jump-around"):
-            phrases.verb_lexicon()
-    finally:
-        verb_lexicon.cache_clear()
+    (tmp_path / "gen.yaml").write_text("verb_lexicon: {jump-around: [hop]}\n", encoding="utf-8")
+    (tmp_path / "domain.yaml").write_text("domain: hop\nskills: {carry: {}}\nobjects: {cup: {}}\n"
+                                          "generator: gen.yaml\n", encoding="utf-8")
+    with pytest.raises(ValueError, match="'jump-around' is not a skill of the domain"):
+        verb_lexicon(domain=load_domain(tmp_path))
 
 
 # ---- pronoun containers and instruments -----------------------------------------------

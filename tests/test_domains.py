@@ -125,3 +125,36 @@ def test_a_lexicon_resolves_only_its_own_labels():
     assert lexicon.resolve_hint("that cordless power drill") == "drill"
     assert lexicon.resolve_hint("cup") is None and lexicon.is_room("the garage")
     assert lexicon.is_generic_reference("that thing") and not lexicon.is_generic_reference("drill")
+
+
+def test_a_tiny_domain_generates_requests_of_its_own_skills_and_labels():
+    from dialog_agent.nlu_io import ApiCall, parse_source, parse_target
+    from nlu_data.generate import generate_split
+
+    tiny = load_domain(TINY)
+    samples = generate_split(None, "train", 300, seed=0, domain=tiny)
+    assert len(samples) == 300
+    calls = [parse_target(s.target, tiny.verbs, tiny.response_templates()) for s in samples]
+    verbs = {call.verb for call in calls if isinstance(call, ApiCall)}
+    assert verbs == {"carry", "charge", "recycle"}
+    assert all(set(parse_source(s.source).labels) <= set(tiny.labels) for s in samples)
+    assert any(s.target.startswith("Which of the ") for s in samples)  # the domain's wording
+    assert any(s.target == "charge #lamp" for s in samples) or any("charge #" in s.target for s in samples)
+    said = " ".join(s.source for s in samples)
+    assert "plug in" in said and "throw away" in said  # multi-word skill words
+    assert any(s.target.startswith("carry ") and s.target.endswith(", mailroom") for s in samples)
+
+
+def test_an_activity_without_a_skill_word_is_named():
+    from nlu_data.activities import ActivityError
+    from nlu_data.generate import generate_split
+
+    shop = Path(__file__).resolve().parent / "data" / "tiny_domain" / "domain.yaml"
+    text = shop.read_text(encoding="utf-8").replace("activities: activities.txt", "activities: [sweep the floor, charge the phone]")
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "domain.yaml"
+        path.write_text(text, encoding="utf-8")
+        with pytest.raises(ActivityError, match="'sweep the floor' starts with no word of a skill"):
+            generate_split(None, "train", 10, seed=0, domain=load_domain(path))

@@ -219,4 +219,6 @@ group_words:
 # What happens in this world: the EPIC-KITCHENS-100 narrations (train / validation split,
 # their verb and noun class tables), shipped under dialog_agent/data/epic (CC BY-NC 4.0).
 activities: {epic: ../../data/epic}
+# The generator's lists of this domain (label pools by EPIC noun category, verb lexicon, tools).
+generator: generator.yaml
 responses: {}
