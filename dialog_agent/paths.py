@@ -18,17 +18,29 @@ MODEL_HELP = (f"NLU model directory, or an embedded model: {', '.join(EMBEDDED_M
 
 def _embedded_name(value: str | Path | None) -> str | None:
     """The embedded model `--model VALUE` names (None: the default), or None for a path:
-    a name counts only when no directory of that name exists here."""
+    a name counts only when no directory of that name exists here. A shipped domain's name
+    (`--model workbench`) names the model it ships in its folder."""
     if value is None:
         return DEFAULT_MODEL
-    return str(value) if str(value) in EMBEDDED_MODELS and not Path(value).exists() else None
+    if Path(value).exists():
+        return None
+    return str(value) if str(value) in EMBEDDED_MODELS or _domain_model(str(value)) else None
+
+
+def _domain_model(name: str) -> Path | None:
+    from dialog_agent.domains.model_dir import shipped_model_dir
+
+    return shipped_model_dir(name)
 
 
 def nlu_model_dir(value: str | Path | None = None) -> Path:
     """The model directory `--model VALUE` means: None is the default embedded model, an
-    embedded model's name (when no such directory exists here) is that model, else a path."""
+    embedded model's name (when no such directory exists here) is that model, a shipped
+    domain's name the model in its folder, else a path."""
     name = _embedded_name(value)
-    return EMBEDDED_MODELS[name] if name is not None else Path(value)
+    if name is None:
+        return Path(value)
+    return EMBEDDED_MODELS[name] if name in EMBEDDED_MODELS else _domain_model(name)
 
 
 def model_name(value: str | Path | None = None) -> str:

@@ -17,19 +17,22 @@ import re
 import string
 from dataclasses import dataclass, field
 from functools import lru_cache
-from typing import Iterable, Sequence
+from typing import TYPE_CHECKING, Iterable, Sequence
 
 import prompts
 from dialog_agent.nlu_io import ApiCall, TargetGrammarError, parse_target
+
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
 SUBSETS = ("all", "pointing yes", "pointing no", "API call", "clarification")
 METRICS = ("complete", "action", "obj1", "obj2")
 
 
-@lru_cache(maxsize=1)
-def _slot_names() -> dict[str, tuple[str, ...]]:
+@lru_cache(maxsize=8)
+def _slot_names(templates: tuple[tuple[str, str], ...] | None = None) -> dict[str, tuple[str, ...]]:
     names = {}
-    for key, template in prompts.load("responses").items():
+    for key, template in (templates if templates is not None else tuple(prompts.load("responses").items())):
         seen: list[str] = []
         for _, name, _, _ in string.Formatter().parse(template):
             if name and name != "X_plural" and name not in seen:
@@ -52,12 +55,14 @@ class Parts:
     is_call: bool
 
 
-def target_parts(text: str) -> Parts:
-    """Raises TargetGrammarError for a malformed target."""
-    parsed = parse_target(text)
+def target_parts(text: str, domain: "Domain | None" = None) -> Parts:
+    """Raises TargetGrammarError for a malformed target (of `domain`: its verbs and its
+    wording of the responses; default the kitchen)."""
+    parsed = parse_target(text, domain.verbs, domain.response_templates()) if domain is not None else parse_target(text)
     if isinstance(parsed, ApiCall):
         return Parts(action=parsed.verb, objects=tuple(parsed.args), is_call=True)
-    names = _slot_names().get(parsed.key, ())
+    templates = tuple(domain.response_templates().items()) if domain is not None else None
+    names = _slot_names(templates).get(parsed.key, ())
     objects = tuple(
         _list_items(value) if name == "list" else value.strip()
         for name, value in zip(names, parsed.slots)
@@ -65,13 +70,13 @@ def target_parts(text: str) -> Parts:
     return Parts(action=parsed.key, objects=objects, is_call=False)
 
 
-def reference_parts(text: str) -> tuple[Parts, bool]:
+def reference_parts(text: str, domain: "Domain | None" = None) -> tuple[Parts, bool]:
     """A reference reduced for the metrics, and whether it follows the target grammar.
 
     An API call outside the grammar keeps its first word as the action and its
     comma-separated rest as the objects, so action and object accuracy still mean something."""
     try:
-        return target_parts(text), True
+        return target_parts(text, domain), True
     except TargetGrammarError:
         verb, _, rest = " ".join(text.split()).partition(" ")
         objects = tuple(arg.strip() for arg in rest.split(",")) if rest.strip() else ()
@@ -125,7 +130,8 @@ class NluReport:
         }
 
 
-def score(sources: Sequence[str], references: Sequence[str], predictions: Iterable[str]) -> NluReport:
+def score(sources: Sequence[str], references: Sequence[str], predictions: Iterable[str],
+          domain: "Domain | None" = None) -> NluReport:
     """Table 4 over aligned lists (sources give the pointing flag)."""
     tallies = {name: Tally() for name in SUBSETS}
     malformed = 0
@@ -133,10 +139,10 @@ def score(sources: Sequence[str], references: Sequence[str], predictions: Iterab
     off_grammar = 0
     for source, reference, prediction in zip(sources, references, predictions, strict=True):
         total += 1
-        gold, grammatical = reference_parts(reference)
+        gold, grammatical = reference_parts(reference, domain)
         off_grammar += not grammatical
         try:
-            pred = target_parts(prediction) if prediction else None
+            pred = target_parts(prediction, domain) if prediction else None
         except TargetGrammarError:
             pred = None
         malformed += pred is None
@@ -146,12 +152,12 @@ def score(sources: Sequence[str], references: Sequence[str], predictions: Iterab
     return NluReport(tallies=tallies, malformed=malformed, total=total, off_grammar_references=off_grammar)
 
 
-def complete_match(references: Sequence[str], predictions: Sequence[str]) -> float:
+def complete_match(references: Sequence[str], predictions: Sequence[str], domain: "Domain | None" = None) -> float:
     """Percentage of exact (list-order-insensitive) matches; the validation score in training."""
     hits = 0
     for reference, prediction in zip(references, predictions, strict=True):
         try:
-            hits += bool(prediction) and target_parts(prediction) == target_parts(reference)
+            hits += bool(prediction) and target_parts(prediction, domain) == target_parts(reference, domain)
         except TargetGrammarError:
             pass
     return 100.0 * hits / max(len(references), 1)

@@ -70,6 +70,9 @@ def option(default=MISSING, help: str | None = None, *, flag: str | None = None,
 class TrainOptions:
     data: str = option(help="dataset directory (train.jsonl, validation.jsonl)")
     out: str = option(help="output model directory")
+    domain: str | None = option(None, "the robot's domain: a shipped one or a domain file; its skills are "
+                                "the decoder's verbs and it is copied into --out (default: the domain "
+                                "the dataset's meta.json names, else kitchen)", kinds=MINILM_ONLY)
     kind: str = option("minilm", "the model kind: 'minilm' (frozen MiniLM encoder + pointer decoder, "
                        "the default NLU) or 't5' (compact T5 from scratch, or a fine-tuned pretrained T5)",
                        choices=KINDS)

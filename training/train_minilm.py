@@ -36,7 +36,7 @@ def prepare(encoder, samples, cache, verbs: dict[str, int], fixed: int) -> tuple
             if n != cache.rows(i).shape[0]:
                 raise ValueError(f"sample {i}: cache holds another tokenization; delete the cache")
             view = PieceView(source.utterance.lower(), encoded.utterance_spans[row][:n], encoded.word_starts[row][:n])
-            tokens = meaning_tokens(parse_meaning(samples[i].meaning), view, verbs, fixed)
+            tokens = meaning_tokens(parse_meaning(samples[i].meaning, frozenset(verbs)), view, verbs, fixed)
             if tokens is None:
                 continue
             keep.append(i)
@@ -70,7 +70,7 @@ def batch_tensors(cache, keep, views, targets, rows: list[int]):
 class CachedNLU:
     """A MiniLmNLU whose encoder output is read from a feature cache (validation in training)."""
 
-    def __new__(cls, encoder, decoder, cache, samples, views_by_source):
+    def __new__(cls, encoder, decoder, cache, samples, views_by_source, domain=None):
         from dialog_agent.nlu.minilm.model import MiniLmNLU
 
         class _Cached(MiniLmNLU):
@@ -87,7 +87,9 @@ class CachedNLU:
                     mask[b, : f.shape[0]] = True
                 return features, mask, [v for _, v in rows]
 
-        return _Cached(encoder, decoder, {"length_penalty": 1.0})
+        nlu = _Cached(encoder, decoder, {"length_penalty": 1.0})
+        nlu.domain = domain
+        return nlu
 
 
 @dataclass
@@ -183,11 +185,37 @@ def _validation_views(encoder, samples, cache) -> dict:
     return views
 
 
-def _decoder_config(options: TrainOptions, encoder):
-    from dialog_agent.nlu.minilm.pointer import PointerConfig
-    from dialog_agent.nlu_io import verb_classes
+def training_domain(options: TrainOptions):
+    """The domain to train for: `--domain`, else the one the dataset's meta.json names, else
+    the kitchen. TrainError when the two disagree or the named one cannot be found."""
+    import json
 
-    return PointerConfig(feature_width=encoder.width, verbs=sorted(verb_classes()), d_model=options.d_model,
+    from dialog_agent.domains import DomainError, load_domain
+    from dialog_agent.domains.model_dir import travelling_files
+
+    meta_path = Path(options.data) / "meta.json"
+    try:
+        named = (json.loads(meta_path.read_text(encoding="utf-8")).get("domain") or {}).get("name")
+    except (OSError, ValueError, AttributeError):
+        named = None
+    try:
+        domain = load_domain(options.domain if options.domain is not None else named)
+    except DomainError as error:
+        hint = "" if options.domain is not None else " (the dataset's meta.json names it: give --domain FILE)"
+        raise TrainError(f"--domain {error}{hint}") from None
+    if named is not None and named != domain.name:
+        raise TrainError(f"--data {options.data} was generated for the domain {named}, not {domain.name}")
+    try:
+        travelling_files(domain)  # before hours of training, not after
+    except DomainError as error:
+        raise TrainError(str(error)) from None
+    return domain
+
+
+def _decoder_config(options: TrainOptions, encoder, domain):
+    from dialog_agent.nlu.minilm.pointer import PointerConfig
+
+    return PointerConfig(feature_width=encoder.width, verbs=sorted(domain.verbs), d_model=options.d_model,
                          heads=options.num_heads, d_ff=options.d_ff, adapter_layers=options.adapter_layers,
                          decoder_layers=options.decoder_layers, dropout=options.dropout)
 
@@ -205,13 +233,14 @@ def learning_rate(options: TrainOptions, step: int, total: int) -> float:
 class _Trainer:
     """One run's state: the training rows, the decoder and its optimizer, the validation."""
 
-    def __init__(self, options: TrainOptions, encoder, splits: _Splits, log: Callable[[str], None]) -> None:
+    def __init__(self, options: TrainOptions, encoder, splits: _Splits, log: Callable[[str], None], domain) -> None:
         import torch
 
         from dialog_agent.nlu.minilm.pointer import SPECIAL, PointerDecoder
 
         self.options, self.encoder, self.splits, self.log = options, encoder, splits, log
-        self.config = _decoder_config(options, encoder)
+        self.domain = domain
+        self.config = _decoder_config(options, encoder, domain)
         self.verb_ids = {v: SPECIAL + i for i, v in enumerate(self.config.verbs)}
         self.rows = prepare(encoder, splits.samples["train"], splits.caches["train"], self.verb_ids, self.config.fixed)
         log(f"train: {len(self.rows[0])} of {len(splits.samples['train'])} samples usable")
@@ -230,10 +259,11 @@ class _Trainer:
 
         samples = self.splits.samples["validation"]
         self.decoder.eval()
-        nlu = CachedNLU(self.encoder, self.decoder, self.splits.caches["validation"], samples, self.val_views)
+        nlu = CachedNLU(self.encoder, self.decoder, self.splits.caches["validation"], samples, self.val_views,
+                        self.domain)
         preds = nlu.predict_detailed([samples[i].source for i in self.val_index], num_beams=self.options.eval_beams)
         self.decoder.train()
-        return complete_match([samples[i].target for i in self.val_index], [p.text for p in preds])
+        return complete_match([samples[i].target for i in self.val_index], [p.text for p in preds], self.domain)
 
     def _refresh_rows(self, step: int) -> None:
         """Chunks another process finished meanwhile join at the epoch boundary (`--cached-only`)."""
@@ -344,22 +374,29 @@ def train(options: TrainOptions, command: str, log: Callable[[str], None] = _say
     Raises TrainError (encoder unusable), DataError or ValueError (data or cache unusable)."""
     import torch
 
+    from dialog_agent.domains import DomainError
+    from dialog_agent.domains.model_dir import card_entry, copy_domain
     from dialog_agent.nlu.minilm.files import save_model
 
     if options.threads:
         torch.set_num_threads(options.threads)
+    domain = training_domain(options)
     splits = read_splits(options)
     encoder, files = load_encoder(options)
     torch.manual_seed(options.seed)
     random.seed(options.seed)
     if not _cache_features(options, encoder, splits, log):
         return {}
-    trainer = _Trainer(options, encoder, splits, log)
+    trainer = _Trainer(options, encoder, splits, log, domain)
     done = trainer.run()
     trainer.decoder.load_state_dict(done.best_state if done.best_state is not None else trainer.decoder.state_dict())
     trainer.decoder.eval()
-    card = _card(trainer, done, files.weights, command)
+    card = {**_card(trainer, done, files.weights, command), "domain": card_entry(domain)}
     save_model(trainer.decoder, card, Path(options.out))
+    try:
+        copy_domain(domain, Path(options.out))
+    except DomainError as error:
+        raise TrainError(str(error)) from None
     log(f"wrote {options.out} (best step {done.best_step}, validation subset complete {done.best:.2f}, "
         f"{done.seconds:.0f} s)")
     return card

@@ -14,7 +14,7 @@ from enum import Enum
 from typing import Protocol, Sequence
 
 from dialog_agent.decision import Decision, decide
-from dialog_agent.lexicon import resolve_hint
+from dialog_agent.lexicon import default_lexicon
 from dialog_agent.nlu_io import (
     ApiCall,
     Source,
@@ -114,9 +114,11 @@ class MeaningNLU:
     """A stand-in NLU: subclasses say the meaning of an utterance (`meaning`), the real
     `decide` renders it for the candidates. A `meaning` of None, or one that breaks the
     meaning grammar, is a malformed prediction. `resolve_hints` False compares hint nouns
-    with the labels literally (no lexicon: "mug" does not name a cup)."""
+    with the labels literally (no lexicon: "mug" does not name a cup). `domain` (None: the
+    kitchen) gives the verbs, the lexicon and the wording of the responses."""
 
     resolve_hints = True
+    domain = None
 
     def meaning(self, source: Source) -> str | None:
         raise NotImplementedError
@@ -137,13 +139,14 @@ class MeaningNLU:
         if raw is None:
             return NluPrediction(source=text, malformed="no meaning for this utterance")
         try:
-            meaning = parse_meaning(raw)
+            meaning = parse_meaning(raw, self.domain.verbs if self.domain is not None else None)
         except TargetGrammarError as error:
             return NluPrediction(source=text, raw=raw, malformed=str(error))
         if self.resolve_hints:
-            decision = decide(source.pointing, source.labels, meaning, resolve_hint)
+            lexicon = self.domain.lexicon if self.domain is not None else default_lexicon()
+            decision = decide(source.pointing, source.labels, meaning, lexicon.resolve_hint, domain=self.domain)
         else:
-            decision = decide(source.pointing, source.labels, meaning)
+            decision = decide(source.pointing, source.labels, meaning, domain=self.domain)
         return NluPrediction(source=text, decision=decision, meaning=meaning, raw=raw,
                              hypotheses=(HypothesisCheck(0, raw, None, Verdict.UNCHECKED),),
                              choice=Choice.GIVEN)

@@ -37,7 +37,7 @@ phrase that was said; the runtime uses it only when it then fits.
 """
 from __future__ import annotations
 
-from dialog_agent.lexicon import is_generic_reference, is_room
+from dialog_agent.lexicon import Lexicon, default_lexicon
 from dialog_agent.nlu_io import ApiCall
 from dialog_agent.words import ARTICLES, DEICTIC_DETERMINERS, DETERMINERS, words
 
@@ -168,7 +168,7 @@ def _is_verb_or_predicate(start: int, length: int, said: list[str]) -> bool:
     return start >= 1 and said[start - 1] in COPULAS
 
 
-def _dropped(span: list[str], found: list[int], said: list[str]) -> bool:
+def _dropped(span: list[str], found: list[int], said: list[str], lexicon: Lexicon) -> bool:
     """A one-argument call for "bring the cup to the kitchen": a preposition + determiner +
     noun ("to the kitchen", "into my bag") that no argument covers is a dropped argument.
     `found`: where `span` was said."""
@@ -179,7 +179,7 @@ def _dropped(span: list[str], found: list[int], said: list[str]) -> bool:
         if said[i + 2] in DIRECTIONS:
             continue  # "move this a bit to the left": a direction, not a place argument
         if said[i] in PLACE_PREPOSITIONS and said[i + 1] in DETERMINERS and _content(said[i + 2]) \
-                and said[i + 2] not in REFERRING_WORDS and not is_generic_reference(said[i + 2]) \
+                and said[i + 2] not in REFERRING_WORDS and not lexicon.is_generic_reference(said[i + 2]) \
                 and i + 2 not in covered:
             return True
     return False
@@ -199,9 +199,11 @@ def _deictic_before(start: int, utterance: list[str]) -> bool:
     return i >= 0 and utterance[i] in DEICTIC_DETERMINERS
 
 
-def misfit(call: ApiCall, utterance: str) -> str | None:
+def misfit(call: ApiCall, utterance: str, lexicon: Lexicon | None = None) -> str | None:
     """The first rule `call` breaks for `utterance` ("content", "partial", "not a thing",
-    "overlap", "room", "dropped", "order", "deixis", "reference"), or None."""
+    "overlap", "room", "dropped", "order", "deixis", "reference"), or None. `lexicon`: the
+    domain's rooms and generic words (default: the kitchen's)."""
+    lexicon = lexicon if lexicon is not None else default_lexicon()
     said = words(utterance, breaks=True)
     spans = [words(arg.lstrip("#")) for arg in call.args]
     for span in spans:
@@ -218,9 +220,9 @@ def misfit(call: ApiCall, utterance: str) -> str | None:
     if len(call.args) == 2 and found[0] and found[1] and not any(
             a + len(spans[0]) <= b or b + len(spans[1]) <= a for a in found[0] for b in found[1]):
         return "overlap"
-    if call.verb == "insert" and len(call.args) == 2 and is_room(call.args[1].lstrip("#")):
+    if call.verb == "insert" and len(call.args) == 2 and lexicon.is_room(call.args[1].lstrip("#")):
         return "room"
-    if len(call.args) == 1 and _dropped(spans[0], found[0], said):
+    if len(call.args) == 1 and _dropped(spans[0], found[0], said, lexicon):
         return "dropped"
     starts = [where if span else _referring(said) for span, where in zip(spans, found)]
     if len(call.args) == 2 and starts[0] and starts[1]:
@@ -233,12 +235,12 @@ def misfit(call: ApiCall, utterance: str) -> str | None:
         if deictic[other] and not (spans[slot] and deictic[slot]):
             return "deixis"
     if slot is not None and not spans[slot]:
-        if not REFERRING_WORDS.intersection(said) and not _says_generic(said):
+        if not REFERRING_WORDS.intersection(said) and not _says_generic(said, lexicon):
             return "reference"
     return None
 
 
-def _says_generic(said: list[str]) -> bool:
+def _says_generic(said: list[str], lexicon: Lexicon) -> bool:
     """"the drink", "the kitchen tool": a category word refers to the pointed object too."""
-    return any(is_generic_reference(" ".join(said[i : i + n])) for n in (1, 2, 3) for i in range(len(said) - n + 1))
+    return any(lexicon.is_generic_reference(" ".join(said[i : i + n])) for n in (1, 2, 3) for i in range(len(said) - n + 1))
 

@@ -1,22 +1,64 @@
-"""The one way to load an NLU: the directory's model card picks the model kind."""
+"""The one way to load an NLU: the directory's model card picks the model kind, and the
+directory carries the domain the model was trained for (`domains.model_dir`)."""
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from dialog_agent.nlu.errors import CheckpointError
 from dialog_agent.nlu.ranking import RankedNLU
 from dialog_agent.paths import nlu_model_dir
 
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
-def load_nlu(model_dir: str | Path | None = None, encoder_precision: str | None = None) -> RankedNLU:
+
+def load_nlu(model_dir: str | Path | None = None, encoder_precision: str | None = None,
+             domain: "Domain | str | Path | None" = None) -> RankedNLU:
     """Load a model directory, or an embedded model by name (None: the default, see
-    `paths.DEFAULT_MODEL`). Raises CheckpointError.
+    `paths.DEFAULT_MODEL`, or the model of `domain`). Raises CheckpointError.
 
     A card of kind `dialog-agent-minilm-nlu` loads as a `MiniLmNLU` (frozen MiniLM encoder +
     pointer decoder), anything else as a `T5NLU` checkpoint; both have the same interface.
     `encoder_precision` (`fp32`/`int8`, None: the card's or the default) is the MiniLM
-    encoder's; a T5 model has no such choice (CheckpointError when one is asked for)."""
-    directory = nlu_model_dir(model_dir)
+    encoder's; a T5 model has no such choice (CheckpointError when one is asked for).
+
+    The NLU comes back with its domain (`nlu.domain`): the one the directory carries, or
+    `domain` when one is given (it must have the model's verbs)."""
+    from dialog_agent.domains import DomainError, load_domain
+    from dialog_agent.domains.model_dir import check_fits, model_domain
+
+    try:
+        chosen = load_domain(domain) if domain is not None else None
+    except DomainError as error:
+        raise CheckpointError(str(error)) from None
+    directory = nlu_model_dir(model_dir if model_dir is not None or chosen is None else domain_model(chosen))
+    nlu = _load_kind(directory, encoder_precision)
+    try:
+        if chosen is not None:
+            check_fits(chosen, nlu.card, directory)
+        nlu.domain = chosen if chosen is not None else model_domain(directory, nlu.card)
+    except DomainError as error:
+        raise CheckpointError(str(error)) from None
+    return nlu
+
+
+def domain_model(domain: "Domain") -> str | Path:
+    """The model a domain runs with when no `--model` is given: the default embedded model
+    for the kitchen, the model a shipped domain ships in its folder. CheckpointError else."""
+    from dialog_agent.domains import DEFAULT_DOMAIN
+    from dialog_agent.domains.model_dir import is_shipped, shipped_model_dir
+
+    if is_shipped(domain) and domain.name == DEFAULT_DOMAIN:
+        return nlu_model_dir(None)
+    folder = shipped_model_dir(domain.name) if is_shipped(domain) else None
+    if folder is None:
+        raise CheckpointError(f"the domain {domain.name} ships no trained model: give --model DIR "
+                              "(a model trained with `dialog-agent train --domain ...`)")
+    return folder
+
+
+def _load_kind(directory: Path, encoder_precision: str | None) -> RankedNLU:
     from dialog_agent.nlu.minilm.files import is_minilm_dir
 
     if is_minilm_dir(directory):

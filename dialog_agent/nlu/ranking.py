@@ -12,10 +12,10 @@ sentences are always exactly those of `prompts/`.
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import Sequence
+from typing import TYPE_CHECKING, Sequence
 
 from dialog_agent.decision import Decision, decide
-from dialog_agent.lexicon import resolve_hint
+from dialog_agent.lexicon import Lexicon, default_lexicon
 from dialog_agent.nlu.base import Choice, HypothesisCheck, NluPrediction, Verdict
 from dialog_agent.nlu.beam import Hypothesis, ScoredText
 from dialog_agent.nlu.consistency import MENDABLE, misfit, whole_phrases
@@ -31,6 +31,9 @@ from dialog_agent.nlu_io import (
     parse_target,
 )
 
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
+
 
 class RankedNLU:
     """Parsing, ranking, fit checks and rendering around a model's beam search.
@@ -39,7 +42,11 @@ class RankedNLU:
     `_hypotheses` (the same, rendered as text) plus `parameter_count`. `target_field` is what
     the model writes (`meaning`, or `target` for a direct model), `model_input` what it reads
     (`model_input.MODEL_INPUTS`); `fit_checks`, `fit_margin` and `mend_phrases` say how far
-    the fit checks may overrule the model's order (see `_render`)."""
+    the fit checks may overrule the model's order (see `_render`). `domain` (set by
+    `load_nlu` from the model directory; None: the kitchen) gives the verbs, the lexicon and
+    the wording of the responses."""
+
+    domain: "Domain | None" = None
 
     def __init__(self, card: dict, *, target_field: str, model_input: str, length_penalty: float,
                  fit_checks: bool, ranking: tuple[float | None, bool]) -> None:
@@ -104,6 +111,14 @@ class RankedNLU:
         """Final targets (DESIGN §3), each grammar-checked; "" where no valid output exists
         (see `predict_detailed` for the reason). For callers that only print targets."""
         return [p.text for p in self.predict_detailed(sources, num_beams=num_beams)]
+
+    @property
+    def lexicon(self) -> Lexicon:
+        return self.domain.lexicon if self.domain is not None else default_lexicon()
+
+    @property
+    def verbs(self) -> frozenset[str] | None:
+        return self.domain.verbs if self.domain is not None else None
 
     # -- rendering ------------------------------------------------------------------------
     def _render(self, text: str, hypotheses: Sequence[str | ScoredText], source: Source | None = None) -> NluPrediction:
@@ -175,25 +190,26 @@ class RankedNLU:
         if grown is None:
             return None
         try:
-            grown = parse_meaning(grown.format())  # the grown words must still be a meaning
+            grown = parse_meaning(grown.format(), self.verbs)  # the grown words must still be a meaning
         except TargetGrammarError:
             return None
-        mended = decide(source.pointing, source.labels, grown, resolve_hint)
+        mended = decide(source.pointing, source.labels, grown, self.lexicon.resolve_hint, domain=self.domain)
         return (grown, mended) if self._misfit(grown, mended, source.utterance) is None else None
 
-    @staticmethod
-    def _misfit(meaning: ApiCall | None, decision: Decision, utterance: str) -> str | None:
+    def _misfit(self, meaning: ApiCall | None, decision: Decision, utterance: str) -> str | None:
         """The fit rule the meaning breaks, checked as decided (`decide` may have moved its `#`)."""
         read = decision.read_as or meaning
-        return misfit(read, utterance) if read is not None else None
+        return misfit(read, utterance, self.lexicon) if read is not None else None
 
     def _decide(self, source: Source, hyp: str) -> tuple[ApiCall | None, Decision]:
         """The hypothesis as a structure, and what it means for this source's candidates.
         Raises TargetGrammarError for a hypothesis outside the grammar."""
         if self.target_field == "meaning":
-            meaning = parse_meaning(hyp)
-            return meaning, decide(source.pointing, source.labels, meaning, resolve_hint)
-        target = parse_target(hyp)  # a direct model writes the final target itself
+            meaning = parse_meaning(hyp, self.verbs)
+            return meaning, decide(source.pointing, source.labels, meaning, self.lexicon.resolve_hint,
+                                   domain=self.domain)
+        responses = self.domain.response_templates() if self.domain is not None else None
+        target = parse_target(hyp, self.verbs, responses)  # a direct model writes the final target itself
         if not isinstance(target, ApiCall):
             return None, Decision(text=target.text, response_key=target.key)
         slot = target.grounded_index
