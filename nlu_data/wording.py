@@ -15,6 +15,8 @@ if TYPE_CHECKING:
     from dialog_agent.domains import Domain
 
 _WORDS = re.compile(r"[a-z']+")
+# A skill said as a question ("where is {x}" of a domain's find): the clause is the question.
+_QUESTION_WORDS = frozenset({"where", "what", "which", "who", "whose", "how"})
 
 
 class Wording:
@@ -181,6 +183,7 @@ class Wording:
         """Put a clause into a request frame, maybe with a reason; returns (utterance, frame
         id, is_question). `np` is the object of a delivery, `kind` "food"/"drink"/None."""
         k = self.knobs
+        asks = clause.split(" ", 1)[0] in _QUESTION_WORDS
         if np is not None and rng.random() < k["carry_np_frame"]:
             frame = rng.choice(self.np_frames)
             text = frame.template.format(np=np)
@@ -188,15 +191,18 @@ class Wording:
             frames = self.frames
             if np is not None:  # "give me X for me": a delivery already says who gets it
                 frames = self.carry_frames
+            if asks:  # "where is the hammer" is a question of its own: no "can you ..." around it
+                frames = self.frames[:1]
             frame = frames[0] if rng.random() < k["plain_frame"] else rng.choice(frames)
             text = frame.template.format(c=clause)
         frame_id = frame.id
+        question = frame.question or asks
         if np is not None and kind and rng.random() < k["need_prefix"]:
             prefix = rng.choice(self.lang["need_prefixes"][kind] + self.lang["need_prefixes"]["any"][:1])
             text = f"{prefix}, {text}"
             frame_id = f"need+{frame_id}"
         else:
-            text = self.reason(text, verb, frame.question, rng, used)
-        text = self.background(text, frame.question, rng, used)
+            text = self.reason(text, verb, question, rng, used)
+        text = self.background(text, question, rng, used)
         text = self.vocative(text, rng, used)
-        return text, frame_id, frame.question
+        return text, frame_id, question

@@ -158,3 +158,21 @@ def test_an_activity_without_a_skill_word_is_named():
         path.write_text(text, encoding="utf-8")
         with pytest.raises(ActivityError, match="'sweep the floor' starts with no word of a skill"):
             generate_split(None, "train", 10, seed=0, domain=load_domain(path))
+
+
+def test_a_skill_said_as_a_question_gets_no_request_frame(tmp_path):
+    from nlu_data.generate import generate_split
+
+    path = write(tmp_path, """\
+domain: finder
+skills:
+  carry: {say: [bring], second: [place]}
+  find: {say: [find, "where is {x}"]}
+objects: {hammer: {}, saw: {}, box: {container: true}}
+places: [shelf]
+activities: [find the hammer, where is the saw, bring the saw to the shelf, find the box, bring the hammer]
+""")
+    samples = generate_split(None, "train", 200, seed=0, domain=load_domain(path))
+    asked = [s for s in samples if s.surface_verb == "where is {x}"]
+    assert asked and all(s.frame == "plain" for s in asked)
+    assert not any(" you where" in s.source.lower() or "please where" in s.source.lower() for s in asked)
