@@ -9,13 +9,16 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from typing import Any, Callable, Sequence
+from typing import TYPE_CHECKING, Any, Callable, Sequence
 
 from dialog_agent.cache import SeenObject
 from dialog_agent.clarifiers.base import Clarifier
 from dialog_agent.dialog.state import ConversationState, DialogSettings, Event, EventKind
 from dialog_agent.nlu.base import NLU, NluPrediction
 from dialog_agent.perception.base import PerceptionProvider
+
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
 Clock = Callable[[], float]
 
@@ -30,6 +33,14 @@ class StepContext:
     clock: Clock = time.monotonic
     settings: DialogSettings = field(default_factory=DialogSettings)
     num_beams: int = 4
+
+    @property
+    def domain(self) -> "Domain":
+        """The domain the NLU serves (the kitchen for an NLU that names none)."""
+        from dialog_agent.domains import load_domain
+
+        domain = getattr(self.nlu, "domain", None)
+        return domain if domain is not None else load_domain(None)
 
     def log(self, conv: ConversationState, kind: EventKind, **data: Any) -> None:
         """One line of the conversation's event log, stamped with the clock."""

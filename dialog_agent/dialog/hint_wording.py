@@ -14,12 +14,13 @@ from dataclasses import replace
 from dialog_agent.cache import PointingCache
 from dialog_agent.decision import Decision, decide
 from dialog_agent.dialog.utterances import dialog_sentence, only_attributes, split_words
-from dialog_agent.lexicon import resolve_hint
+from dialog_agent.lexicon import default_lexicon
 from dialog_agent.nlu_io import ApiCall
 
 
-def attribute_as_noun(decision: Decision, cache: PointingCache) -> Decision:
-    """The decision with its response worded for a describing hint ("the green one")."""
+def attribute_as_noun(decision: Decision, cache: PointingCache, domain=None) -> Decision:
+    """The decision with its response worded for a describing hint ("the green one");
+    `domain`: the NLU's (None: the kitchen)."""
     read = decision.read_as
     if decision.response_key is None or read is None or read.grounded_index is None:
         return decision
@@ -30,7 +31,9 @@ def attribute_as_noun(decision: Decision, cache: PointingCache) -> Decision:
         return decision
     args = list(read.args)
     args[slot] = "#" + noun
-    worded = decide(cache.pointing, cache.labels, ApiCall(read.verb, tuple(args)), resolve_hint)
+    lexicon = domain.lexicon if domain is not None else default_lexicon()
+    worded = decide(cache.pointing, cache.labels, ApiCall(read.verb, tuple(args)), lexicon.resolve_hint,
+                    domain=domain)
     if worded.response_key != decision.response_key:
         return decision
     return replace(decision, text=worded.text)

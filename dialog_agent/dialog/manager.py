@@ -218,7 +218,7 @@ class DialogManager:
             return Turn(TurnKind.INFO, dialog_sentence("nothing_to_cancel"), conv.state)
         if conv.resolved is not None and is_correction(utterance):
             return correct(self.steps, conv, utterance)
-        scope = classify(utterance)
+        scope = classify(utterance, self.steps.domain)
         if scope is Scope.REQUEST:
             return start_request(self.steps, conv, utterance)
         return out_of_scope(self.steps, conv, utterance, scope)

@@ -11,25 +11,28 @@ from __future__ import annotations
 
 from dialog_agent.cache import PointingCache
 from dialog_agent.decision import Decision, decide
-from dialog_agent.lexicon import is_generic_reference, resolve_hint
+from dialog_agent.lexicon import default_lexicon
 from dialog_agent.nlu_io import ApiCall
 
 
-def generic_as_pointed(decision: Decision, cache: PointingCache) -> Decision:
+def generic_as_pointed(decision: Decision, cache: PointingCache, domain=None) -> Decision:
     """A call without `#` whose one generic argument ("thing", "it") names nothing is
-    decided again with that argument as the pointed slot (`wash thing` -> `wash #`)."""
+    decided again with that argument as the pointed slot (`wash thing` -> `wash #`);
+    `domain`: the NLU's (None: the kitchen)."""
+    lexicon = domain.lexicon if domain is not None else default_lexicon()
     read = decision.read_as
     if not decision.is_api_call or read is None or read.grounded_index is not None:
         return decision
-    generic = [i for i, arg in enumerate(read.args) if is_generic_reference(arg)]
+    generic = [i for i, arg in enumerate(read.args) if lexicon.is_generic_reference(arg)]
     if len(generic) != 1:
         return decision
     args = list(read.args)
     args[generic[0]] = "#"
-    return decide(cache.pointing, cache.labels, ApiCall(read.verb, tuple(args)), resolve_hint)
+    return decide(cache.pointing, cache.labels, ApiCall(read.verb, tuple(args)), lexicon.resolve_hint,
+                  domain=domain)
 
 
-def needs_gesture(decision: Decision, cache: PointingCache) -> bool:
+def needs_gesture(decision: Decision, cache: PointingCache, domain=None) -> bool:
     """No gesture, and the call's pointed slot names nothing ("bring me that", "toss
     this"): only a gesture can say which object is meant."""
     read = decision.read_as
@@ -39,4 +42,5 @@ def needs_gesture(decision: Decision, cache: PointingCache) -> bool:
     if slot is None:
         return False
     hint = read.args[slot][1:].strip()
-    return not hint or is_generic_reference(hint)
+    lexicon = domain.lexicon if domain is not None else default_lexicon()
+    return not hint or lexicon.is_generic_reference(hint)

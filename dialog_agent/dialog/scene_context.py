@@ -19,7 +19,6 @@ from dialog_agent.decision import Decision
 from dialog_agent.dialog.context import StepContext
 from dialog_agent.dialog.utterances import bare_noun, hint_fits, only_attributes
 from dialog_agent.labels import counted_list
-from dialog_agent.lexicon import is_generic_reference
 from dialog_agent.nlu_io import ApiCall
 
 # The responses that say the hint's object is not where the user points.
@@ -30,9 +29,9 @@ NOT_THERE = frozenset({"cannot_see_hint", "cannot_see_hint_but_one"})
 def named_in_scene(ctx: StepContext, phrase: str, exclude: set[int]) -> list[SeenObject]:
     """The objects the robot sees (not in `exclude`) that `phrase` names, narrowed by its
     describing words ("the red cup") when it names several."""
-    if not phrase or only_attributes(phrase) or is_generic_reference(phrase):
+    if not phrase or only_attributes(phrase) or ctx.domain.lexicon.is_generic_reference(phrase):
         return []
-    found = [o for o in ctx.visible() if o.id not in exclude and hint_fits(phrase, o)]
+    found = [o for o in ctx.visible() if o.id not in exclude and hint_fits(phrase, o, ctx.domain)]
     if len(found) > 1 and ctx.clarifier is not None and phrase != bare_noun(phrase):
         result = ctx.clarifier.clarify(phrase, found, ctx.image_path(found))
         found = [o for o in found if o.id in set(result.kept)] or found

@@ -12,11 +12,15 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 import yaml
 
 from dialog_agent.dialog.scope import has_action_word, words_of
 from dialog_agent.paths import PACKAGE_DIR
+
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
 WORDS_FILE = PACKAGE_DIR / "data" / "utterance_parts.yaml"
 
@@ -109,29 +113,30 @@ def _is_reason(clause: str) -> bool:
     return any(words[:len(start)] == start for start in _words().reason_starts)
 
 
-def _purpose(clause: str) -> tuple[str, str] | None:
+def _purpose(clause: str, domain) -> tuple[str, str] | None:
     """"give me the sponge to wash the plate" -> ("give me the sponge", "to wash the
     plate"): a purpose word, an action word and more, after the request's own verb."""
     words = words_of(clause)
     for at in range(1, len(words) - 2):
-        if (words[at] in _words().purpose_words and has_action_word(words[at + 1:at + 2])
-                and has_action_word(words[:at])):
+        if (words[at] in _words().purpose_words and has_action_word(words[at + 1:at + 2], domain)
+                and has_action_word(words[:at], domain)):
             return " ".join(words[:at]), " ".join(words[at:])
     return None
 
 
-def without_reasons(utterance: str) -> tuple[str, list[str]]:
+def without_reasons(utterance: str, domain: "Domain | None" = None) -> tuple[str, list[str]]:
     """The request part and the reasons set aside: "pass me the scissors, I need to cut some
     paper" -> ("pass me the scissors", ["I need to cut some paper"]); "give me the sponge to
     wash the plate" -> ("give me the sponge", ["to wash the plate"]). An utterance whose
-    only clause with an action word is a reason is left whole (it may be the request)."""
+    only clause with an action word is a reason is left whole (it may be the request).
+    `domain` says the action words (None: the kitchen)."""
     clauses: list[str] = []
     for clause in _clauses(utterance):
-        cut = _purpose(clause)
+        cut = _purpose(clause, domain)
         clauses += list(cut) if cut is not None else [clause]
     reasons = [c for c in clauses if _is_reason(c)]
     kept = [c for c in clauses if not _is_reason(c)]
-    if not reasons or not any(has_action_word(words_of(c)) for c in kept):
+    if not reasons or not any(has_action_word(words_of(c), domain) for c in kept):
         return utterance, []
     return ", ".join(kept), reasons
 
@@ -147,32 +152,33 @@ def _coordinator_at(words: list[str], at: int) -> int:
     return 0
 
 
-def split_requests(utterance: str) -> list[str]:
+def split_requests(utterance: str, domain: "Domain | None" = None) -> list[str]:
     """The requests of a coordinated utterance, in the order said: "wash that knife and then
     put it away" -> ["wash that knife", "put it away"]; "give me the fork and the knife" ->
     ["give me the fork", "give me the knife"]; "put the banana and the apple in the bowl"
     -> ["put the banana in the bowl", "put the apple in the bowl"]; a list ("the fork, the
-    knife and the spoon") gives one part per item. One request: [it]."""
+    knife and the spoon") gives one part per item. One request: [it]. `domain` says the
+    action words (None: the kitchen)."""
     words = words_of(_commas_as_and(utterance))
-    if not has_action_word(words):
+    if not has_action_word(words, domain):
         return [utterance]
     cuts = [(at, n) for at in range(1, len(words) - 1)
             if (n := _coordinator_at(words, at)) and at + n < len(words)]
     for at, length in cuts:  # two actions first: each side may hold two objects
         left, right = words[:at], words[at + length:]
-        if has_action_word(right[:1]) and has_action_word(left):
+        if has_action_word(right[:1], domain) and has_action_word(left, domain):
             if len(left) == 1:  # "wash and dry the cup": both verbs take the object
                 left = left + right[1:]
-            return [*split_requests(" ".join(left)), *split_requests(" ".join(right))]
+            return [*split_requests(" ".join(left), domain), *split_requests(" ".join(right), domain)]
     for at, length in cuts:
         if words[at] == "and" and length == 1:
-            parts = _two_objects(words[:at], words[at + 1:])
+            parts = _two_objects(words[:at], words[at + 1:], domain)
             if parts is not None:
                 return parts
     return [utterance]
 
 
-def _two_objects(left: list[str], right: list[str]) -> list[str] | None:
+def _two_objects(left: list[str], right: list[str], domain) -> list[str] | None:
     """"VERB X and Y REST" -> ["VERB X REST", "VERB Y REST"], where X starts at its
     determiner and Y ends before a preposition (or at the end)."""
     table = _words()
@@ -181,13 +187,13 @@ def _two_objects(left: list[str], right: list[str]) -> list[str] | None:
         return None
     start = starts[-1]
     head, first = left[:start], left[start:]
-    if not has_action_word(head) or len(first) < 2 or table.prepositions & set(first):
+    if not has_action_word(head, domain) or len(first) < 2 or table.prepositions & set(first):
         return None  # "fill the cup with water and milk": the "and" is inside a phrase
     end = next((i for i, w in enumerate(right) if i > 0 and w in table.prepositions), len(right))
     second, rest = right[:end], right[end:]
-    if not second or has_action_word(second[:1]):
+    if not second or has_action_word(second[:1], domain):
         return None
-    return [" ".join(head + first + rest), *split_requests(" ".join(head + second + rest))]
+    return [" ".join(head + first + rest), *split_requests(" ".join(head + second + rest), domain)]
 
 
 def _commas_as_and(utterance: str) -> str:

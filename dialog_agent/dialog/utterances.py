@@ -22,7 +22,7 @@ from dialog_agent.clarifiers.attribute import (
     RELATION_WORDS,
 )
 from dialog_agent.decision import hint_matches
-from dialog_agent.lexicon import resolve_hint
+from dialog_agent.lexicon import default_lexicon
 from dialog_agent.nlu_io import ApiCall
 from dialog_agent.dialog.scope import has_action_word, words_of
 
@@ -89,11 +89,13 @@ def only_attributes(text: str) -> bool:
     return bool(words) and all(w in ATTRIBUTE_WORDS for w in words)
 
 
-def hint_fits(hint: str, entry: SeenObject) -> bool:
+def hint_fits(hint: str, entry: SeenObject, domain=None) -> bool:
     """Does the `#hint` the user said fit this candidate once its describing words are set
-    aside? "red cup" and "green" fit a cup; "red thermos" does not."""
+    aside? "red cup" and "green" fit a cup; "red thermos" does not. `domain`: whose
+    lexicon reads the noun (None: the kitchen)."""
     rest = " ".join(w for w in split_words(hint) if w not in ATTRIBUTE_WORDS)
-    return not rest or hint_matches(rest, entry.label.strip().lower(), resolve_hint)
+    lexicon = domain.lexicon if domain is not None else default_lexicon()
+    return not rest or hint_matches(rest, entry.label.strip().lower(), lexicon.resolve_hint)
 
 
 def with_object(call: ApiCall, slot: int, label: str) -> ApiCall:

@@ -23,17 +23,19 @@ from collections import deque
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
-from typing import Annotated, Any, ClassVar, Iterable, Sequence
+from typing import TYPE_CHECKING, Annotated, Any, ClassVar, Iterable, Sequence
 
-from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, ValidationError
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, ValidationError, ValidationInfo
 from pydantic_core import PydanticCustomError
 
 from dialog_agent.bounded_io import BoundedReadError, load_json, read_text
 from dialog_agent.cache import SeenObject
-from dialog_agent.labels import COCO_LABELS
 from dialog_agent.perception.base import PointingUpdate
 from dialog_agent.perception.scene_image import MAX_SIDE, SceneImageError, image_path, image_size
 from dialog_agent.schema_errors import SCHEMA_MESSAGE, first_problem, quote
+
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
 MAX_SCENE_BYTES = 32 << 20
 MAX_OBJECTS = 1000  # objects on one table; each is drawn and listed
@@ -50,19 +52,25 @@ class SceneFileError(ValueError):
     """A scene file that cannot be used; the message is one line: `FILE: FIELD: expected ...`."""
 
 
-def _coco_label(value: Any) -> str:
-    """A COCO label, lower case with single spaces ("Cup" is "cup")."""
-    if isinstance(value, str) and value in _LABELS:
+def _domain_label(value: Any, info: ValidationInfo) -> str:
+    """A label of the scene's domain (validation context `domain`; default the kitchen's
+    COCO labels), lower case with single spaces ("Cup" is "cup")."""
+    from dialog_agent.domains import load_domain
+
+    domain = load_domain((info.context or {}).get("domain"))
+    labels = frozenset(domain.labels)
+    if isinstance(value, str) and value in labels:
         return value
     if isinstance(value, str) and len(value) <= 100:
         label = " ".join(value.split()).lower()
-        if label in _LABELS:
+        if label in labels:
             return label
-    raise PydanticCustomError(SCHEMA_MESSAGE, "expected a COCO label (e.g. cup, bowl, apple), got {got}",
-                              {"got": quote(value)})
-
-
-_LABELS = frozenset(COCO_LABELS)
+    if domain.name == "kitchen":
+        expected = "a COCO label (e.g. cup, bowl, apple)"
+    else:
+        expected = f"a label of the {domain.name} domain (e.g. {', '.join(domain.labels[:3])})"
+    raise PydanticCustomError(SCHEMA_MESSAGE, "expected {expected}, got {got}",
+                              {"expected": expected, "got": quote(value)})
 
 
 def _ordered_box(box: list[float]) -> tuple[float, float, float, float]:
@@ -82,7 +90,7 @@ class ObjectDoc(BaseModel):
     EXPECTED: ClassVar[str] = 'an object {"id", "label", "bbox"}'
     model_config = _STRICT
     id: int = Field(ge=0, le=MAX_ID, description="a non-negative integer")
-    label: Annotated[str, BeforeValidator(_coco_label)] = Field(description="a COCO label such as \"cup\"")
+    label: Annotated[str, BeforeValidator(_domain_label)] = Field(description="a label of the domain such as \"cup\"")
     bbox: Annotated[list[Annotated[float, Field(allow_inf_nan=False)]], AfterValidator(_ordered_box)] = Field(
         min_length=4, max_length=4, description="4 numbers x1 y1 x2 y2")
     attributes: dict[str, Scalar] = Field(
@@ -165,8 +173,9 @@ def _is_file(path: Path) -> bool:
         return False
 
 
-def load_scene(path: str | Path) -> Scene:
-    """Read and validate a scene file; SceneFileError (one line) on any problem."""
+def load_scene(path: str | Path, domain: "Domain | None" = None) -> Scene:
+    """Read and validate a scene file; SceneFileError (one line) on any problem. Its labels
+    must be labels of `domain` (default: the kitchen's COCO labels)."""
     path = Path(path)
     name = str(path)
     if not _is_file(path):
@@ -176,7 +185,7 @@ def load_scene(path: str | Path) -> Scene:
     except BoundedReadError as error:
         raise SceneFileError(f"{name}: {error}") from None
     try:
-        doc = SceneDoc.model_validate(raw)
+        doc = SceneDoc.model_validate(raw, context={"domain": domain})
     except ValidationError as error:
         problem = first_problem(error, SceneDoc, "", SCENE_EXPECTED)
         place = f"{problem.field}: " if problem.field else ""

@@ -14,6 +14,7 @@ Coordinated requests ("give me the fork and the knife") are a new request too.
 from __future__ import annotations
 
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 from dialog_agent.cache import SeenObject
 from dialog_agent.dialog.context import StepContext
@@ -23,15 +24,18 @@ from dialog_agent.dialog.steps.request_parts import start_request
 from dialog_agent.dialog.utterance_parts import split_requests, without_reasons
 from dialog_agent.dialog.utterances import bare_noun, dialog_sentence, hint_fits, only_attributes
 from dialog_agent.labels import pluralize
-from dialog_agent.lexicon import is_generic_reference, resolve_hint
 from dialog_agent.nlu_io import ApiCall, Source
+
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
 
 def is_new_request(ctx: StepContext, conv: ConversationState, utterance: str) -> bool:
     """While a question is open: is this utterance a request of its own?"""
-    if not has_action_word(words_of(utterance)) or conv.original_query is None:
+    domain = ctx.domain
+    if not has_action_word(words_of(utterance), domain) or conv.original_query is None:
         return False
-    parts = split_requests(without_reasons(utterance)[0])
+    parts = split_requests(without_reasons(utterance, domain)[0], domain)
     if len(parts) > 1:  # several requests are no answer to one question
         return True
     first = parts[0]
@@ -43,33 +47,33 @@ def is_new_request(ctx: StepContext, conv: ConversationState, utterance: str) ->
         return False
     if old is not None and old.verb != new.verb:
         return True
-    objects = own_objects(new, first)
+    objects = own_objects(new, first, domain)
     if not objects:
         return False
-    named_before = own_objects(old, conv.original_query) if old is not None else []
-    if named_before and not any(_same_kind(a, b) for a in objects for b in named_before):
+    named_before = own_objects(old, conv.original_query, domain) if old is not None else []
+    if named_before and not any(_same_kind(a, b, domain) for a in objects for b in named_before):
         return True  # "bring me the apple" + ... + "bring me those cups"
     about = _asked_about(conv)
-    return not any(hint_fits(name, entry) for name in objects for entry in about)
+    return not any(hint_fits(name, entry, domain) for name in objects for entry in about)
 
 
-def _same_kind(one: str, other: str) -> bool:
+def _same_kind(one: str, other: str, domain: "Domain") -> bool:
     """Do two object phrases name the same kind ("red cup", "cups", "mug")?"""
     a, b = bare_noun(one), bare_noun(other)
     if a == b or pluralize(a) == b or pluralize(b) == a:
         return True
-    kind = resolve_hint(a)
-    return kind is not None and kind == resolve_hint(b)
+    kind = domain.lexicon.resolve_hint(a)
+    return kind is not None and kind == domain.lexicon.resolve_hint(b)
 
 
-def own_objects(meaning: ApiCall, said: str) -> list[str]:
+def own_objects(meaning: ApiCall, said: str, domain: "Domain") -> list[str]:
     """The arguments of a meaning that name an object the user said ("apple", "bin"):
     not a bare `#`, a generic word ("thing"), or only describing words ("green")."""
     words = set(words_of(said))
     found = []
     for arg in meaning.args:
         name = arg.lstrip("#").strip()
-        if not name or is_generic_reference(name) or only_attributes(name):
+        if not name or domain.lexicon.is_generic_reference(name) or only_attributes(name):
             continue
         if set(words_of(name)) <= words:
             found.append(name)

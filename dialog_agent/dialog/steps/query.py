@@ -27,8 +27,8 @@ def run_nlu(ctx: StepContext, conv: ConversationState) -> Turn:
     if decision is None:
         reason = prediction.input_error or prediction.malformed or "the NLU decided nothing"
         return malformed(ctx, conv, source, prediction, reason)
-    decision = attribute_as_noun(generic_as_pointed(decision, cache), cache)
-    if needs_gesture(decision, cache):
+    decision = attribute_as_noun(generic_as_pointed(decision, cache, ctx.domain), cache, ctx.domain)
+    if needs_gesture(decision, cache, ctx.domain):
         return question(ctx, conv, dialog_sentence("point_please"), decision.text)
     if not decision.is_api_call or decision.call is None:
         return which_one(ctx, conv, decision)

@@ -16,8 +16,8 @@ from dialog_agent.nlu_io import ApiCall
 
 def start_request(ctx: StepContext, conv: ConversationState, utterance: str) -> Turn:
     """A new request: its first part becomes the query, the others wait in the queue."""
-    request, reasons = without_reasons(utterance)
-    parts = split_requests(request)
+    request, reasons = without_reasons(utterance, ctx.domain)
+    parts = split_requests(request, ctx.domain)
     if reasons or len(parts) > 1:
         ctx.log(conv, EventKind.UTTERANCE_PARTS, text=utterance, requests=parts,
                 reasons=reasons)

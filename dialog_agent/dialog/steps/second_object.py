@@ -63,7 +63,7 @@ def second_candidates(
     arg = call.args[other]
     matches = [o for o in ctx.visible()
                if (grounded is None or o.id != grounded.id)
-               and hint_fits(arg, o)]
+               and hint_fits(arg, o, ctx.domain)]
     if not matches or only_attributes(arg):
         return None
     if len(matches) > 1 and ctx.clarifier is not None and arg != bare_noun(arg):

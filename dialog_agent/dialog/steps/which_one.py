@@ -67,7 +67,7 @@ def request_selects(
         return None
     hint = read.args[read.grounded_index][1:]
     kept = set(ctx.filter(conv, about_pointed(conv.original_query, read), entries))
-    named = [e for e in entries if hint_fits(hint, e)]
+    named = [e for e in entries if hint_fits(hint, e, ctx.domain)]
     chosen = [e for e in named if e.id in kept]
     if not chosen or (len(chosen) == len(named) > 1):  # the words only name the kind
         return None
