@@ -11,6 +11,7 @@ from dataclasses import fields
 from pathlib import Path
 
 from cli.chat_options import add_picture_and_video_options, add_speech_options
+from cli.domain_option import add_domain_option
 from cli.errors import CliError
 from dialog_agent.chat.options import DEFAULT_SCENE, ChatOptions
 from dialog_agent.clarifiers import CLARIFIER_KINDS, ClarifierKind
@@ -41,9 +42,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def add_chat_arguments(parser: argparse.ArgumentParser) -> None:
     """The chat's flags (shared with `dialog-agent interactive`)."""
-    parser.add_argument("--scene", metavar="FILE|NAME", default=DEFAULT_SCENE,
-                        help="scene JSON file or demo scene name (default: %(default)s)")
+    parser.add_argument("--scene", metavar="FILE|NAME", default=None,
+                        help=f"scene JSON file or demo scene name (default: {DEFAULT_SCENE}, or the "
+                        "first demo scene of the domain)")
     parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
+    add_domain_option(parser, default_help="the model's own; without --model a shipped domain "
+                      "runs on its own model")
     parser.add_argument("--clarifier", choices=CLARIFIER_KINDS, default=ClarifierKind.ATTRIBUTE.value,
                         help="how clarifications are matched to objects (default: %(default)s)")
     parser.add_argument("--clip-model", metavar="NAME",
@@ -74,20 +78,43 @@ def add_chat_arguments(parser: argparse.ArgumentParser) -> None:
     add_speech_options(parser)
 
 
-def resolve_scene(value: str) -> Path:
-    """A scene file path, or the name of a demo scene."""
+def resolve_scene(value: str | None, domain=None) -> Path:
+    """A scene file path, or the name of a demo scene (of the domain); None: the default
+    scene (the kitchen table, or the domain's first demo scene)."""
+    from dialog_agent.scenes import list_demo_scenes
     from dialog_agent.scenes import resolve_scene as resolve
 
+    if value is None:
+        own = list_demo_scenes(domain) if domain is not None and domain.name != "kitchen" else []
+        value = own[0] if own else DEFAULT_SCENE
     try:
-        return resolve(value)
+        return resolve(value, domain)
     except ValueError as error:
         raise CliError(f"--scene {error}") from None
 
 
-def check_model_dir(model_dir: str | None) -> str:
+def chat_domain(args: argparse.Namespace):
+    """The domain the chat serves, read before anything heavy (the model's card, or --domain)."""
+    from dialog_agent.nlu.errors import CheckpointError
+    from dialog_agent.nlu.loading import served_domain
+
+    try:
+        return served_domain(args.model, args.domain)
+    except CheckpointError as error:
+        raise CliError(f"--domain {error}" if args.domain else str(error)) from None
+
+
+def check_model_dir(model_dir: str | None, domain=None) -> str:
     """Fail fast (before loading anything) when the model directory is missing."""
+    from dialog_agent.nlu.errors import CheckpointError
+    from dialog_agent.nlu.loading import domain_model
     from dialog_agent.paths import model_name, nlu_model_dir
 
+    if model_dir is None and domain is not None and domain.name != "kitchen":
+        try:
+            return f"{domain.name} model ({domain_model(domain)})"
+        except CheckpointError as error:
+            raise CliError(str(error)) from None
     directory = nlu_model_dir(model_dir)
     if not directory.is_dir():
         raise CliError(f"--model {model_dir}: no such directory or embedded model "
@@ -109,12 +136,13 @@ def run(args: argparse.Namespace) -> int:
         raise CliError(f"{flag} {value}: {problem}")
     if args.conversation and not args.store:
         raise CliError("--conversation needs --store FILE|URL (where the conversation is kept)")
-    scene_path = resolve_scene(args.scene)
+    domain = chat_domain(args)
+    scene_path = resolve_scene(args.scene, domain)
     try:
-        scene = load_scene(scene_path)
+        scene = load_scene(scene_path, domain)
     except (SceneFileError, OSError, ValueError, RecursionError) as error:
         raise CliError(clean(error, limit=300)) from None
-    where = check_model_dir(args.model)
+    where = check_model_dir(args.model, domain)
 
     options = ChatOptions(**{f.name: getattr(args, f.name) for f in fields(ChatOptions)})
     from dialog_agent.chat.errors import ChatError
@@ -137,7 +165,7 @@ def run(args: argparse.Namespace) -> int:
     from dialog_agent.chat.app import build_session, chat_loop
 
     try:
-        session = build_session(console, options, scene_path, where)
+        session = build_session(console, options, scene_path, where, domain)
         picture_view(console, options, session, provider)
     except ChatError as error:
         raise CliError(str(error), error.exit_code) from None

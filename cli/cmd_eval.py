@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 
+from cli.domain_option import add_domain_option, load_domain_option
 from cli.errors import CliError
 from cli.progress import Progress, add_progress_option, status, wanted
 from dialog_agent.flag_ranges import BEAMS, count, threads
@@ -20,6 +21,7 @@ def register(subparsers) -> None:
         "pointing yes/no and API call/clarification, plus the number of malformed outputs.",
     )
     parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
+    add_domain_option(parser, default_help="the model's own")
     parser.add_argument("--data", default=None,
                         help="dataset directory (uses --split), a JSONL file with source and target, "
                         "or a PREFIX of the paper's parallel files PREFIX.source / PREFIX.target")
@@ -65,7 +67,8 @@ def run(args) -> int:
 
     try:
         with status(f"loading the NLU model ({model_name(args.model)})...", show):
-            nlu = load_nlu(args.model, args.encoder_precision)
+            nlu = load_nlu(args.model, args.encoder_precision, domain=load_domain_option(args.domain)
+                           if args.domain is not None else None)
         data = load_eval_set(args.data, source=args.source, target=args.target, split=args.split,
                              limit=args.limit)
         if args.no_fit_checks:

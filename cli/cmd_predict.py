@@ -9,6 +9,7 @@ from __future__ import annotations
 import os
 import sys
 
+from cli.domain_option import add_domain_option, load_domain_option
 from cli.errors import CliError
 from dialog_agent.flag_ranges import BEAMS, threads
 from dialog_agent.nlu.precision import add_precision_flag
@@ -24,6 +25,7 @@ def register(subparsers) -> None:
         help="read 'p | objects | utterance' lines on stdin, write one target line each",
     )
     parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
+    add_domain_option(parser, default_help="the model's own")
     parser.add_argument("--beams", type=BEAMS, default=4, help="beam size (1 = greedy)")
     parser.add_argument("--threads", type=threads(), default=2, help="torch CPU threads")
     add_precision_flag(parser)
@@ -82,7 +84,8 @@ def run(args) -> int:
 
     torch.set_num_threads(args.threads)
     try:
-        nlu = load_nlu(args.model, args.encoder_precision)
+        nlu = load_nlu(args.model, args.encoder_precision, domain=load_domain_option(args.domain)
+                       if args.domain is not None else None)
     except CheckpointError as error:
         raise CliError(str(error)) from None
     failures = 0

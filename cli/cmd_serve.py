@@ -12,6 +12,7 @@ import argparse
 import os
 import sys
 
+from cli.domain_option import add_domain_option, load_domain_option
 from cli.errors import CliError
 from dialog_agent.clarifiers import CLARIFIER_KINDS
 from dialog_agent.flag_ranges import int_in, threads
@@ -32,6 +33,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="where conversations are kept: an SQLite file or a PostgreSQL "
                         "URL (default: in memory, gone at exit)")
     parser.add_argument("--model", default=None, metavar="NAME|DIR", help=MODEL_HELP)
+    add_domain_option(parser, default_help="the model's own; without --model a shipped domain "
+                      "runs on its own model (one domain per server)")
     parser.add_argument("--token", default=None,
                         help=f"require 'Authorization: Bearer T' on every request "
                         f"(default: ${TOKEN_ENV} if set)")
@@ -92,14 +95,15 @@ def _app(args: argparse.Namespace, store, token: str | None):
     from dialog_agent.serve.stores import describe_store
 
     try:
-        nlu = load_service_nlu(args.model, args.threads)
+        nlu = load_service_nlu(args.model, args.threads, load_domain_option(args.domain)
+                               if args.domain is not None else None)
     except (OSError, ValueError) as error:
         raise CliError(f"cannot load the NLU model ({model_name(args.model)}): {error}") from None
     settings = ServeSettings(token=token, cors_origins=tuple(args.cors),
                              model_name=model_name(args.model),
-                             store_name=describe_store(args.store))
+                             store_name=describe_store(args.store), domain=nlu.domain)
     try:
-        clarifier = make_clarifier(kind=args.clarifier)
+        clarifier = make_clarifier(kind=args.clarifier, domain=nlu.domain)
     except (OSError, ValueError, RuntimeError) as error:
         raise CliError(f"--clarifier {args.clarifier}: cannot be used ({error})") from None
     make = manager_factory(nlu, clarifier, store)

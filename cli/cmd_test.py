@@ -10,6 +10,7 @@ import argparse
 from pathlib import Path
 from typing import Any
 
+from cli.domain_option import add_domain_option, load_domain_option
 from cli.errors import CliError
 from cli.progress import Progress, add_progress_option, status, wanted
 from dialog_agent.clarifiers import CLARIFIER_KINDS
@@ -29,6 +30,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("paths", nargs="*", metavar="PATH",
                         help="story files or directories (default: the shipped stories/)")
     parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
+    add_domain_option(parser, default_help="each story's own (its domain: key), else kitchen; "
+                      "without --model each domain runs on its own model")
     parser.add_argument("--junit", metavar="FILE", help="also write the results as JUnit XML")
     parser.add_argument("--clarifier", choices=CLARIFIER_KINDS,
                         help="use this clarifier for every story (default: each story's config)")
@@ -41,17 +44,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(func=run)
 
 
-def load_nlu_for(model_dir: str | None, threads: int = 1) -> Any:
-    """The NLU the stories run against; a missing or broken model is a one-line error."""
+def load_nlu_for(model_dir: str | None, threads: int = 1, domain: Any = None) -> Any:
+    """The NLU the stories run against (of `domain` when no model is named); a missing or
+    broken model is a one-line error."""
     import torch
 
     from dialog_agent.nlu.loading import load_nlu
 
     torch.set_num_threads(max(1, threads))
     try:
-        return load_nlu(model_dir)
+        return load_nlu(model_dir, domain=domain)
     except (OSError, ValueError) as error:
-        where = model_name(model_dir)
+        where = model_name(model_dir) if model_dir is not None or domain is None else f"the {domain.name} model"
         raise CliError(f"cannot load the NLU model ({where}): {error}") from None
 
 
@@ -78,17 +82,28 @@ def run(args: argparse.Namespace) -> int:
         except StoryError as error:
             results.append(load_error_result(path, str(error)))
     show_progress = wanted(args.progress)
-    nlu = None
-    if stories:
-        with status(f"loading the NLU model ({model_name(args.model)})...", show_progress):
-            nlu = load_nlu_for(args.model, args.threads)
-    factory = default_clarifier_factory()
-    if args.clarifier:
-        forced = args.clarifier
-        base = factory
-        factory = lambda _kind: base(forced)  # noqa: E731 - one-line override
+    chosen = load_domain_option(args.domain) if args.domain is not None else None
+    loaded: dict[Any, Any] = {}
+
+    def nlu_for(story: Any) -> Any:
+        """One NLU per domain (one for all with --model), loaded when first needed."""
+        domain = chosen if args.model is not None else (story.domain or chosen)
+        key = None if args.model is not None else (domain.path if domain is not None else None)
+        if key not in loaded:
+            what = model_name(args.model) if args.model is not None or domain is None else f"{domain.name} model"
+            with status(f"loading the NLU model ({what})...", show_progress):
+                loaded[key] = load_nlu_for(args.model, args.threads, domain)
+        return loaded[key]
+
+    def factory_for(nlu: Any) -> Any:
+        factory = default_clarifier_factory(getattr(nlu, "domain", None))
+        if args.clarifier:
+            forced = args.clarifier
+            return lambda _kind: factory(forced)
+        return factory
+
     console = Console()
-    results.extend(_run_all(stories, nlu, factory, show_progress))
+    results.extend(_run_all(stories, nlu_for, factory_for, show_progress))
     results.sort(key=lambda r: str(r.path))
 
     if args.quiet:
@@ -104,15 +119,18 @@ def run(args: argparse.Namespace) -> int:
     return 0 if all(result.passed for result in results) else 1
 
 
-def _run_all(stories: list, nlu: Any, factory: Any, show_progress: bool) -> list:
-    """Run the stories, with a progress bar on stderr when wanted (a real model on a busy
-    CPU takes a while; stdout keeps only the report)."""
+def _run_all(stories: list, nlu_for: Any, factory_for: Any, show_progress: bool) -> list:
+    """Run the stories, each on the NLU of its domain, with a progress bar on stderr when
+    wanted (a real model on a busy CPU takes a while; stdout keeps only the report)."""
     from dialog_agent.stories.runner import run_story
 
     results = []
+    factories: dict[int, Any] = {}
     with Progress("stories", len(stories), show_progress) as progress:
         for story in stories:
             progress.advance(0, note=story.test_id)
+            nlu = nlu_for(story)
+            factory = factories.setdefault(id(nlu), factory_for(nlu))
             results.append(run_story(story, nlu, factory))
             progress.advance()
     return results

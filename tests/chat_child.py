@@ -19,5 +19,5 @@ from dialog_agent.dialog.store import ConversationStore  # noqa: E402
 
 if __name__ == "__main__":
     ConversationStore.__init__.__kwdefaults__["busy_timeout_s"] = float(sys.argv[1])
-    app._load_nlu = lambda model_dir, threads=1: FakeNLU()
+    app._load_nlu = lambda model_dir, threads=1, domain=None: FakeNLU()
     sys.exit(main(sys.argv[2:]))

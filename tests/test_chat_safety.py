@@ -219,7 +219,7 @@ def test_a_second_chat_on_the_same_conversation_is_refused_not_overwritten(tmp_p
 def _no_model(monkeypatch):
     from dialog_agent.chat import app
 
-    monkeypatch.setattr(app, "_load_nlu", lambda model_dir, threads=1: FakeNLU())
+    monkeypatch.setattr(app, "_load_nlu", lambda model_dir, threads=1, domain=None: FakeNLU())
 
 
 def test_the_chat_prints_its_conversation_id_at_start(tmp_path, monkeypatch):

@@ -145,7 +145,7 @@ def test_chat_video_end_to_end_with_mediapipe(tmp_path, monkeypatch, capsys):
     from test_chat import FakeNLU
 
     path, dets = write_pointing_video(tmp_path)
-    monkeypatch.setattr("dialog_agent.chat.app._load_nlu", lambda model, threads=1: FakeNLU())
+    monkeypatch.setattr("dialog_agent.chat.app._load_nlu", lambda model, threads=1, domain=None: FakeNLU())
     lines = iter(["bring me that"])
 
     def typed(prompt=""):

@@ -60,10 +60,10 @@ def test_a_correction_saves_a_story_and_a_training_example(tmp_path, monkeypatch
     assert read_jsonl(tmp_path / "corrections" / "corrections.jsonl")[0].meaning == "carry #"
 
     # The story fails with the model that made the mistake and passes with one that learnt it.
-    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads: FakeNLU())
+    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads, domain=None: FakeNLU())
     assert main(["test", str(story_path)]) != 0
     learnt = FakeNLU({"yes | apple | hand me that": "carry #"})
-    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads: learnt)
+    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads, domain=None: learnt)
     capsys.readouterr()
     assert main(["test", str(story_path)]) == 0
 

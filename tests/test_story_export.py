@@ -69,7 +69,7 @@ def test_an_exported_conversation_replays_green(tmp_path, monkeypatch, capsys):
     assert (late["point"], late["after"], late["expect_kind"]) == ([6], 4.5, "none")
     assert turns[5]["expect_call"] == "wash #bowl" and turns[5]["expect_grounded"] == 6
     assert turns[-1]["expect_grounded"] == 1
-    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads: FakeNLU())
+    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads, domain=None: FakeNLU())
     assert main(["test", str(path)]) == 0
     assert "1 passed" in capsys.readouterr().out
 
@@ -145,7 +145,7 @@ def test_a_conversation_with_the_embedded_model_replays_green_with_it(tmp_path, 
         assert "grounded object: #4 cup (green)" in console.export_text()
         assert main(["conversations", "export", "--store", str(tmp_path / "chats.db"),
                      "--stories", "m1", "--out", str(tmp_path)]) == 0
-        monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads: nlu)
+        monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads, domain=None: nlu)
         assert main(["test", str(tmp_path / "conversation-m1.yaml")]) == 0
         assert "1 passed" in capsys.readouterr().out
     finally:

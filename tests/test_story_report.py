@@ -126,7 +126,7 @@ turns:
 
 @pytest.fixture()
 def suite(tmp_path, monkeypatch):
-    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads: _NoNLU())
+    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads, domain=None: _NoNLU())
     (tmp_path / "a_story_with_a_rather_long_file_name_for_the_report.yaml").write_text(
         STORY.format(name=LONG_NAME))
     return tmp_path

@@ -297,9 +297,9 @@ def test_junit_xml_lists_passes_failures_and_errors(tmp_path):
 
 
 def test_cli_reports_and_exits_non_zero_on_failure(tmp_path, monkeypatch, capsys):
-    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads: FakeNLU())
+    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads, domain=None: FakeNLU())
     monkeypatch.setattr("dialog_agent.stories.runner.default_clarifier_factory",
-                        lambda: fake_factory)
+                        lambda domain=None: fake_factory)
     suite = tmp_path / "suite"
     suite.mkdir()
     write(suite, "a_good.yaml", WHICH_CUP)
@@ -372,9 +372,9 @@ def test_hostile_story_files_fail_fast_with_one_line(tmp_path, text, expected):
 
 
 def test_a_story_that_is_not_utf8_is_one_error_and_the_others_still_run(tmp_path, monkeypatch, capsys):
-    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads: FakeNLU())
+    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads, domain=None: FakeNLU())
     monkeypatch.setattr("dialog_agent.stories.runner.default_clarifier_factory",
-                        lambda: fake_factory)
+                        lambda domain=None: fake_factory)
     (tmp_path / "a_utf16.yaml").write_text(WHICH_CUP, encoding="utf-16")
     (tmp_path / "b_latin1.yaml").write_bytes(WHICH_CUP.replace("cup", "c\xfcp").encode("latin-1"))
     (tmp_path / "c_bom.yaml").write_bytes("\ufeff".encode() + WHICH_CUP.encode())
@@ -432,9 +432,9 @@ HOSTILE_NAME = "evil \x1b[2J\x1b]8;;http://x.example\x1b\\link\x1b]8;;\x1b\\ \x0
 
 
 def test_control_characters_are_escaped_in_every_report(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads: FakeNLU())
+    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads, domain=None: FakeNLU())
     monkeypatch.setattr("dialog_agent.stories.runner.default_clarifier_factory",
-                        lambda: fake_factory)
+                        lambda domain=None: fake_factory)
     suite = tmp_path / "suite"
     suite.mkdir()
     text = WHICH_CUP.replace("name: which cup", f"name: {HOSTILE_NAME!r}".replace("'", '"'))

@@ -60,7 +60,7 @@ def evaluate(nlu, data: EvalSet, *, num_beams: int = 4, batch_size: int = 32,
         predictions = nlu.predict_detailed(list(data.sources), num_beams=num_beams,
                                            batch_size=batch_size)
     seconds = time.perf_counter() - started
-    report = score(data.sources, data.references, [p.text for p in predictions])
+    report = score(data.sources, data.references, [p.text for p in predictions], getattr(nlu, "domain", None))
     info = {"file": data.origin, "samples": len(data.sources), "beams": num_beams, "seconds": round(seconds, 2),
             "fallback_rank_used": sum(p.rank > 0 for p in predictions),
             "mended": sum(p.mended_from is not None for p in predictions)}

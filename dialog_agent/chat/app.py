@@ -23,7 +23,7 @@ from dialog_agent.chat.session import ChatSession, LazyNLU, chat_sentence
 INTERRUPTED = 130  # the exit code of a chat stopped by Ctrl-C during a turn
 
 
-def _load_nlu(model_dir: str | None, threads: int = 1):
+def _load_nlu(model_dir: str | None, threads: int = 1, domain=None):
     """Runs in the loader thread. One torch thread by default: decoding one short sentence
     is ~100x faster on one thread than on two busy ones (measured on the shared 2 cores)."""
     import torch
@@ -31,15 +31,28 @@ def _load_nlu(model_dir: str | None, threads: int = 1):
     from dialog_agent.nlu.loading import load_nlu
 
     torch.set_num_threads(max(1, threads))
-    return load_nlu(model_dir or None)
+    return load_nlu(model_dir or None, domain=domain)
 
 
-def build_clarifier(console: Console, options: ChatOptions):
-    """The clarifier the options ask for; a CLIP fallback is shown as a warning."""
+def chat_domain(options: ChatOptions):
+    """The domain the chat serves (`--domain`, else the model's), before the model loads;
+    ChatError when it cannot be read."""
+    from dialog_agent.nlu.errors import CheckpointError
+    from dialog_agent.nlu.loading import served_domain
+
+    try:
+        return served_domain(options.model, options.domain)
+    except CheckpointError as error:
+        raise ChatError(f"--domain: {error}" if options.domain else str(error)) from None
+
+
+def build_clarifier(console: Console, options: ChatOptions, domain=None):
+    """The clarifier the options ask for (reading the labels of `domain`); a CLIP fallback
+    is shown as a warning."""
     from dialog_agent.clarifiers import make_clarifier
 
     if options.clarifier != "clip":
-        return make_clarifier("attribute")
+        return make_clarifier("attribute", domain=domain)
     console.print(plain(chat_sentence("loading_clip"), "dim"))
     pretrained = options.clip_pretrained
     checkpoint = None
@@ -47,7 +60,7 @@ def build_clarifier(console: Console, options: ChatOptions):
         pretrained, checkpoint = None, str(Path(pretrained).expanduser())
     try:
         clarifier = make_clarifier("clip", clip_model=options.clip_model,
-                                   clip_pretrained=pretrained, clip_checkpoint=checkpoint)
+                                   clip_pretrained=pretrained, clip_checkpoint=checkpoint, domain=domain)
     except (OSError, ValueError) as error:
         raise ChatError(f"--clarifier clip: {error}") from None
     reason = getattr(clarifier, "fallback_reason", None)
@@ -71,13 +84,16 @@ def open_store(options: ChatOptions):
 
 
 def build_session(console: Console, options: ChatOptions, scene_path: Path,
-                  model_description: str) -> ChatSession:
+                  model_description: str, domain=None) -> ChatSession:
     """The session, with the model loading in the background. ChatError when the store
     cannot be used (locked, broken, another schema, an unreadable stored conversation)."""
     from dialog_agent.dialog.store import StoreError
 
-    nlu = LazyNLU(lambda: _load_nlu(options.model, options.threads), model_description).start()
-    clarifier = build_clarifier(console, options)
+    domain = domain if domain is not None else chat_domain(options)
+    chosen = domain if options.domain is not None else None
+    nlu = LazyNLU(lambda: _load_nlu(options.model, options.threads, chosen), model_description,
+                  domain=domain).start()
+    clarifier = build_clarifier(console, options, domain)
     store = open_store(options)
     settings = dict(max_rounds=options.max_rounds, pointing_window_s=options.pointing_window,
                     confirm=options.confirm, store=store, conversation_id=options.conversation,

@@ -20,8 +20,9 @@ DEFAULT_SCENE = "kitchen_table"
 class ChatOptions:
     """Options of one chat; the defaults are the command line's defaults."""
 
-    scene: str = DEFAULT_SCENE  # a scene JSON file or a demo scene name
+    scene: str | None = None  # a scene JSON file or a demo scene name; None: DEFAULT_SCENE or the domain's first
     model: str | None = None  # NLU model directory or embedded model name; None: the default
+    domain: str | None = None  # a shipped domain or a domain file; None: the model's own
     clarifier: str = ClarifierKind.ATTRIBUTE.value  # a ClarifierKind value
     clip_model: str | None = None
     clip_pretrained: str | None = None  # an open_clip tag or a local weights file

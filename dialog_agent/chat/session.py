@@ -39,8 +39,9 @@ class LazyNLU:
     Why: loading the model imports torch (seconds), and the user should see the scene and
     type the first request meanwhile."""
 
-    def __init__(self, build: Callable[[], Any], description: str) -> None:
+    def __init__(self, build: Callable[[], Any], description: str, domain: Any = None) -> None:
         self.description = description
+        self.domain = domain  # the domain the NLU will serve, known before it loads
         self._build = build
         self._nlu: Any = None
         self._error: BaseException | None = None
@@ -134,7 +135,7 @@ class ChatSession:
         from dialog_agent.dialog.manager import DialogManager
         from dialog_agent.perception.scene_file import SceneFileProvider, load_scene
 
-        scene = load_scene(scene_path)
+        scene = load_scene(scene_path, getattr(self.nlu, "domain", None))
         provider = SceneFileProvider(scene)
         manager = DialogManager(self.nlu, self.clarifier, provider, clock=self.clock,
                                 **self.options)
@@ -247,7 +248,7 @@ class ChatSession:
         from dialog_agent.scenes import resolve_scene
 
         try:
-            target = resolve_scene(command.argument)
+            target = resolve_scene(command.argument, getattr(self.nlu, "domain", None))
         except ValueError as error:
             self.tell("scene_error", "bold red", reason=str(error))
             return True

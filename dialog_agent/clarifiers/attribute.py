@@ -19,8 +19,8 @@ from typing import Callable, Sequence
 from dialog_agent.cache import SeenObject
 from dialog_agent.clarifiers.colours import COLOUR_WORDS, ImageCache, colour_profile
 from dialog_agent.clarifiers.result import ExplainedResult
-from dialog_agent.labels import COCO_LABELS, with_article
-from dialog_agent.lexicon import category_words, resolve_hint
+from dialog_agent.labels import with_article
+from dialog_agent.lexicon import Lexicon, default_lexicon
 from dialog_agent.words import words as split_words
 
 log = logging.getLogger(__name__)
@@ -41,9 +41,6 @@ SIZE_TOLERANCE = 0.15  # relative area difference that still counts as "the same
 
 NEGATIONS = frozenset({"not", "no", "isn't", "isnt", "aren't", "arent", "without", "except",
                        "don't", "dont", "never", "nor"})
-# Nouns that name a group of COCO labels or a label the lexicon does not know (yet):
-# the group_words of the domain file (dialog_agent/domains/kitchen/domain.yaml).
-CATEGORY_WORDS: dict[str, frozenset[str]] = category_words()
 # word -> (axis, direction): axis 'x'/'y' centre or 'area'/'height'; direction +1 = largest.
 RELATION_WORDS: dict[str, tuple[str, int]] = {
     **{w: ("x", -1) for w in ("left", "leftmost", "left-hand", "lefthand")},
@@ -174,9 +171,13 @@ class AttributeClarifier:
 
     name = "attribute"
 
-    def __init__(self, fallback_reason: str | None = None) -> None:
+    def __init__(self, fallback_reason: str | None = None, lexicon: Lexicon | None = None) -> None:
         # Set by make_clarifier when CLIP was asked for but could not be loaded.
         self.fallback_reason = fallback_reason
+        # The labels, synonyms and group words ("the fruit", "the tool") of the domain: its
+        # `group_words` (dialog_agent/domains/kitchen/domain.yaml), else its category words.
+        self.lexicon = lexicon if lexicon is not None else default_lexicon()
+        self._labels = frozenset(self.lexicon.labels)
         self.description = "colours, positions, sizes, order and labels (no weights)"
         self.warnings: list[str] = [fallback_reason] if fallback_reason else []
         self._images = ImageCache()
@@ -230,7 +231,7 @@ class AttributeClarifier:
                 continue
             # Attribute words first: the lexicon maps "red cup" onto its head noun "cup".
             if word == "orange" and "orange" in labels_present and not (
-                    nxt in FILLER_AFTER_COLOUR or _names_label(nxt)):
+                    nxt in FILLER_AFTER_COLOUR or self._names_label(nxt)):
                 found = self._label_constraint(frozenset({"orange"}), "orange")  # the fruit
             elif word in COLOUR_WORDS:
                 found = self._colour_constraint(COLOUR_WORDS[word], image_path)
@@ -247,15 +248,15 @@ class AttributeClarifier:
                     axis, direction = RELATION_WORDS[word]
                     select, soft = _extreme_selector(axis, direction)
                     found = Constraint(f"{axis}={word}", select=select, soft=soft)
-            elif word in CATEGORY_WORDS and resolve_hint(word) is None:
-                found = self._label_constraint(CATEGORY_WORDS[word], word)
+            elif word in self.lexicon.group_words and self.lexicon.resolve_hint(word) is None:
+                found = self._label_constraint(self.lexicon.group_words[word], word)
             else:
                 # Two-word labels ("cell phone", "wine glass") before one-word ones.
-                label = _exact_label(f"{word} {nxt}") if nxt else None
+                label = self._exact_label(f"{word} {nxt}") if nxt else None
                 if label:
                     step = 2
                 else:
-                    label = _exact_label(word)
+                    label = self._exact_label(word)
                 if label:
                     found = self._label_constraint(frozenset({label}), label)
             if found is not None:
@@ -270,7 +271,22 @@ class AttributeClarifier:
     def _names_constraint(self, word: str, labels_present: set[str]) -> bool:
         return bool(word) and (word in COLOUR_WORDS or word in RELATION_WORDS
                                or word in ORDINALS or word in MIDDLE_WORDS
-                               or _names_label(word))
+                               or self._names_label(word))
+
+    def _exact_label(self, phrase: str) -> str | None:
+        """The label the phrase names as a whole. The lexicon falls back on the last word
+        ("the cup" -> "cup"); here that would swallow the next word, so such phrases count
+        only when the first word is not a word of its own (checked by the caller) and the
+        phrase is not just a filler plus a label."""
+        words = phrase.split(" ")
+        if phrase in self._labels:
+            return phrase
+        if len(words) > 1 and (words[0] in FILLERS or self.lexicon.resolve_hint(words[0]) is not None):
+            return None
+        return self.lexicon.resolve_hint(phrase)
+
+    def _names_label(self, word: str) -> bool:
+        return bool(word) and (self.lexicon.resolve_hint(word) is not None or word in self.lexicon.group_words)
 
     def _label_constraint(self, labels: frozenset[str], said: str) -> Constraint:
         def test(entry: SeenObject) -> tuple[float, bool]:
@@ -346,23 +362,6 @@ class AttributeClarifier:
         else:
             reason = f"no candidate fits {' and '.join(understood)}"
         return AttributeResult(scores, kept, understood, reason)
-
-
-def _exact_label(phrase: str) -> str | None:
-    """The COCO label the phrase names as a whole. The lexicon falls back on the last word
-    ("the cup" -> "cup"); here that would swallow the next word, so such phrases count only
-    when the first word is not a word of its own (checked by the caller) and the phrase is
-    not just a filler plus a label."""
-    words = phrase.split(" ")
-    if phrase in COCO_LABELS:
-        return phrase
-    if len(words) > 1 and (words[0] in FILLERS or resolve_hint(words[0]) is not None):
-        return None
-    return resolve_hint(phrase)
-
-
-def _names_label(word: str) -> bool:
-    return bool(word) and (resolve_hint(word) is not None or word in CATEGORY_WORDS)
 
 
 def _says_from_right(following: list[str]) -> bool:

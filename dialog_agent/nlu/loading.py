@@ -43,6 +43,26 @@ def load_nlu(model_dir: str | Path | None = None, encoder_precision: str | None 
     return nlu
 
 
+def served_domain(model_dir: str | Path | None = None, domain: "Domain | str | Path | None" = None) -> "Domain":
+    """The domain an NLU of `model_dir` (or of `domain`) will serve, known before the model
+    is loaded (its card is read, not its weights): the chat shows its scene meanwhile.
+    Raises CheckpointError."""
+    import json
+
+    from dialog_agent.domains import DomainError, load_domain
+    from dialog_agent.domains.model_dir import model_domain
+
+    try:
+        if domain is not None:
+            return load_domain(domain)
+        directory = nlu_model_dir(model_dir)
+        card_path = Path(directory) / "model_card.json"
+        card = json.loads(card_path.read_text(encoding="utf-8")) if card_path.is_file() else {}
+        return model_domain(directory, card if isinstance(card, dict) else {})
+    except (DomainError, OSError, ValueError) as error:
+        raise CheckpointError(str(error)) from None
+
+
 def domain_model(domain: "Domain") -> str | Path:
     """The model a domain runs with when no `--model` is given: the default embedded model
     for the kitchen, the model a shipped domain ships in its folder. CheckpointError else."""

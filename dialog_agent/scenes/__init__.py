@@ -9,34 +9,51 @@ from __future__ import annotations
 from pathlib import Path
 
 SCENES_DIR = Path(__file__).resolve().parent
+DOMAIN_SCENES = "scenes"  # a domain's own demo scenes: a folder beside its domain file
 
 
-def list_demo_scenes() -> list[str]:
-    """The names of the shipped scenes (file stems), sorted."""
-    return sorted(path.stem for path in SCENES_DIR.glob("*.json"))
+def _own_dir(domain) -> Path | None:
+    """The scene folder of a domain other than the kitchen (whose scenes are these)."""
+    if domain is None or domain.path is None or domain.name == "kitchen":
+        return None
+    return domain.path.parent / DOMAIN_SCENES
 
 
-def demo_scene_path(name: str) -> Path:
-    """The JSON file of a demo scene; a name that is not shipped raises a ValueError that
-    lists the known ones."""
-    path = SCENES_DIR / f"{Path(name).stem}.json"
+def list_demo_scenes(domain=None) -> list[str]:
+    """The names of the shipped scenes (file stems), sorted: the kitchen's, or the scenes a
+    domain ships beside its domain file."""
+    folder = _own_dir(domain) or SCENES_DIR
+    return sorted(path.stem for path in folder.glob("*.json"))
+
+
+def domain_scene_path(domain, name: str) -> Path | None:
+    """The JSON file of a domain's own demo scene, or None."""
+    folder = _own_dir(domain)
+    path = folder / f"{Path(name).stem}.json" if folder is not None else None
+    return path if path is not None and path.is_file() else None
+
+
+def demo_scene_path(name: str, domain=None) -> Path:
+    """The JSON file of a demo scene (of `domain`, None: the kitchen); a name that is not
+    shipped raises a ValueError that lists the known ones."""
+    path = (_own_dir(domain) or SCENES_DIR) / f"{Path(name).stem}.json"
     if not path.is_file():
-        known = ", ".join(list_demo_scenes()) or "none"
+        known = ", ".join(list_demo_scenes(domain)) or "none"
         raise ValueError(f"unknown demo scene {name!r} (known: {known})")
     return path
 
 
-def resolve_scene(value: str) -> Path:
-    """A scene file path (`~` expanded), or the name of a demo scene; otherwise a ValueError
-    that names the value and lists the demo scenes."""
+def resolve_scene(value: str, domain=None) -> Path:
+    """A scene file path (`~` expanded), or the name of a demo scene (of `domain`, None:
+    the kitchen); otherwise a ValueError that names the value and lists the demo scenes."""
     try:
         path = Path(value).expanduser()
         if path.is_file():
             return path
     except (OSError, RuntimeError, ValueError):  # too long for the OS, unknown ~user, NUL byte
         pass
-    names = list_demo_scenes()
+    names = list_demo_scenes(domain)
     if value in names:
-        return demo_scene_path(value)
+        return demo_scene_path(value, domain)
     shown = value if len(value) <= 80 else value[:77] + "..."
     raise ValueError(f"{shown}: no such file or demo scene (demo scenes: {', '.join(names)})")

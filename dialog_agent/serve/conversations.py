@@ -138,7 +138,7 @@ class ConversationService:
         """A new conversation (demo scene pointing applied); (id, state)."""
         if scene is not None:
             try:
-                demo_scene(scene)
+                demo_scene(scene, self.settings.domain)
             except ValueError as error:
                 raise BadField("scene", str(error)) from None
         cid = cid or uuid.uuid4().hex[:12]
@@ -216,7 +216,7 @@ class ConversationService:
     def _open(self, cid: str, *, scene: str | None = None, new: bool = False) -> _Session:
         """A manager with the conversation loaded (`new`: created, with its demo scene's
         pointing applied), and where its log stood before this request."""
-        view = ConversationView()
+        view = ConversationView(self.settings.domain)
         manager = self.make_manager(view)
         request_store = _RequestStore(manager.store, quiet=not new)
         manager.store = request_store
@@ -230,7 +230,7 @@ class ConversationService:
         session = _Session(manager, conv, scene, 0, conv.state.value)
         if scene is not None:
             conv.events.append(Event(at=manager.clock(), kind=SCENE_EVENT, data={"name": scene}))
-            found = demo_scene(scene)
+            found = demo_scene(scene, self.settings.domain)
             at = manager.clock()
             manager.perceive(cid, PointingUpdate(
                 at, found.pointing, tuple(self._seen(found.candidates(found.pointed), at))))

@@ -30,11 +30,12 @@ def manager_factory(nlu: Any, clarifier: Any, store: Any, *, clock: Clock = time
     return make
 
 
-def load_service_nlu(model: str | None, threads: int = 1) -> BatchingNLU:
-    """The NLU a server runs on, micro-batched. Raises CheckpointError / OSError / ValueError."""
+def load_service_nlu(model: str | None, threads: int = 1, domain=None) -> BatchingNLU:
+    """The NLU a server runs on (of `domain` when no model is named), micro-batched.
+    Raises CheckpointError / OSError / ValueError."""
     import torch
 
     from dialog_agent.nlu.loading import load_nlu
 
     torch.set_num_threads(max(1, threads))
-    return BatchingNLU(load_nlu(model))
+    return BatchingNLU(load_nlu(model, domain=domain))

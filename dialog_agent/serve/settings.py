@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 5005
@@ -38,3 +39,4 @@ class ServeSettings:
     cors_origins: tuple[str, ...] = ()
     model_name: str = ""
     store_name: str = ""
+    domain: Any = None  # the Domain served (its demo scenes); None: the kitchen

@@ -103,19 +103,36 @@ def load_story(path: str | Path) -> Story:
 def story_from_data(data: Any, path: Path, root: yaml.Node | None = None) -> Story:
     """Build a Story from already-parsed YAML data (`root` only gives line numbers)."""
     where = _Where(path, root)
+    domain = _domain(data, path, where)
     try:
-        doc = StoryDoc.model_validate(data)
+        doc = StoryDoc.model_validate(data, context={"domain": domain})
     except ValidationError as error:
         problem = first_problem(error, StoryDoc, "story", STORY_EXPECTED)
         raise where.error(problem.field, problem.message, *problem.loc) from None
     name = doc.name.strip() if doc.name is not None else path.stem
-    scene = _scene(doc.scene, path, where)
-    ids = _scene_ids(scene, where)
+    scene = _scene(doc.scene, path, where, domain)
+    ids = _scene_ids(scene, where, domain)
     turns = tuple(_turn(turn, index, ids, where) for index, turn in enumerate(doc.turns))
     return Story(
         name=name, path=path, scene=scene, config=StoryConfig(**_given(doc.config)),
-        turns=turns, description=doc.description.strip(),
+        turns=turns, description=doc.description.strip(), domain=domain,
     )
+
+
+def _domain(data: Any, path: Path, where: _Where) -> Any:
+    """The Domain a story's `domain:` names (a shipped name, or a file relative to the
+    story), read before the rest: its verbs check the expected calls, its labels the scene."""
+    value = data.get("domain") if isinstance(data, dict) else None
+    if not isinstance(value, str) or not value.strip():
+        return None  # absent, or the schema reports what is wrong with it
+    from dialog_agent.domains import DomainError, load_domain, shipped_domains
+
+    value = value.strip()
+    target = value if value in shipped_domains() else path.parent / value
+    try:
+        return load_domain(target)
+    except DomainError as error:
+        raise where.error("domain", str(error), "domain") from None
 
 
 def _given(doc) -> dict[str, Any]:
@@ -123,8 +140,10 @@ def _given(doc) -> dict[str, Any]:
     return {key: getattr(doc, key) for key in doc.model_fields_set}
 
 
-def _resolve_scene_path(value: str, story_path: Path, where: _Where, *keys: str) -> tuple[Path, str]:
-    """A demo scene name ("kitchen_table") or a JSON path relative to the story file."""
+def _resolve_scene_path(value: str, story_path: Path, where: _Where, *keys: str,
+                        domain: Any = None) -> tuple[Path, str]:
+    """A demo scene name ("kitchen_table"; the story's domain's own scenes first) or a JSON
+    path relative to the story file."""
     if value.endswith(".json") or "/" in value or "\\" in value:
         try:
             scene_path = (story_path.parent / value).resolve()
@@ -134,30 +153,33 @@ def _resolve_scene_path(value: str, story_path: Path, where: _Where, *keys: str)
         if not exists:
             raise where.error("scene", f"scene file {scene_path} does not exist", *keys)
         return scene_path, scene_path.stem
-    from dialog_agent.scenes import demo_scene_path, list_demo_scenes
+    from dialog_agent.scenes import demo_scene_path, domain_scene_path, list_demo_scenes
 
-    names = list_demo_scenes()
+    own = domain_scene_path(domain, value) if domain is not None else None
+    if own is not None:
+        return own, value
+    names = list_demo_scenes(domain)
     if value not in names:
         raise where.error(
             "scene", f"unknown demo scene {value[:80]!r}; expected one of {', '.join(names)} "
             "or a path to a scene .json file", *keys,
         )
-    return Path(demo_scene_path(value)), value
+    return Path(demo_scene_path(value, domain)), value
 
 
-def _scene(doc: SceneDoc, story_path: Path, where: _Where) -> SceneSpec:
+def _scene(doc: SceneDoc, story_path: Path, where: _Where, domain: Any = None) -> SceneSpec:
     source = doc.name if doc.name is not None else doc.file
-    path, name = _resolve_scene_path(source.strip(), story_path, where, "scene")
+    path, name = _resolve_scene_path(source.strip(), story_path, where, "scene", domain=domain)
     return SceneSpec(path=path, name=name, pointed=doc.pointed, pointing=doc.pointing)
 
 
-def _scene_ids(scene: SceneSpec, where: _Where) -> frozenset[int]:
+def _scene_ids(scene: SceneSpec, where: _Where, domain: Any = None) -> frozenset[int]:
     """Validate the scene file now (its errors name its own field) and return its object
     ids, so point events can be checked at load time."""
     from dialog_agent.perception.scene_file import SceneFileError, load_scene
 
     try:
-        ids = frozenset(load_scene(scene.path).ids)
+        ids = frozenset(load_scene(scene.path, domain).ids)
     except SceneFileError as error:
         raise where.error("scene", str(error), "scene")
     if scene.pointed is not None:

@@ -104,6 +104,7 @@ class Story:
     config: StoryConfig
     turns: tuple[StoryTurn, ...]
     description: str = ""
+    domain: Any = None  # the Domain the story says it is for (`domain:`), None: any / the kitchen
 
     @property
     def test_id(self) -> str:

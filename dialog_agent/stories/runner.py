@@ -43,15 +43,16 @@ class FakeClock:
         return self.now
 
 
-def default_clarifier_factory() -> ClarifierFactory:
-    """One clarifier per kind, made once (a CLIP model is expensive to build)."""
+def default_clarifier_factory(domain: Any = None) -> ClarifierFactory:
+    """One clarifier per kind, made once (a CLIP model is expensive to build), reading the
+    labels of `domain` (None: the kitchen)."""
     from dialog_agent.clarifiers import make_clarifier
 
     made: dict[str, Any] = {}
 
     def factory(kind: str) -> Any:
         if kind not in made:
-            made[kind] = make_clarifier(kind=kind)
+            made[kind] = make_clarifier(kind=kind, domain=domain)
         return made[kind]
 
     return factory
@@ -63,7 +64,7 @@ def build_perception(story: Story) -> Any:
     from dialog_agent.perception.scene_file import load_scene
     from dialog_agent.perception.timeline import TimelineProvider
 
-    scene = load_scene(story.scene.path)
+    scene = load_scene(story.scene.path, story.domain)
     if story.scene.pointed is not None or story.scene.pointing is not None:
         pointed = story.scene.pointed if story.scene.pointed is not None else scene.pointed
         pointing = story.scene.pointing if story.scene.pointing is not None else bool(pointed)
@@ -83,7 +84,11 @@ def run_story(
     started = time.perf_counter()
     result = StoryResult(path=story.path, name=story.name, status=PASSED, story=story)
     try:
-        clarifier = (clarifier_factory or default_clarifier_factory())(story.config.clarifier)
+        served = getattr(nlu, "domain", None)
+        if story.domain is not None and served is not None and served.name != story.domain.name:
+            raise ValueError(f"the story is for the domain {story.domain.name}, the NLU serves "
+                             f"{served.name}")
+        clarifier = (clarifier_factory or default_clarifier_factory(story.domain or served))(story.config.clarifier)
         clock = FakeClock()
         perception = build_perception(story)
         manager = DialogManager(

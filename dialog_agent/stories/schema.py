@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any, ClassVar, Literal
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationInfo, model_validator
 from pydantic_core import PydanticCustomError
 
 from dialog_agent.nlu_io import ApiCall, TargetGrammarError, parse_target
@@ -65,13 +65,15 @@ def _kind(value: Any) -> Any:
     return "none" if value is None else _lower_word(value)  # `expect_kind: ~` means no reply
 
 
-def _api_call(value: Any) -> str | None:
+def _api_call(value: Any, info: ValidationInfo) -> str | None:
+    """An API call of the story's domain (validation context `domain`; None: the kitchen)."""
     if value is None:  # `expect_call: ~` checks nothing, like leaving it out
         return None
     if not isinstance(value, str) or len(value) > MAX_TEXT:
         raise ValueError("not a string")
+    domain = (info.context or {}).get("domain")
     try:
-        parsed = parse_target(value)
+        parsed = parse_target(value, domain.verbs, domain.response_templates()) if domain else parse_target(value)
     except TargetGrammarError as error:
         raise PydanticCustomError(
             SCHEMA_MESSAGE, "expected an API call like 'carry #cup' ({error})", {"error": str(error)}
@@ -83,13 +85,13 @@ def _api_call(value: Any) -> str | None:
     return parsed.format()
 
 
-def _api_calls(value: Any) -> tuple[str, ...] | None:
+def _api_calls(value: Any, info: ValidationInfo) -> tuple[str, ...] | None:
     """`expect_calls`: a non-empty list of API calls, in the order they must go out."""
     if value is None:
         return None
     if not isinstance(value, list) or not value:
         raise ValueError("not a non-empty list")
-    return tuple(_api_call(item) or "" for item in value)
+    return tuple(_api_call(item, info) or "" for item in value)
 
 
 def _scene_shorthand(value: Any) -> Any:
@@ -175,6 +177,9 @@ class StoryDoc(BaseModel):
     name: str = Field(None, min_length=1, max_length=1000, pattern=r"\S",
                       description="a non-empty string")
     description: Text = Field("", description="a string")
+    domain: str = Field(None, min_length=1, max_length=1000, pattern=r"\S",
+                        description="a shipped domain (kitchen, workbench) or a domain file path "
+                                    "relative to the story")
     scene: Annotated[SceneDoc, BeforeValidator(_scene_shorthand)] = Field(
         description="a demo scene name, a scene JSON path, or a mapping with name|file and "
                     "optional pointed/pointing")
