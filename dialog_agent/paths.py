@@ -13,7 +13,7 @@ EMBEDDED_MINILM_NLU_DIR = PACKAGE_DIR / "embedded" / "nlu_minilm"
 EMBEDDED_MODELS = {"minilm": EMBEDDED_MINILM_NLU_DIR, "scratch": EMBEDDED_NLU_DIR}
 DEFAULT_MODEL = "minilm"
 MODEL_HELP = (f"NLU model directory, or an embedded model: {', '.join(EMBEDDED_MODELS)} "
-              f"(default: {DEFAULT_MODEL})")
+              f"or a shipped domain's (default: {DEFAULT_MODEL}, or the --domain's own)")
 
 
 def _embedded_name(value: str | Path | None) -> str | None:
