@@ -13,7 +13,7 @@ from typing import Any, Iterable, Sequence
 
 from dialog_agent.cache import SeenObject
 from dialog_agent.decision import decide
-from dialog_agent.lexicon import resolve_hint
+from dialog_agent.lexicon import default_lexicon
 from dialog_agent.nlu.consistency import misfit
 from dialog_agent.nlu_io import (
     ApiCall,
@@ -27,12 +27,17 @@ from dialog_agent.nlu_io import (
 ORIGIN = "interactive correction"  # the `origin` field of a corrected example
 
 
-def corrected_expectations(reply: str, seen: Sequence[SeenObject]) -> dict[str, Any]:
+def _grammar(domain: Any) -> tuple[Any, Any]:
+    """The verbs and response templates of `domain` (None, None: the kitchen's)."""
+    return (domain.verbs, domain.response_templates()) if domain is not None else (None, None)
+
+
+def corrected_expectations(reply: str, seen: Sequence[SeenObject], domain: Any = None) -> dict[str, Any]:
     """The expect_* keys of a story turn whose right reply is `reply`: an API call (with
     the object its `#label` names, when exactly one object `seen` has that label) or the
-    exact sentence."""
+    exact sentence. `domain`: the NLU's (None: the kitchen)."""
     try:
-        target = parse_target(reply)
+        target = parse_target(reply, *_grammar(domain))
     except TargetGrammarError:
         return {"expect": reply}
     if not isinstance(target, ApiCall):
@@ -48,11 +53,11 @@ def corrected_expectations(reply: str, seen: Sequence[SeenObject]) -> dict[str, 
     return found
 
 
-def _variants(meaning: str) -> Iterable[str]:
+def _variants(meaning: str, verbs: Any = None) -> Iterable[str]:
     """The meaning, and the same with its pointed slot written as a bare `#`."""
     yield meaning
     try:
-        call = parse_meaning(meaning)
+        call = parse_meaning(meaning, verbs)
     except TargetGrammarError:
         return
     slot = call.grounded_index
@@ -62,19 +67,21 @@ def _variants(meaning: str) -> Iterable[str]:
         yield ApiCall(call.verb, tuple(args)).format()
 
 
-def find_meaning(source: str, reply: str, beam: Sequence[str] = ()) -> str | None:
+def find_meaning(source: str, reply: str, beam: Sequence[str] = (), domain: Any = None) -> str | None:
     """The meaning (of `reply` if it is a call, then of the beam's hypotheses) that `decide`
     turns into exactly `reply` for this source, preferring one that fits the words; None
-    when there is none."""
+    when there is none. `domain`: the NLU's (None: the kitchen)."""
     parsed = parse_source(source)
-    options = list(dict.fromkeys(v for m in (reply, *beam) for v in _variants(m)))
+    verbs = _grammar(domain)[0]
+    lexicon = domain.lexicon if domain is not None else default_lexicon()
+    options = list(dict.fromkeys(v for m in (reply, *beam) for v in _variants(m, verbs)))
     deciding = []
     for option in options:
         try:
-            meaning = parse_meaning(option)
+            meaning = parse_meaning(option, verbs)
         except TargetGrammarError:
             continue
-        decision = decide(parsed.pointing, parsed.labels, meaning, resolve_hint)
+        decision = decide(parsed.pointing, parsed.labels, meaning, lexicon.resolve_hint, domain=domain)
         if decision.text == reply:
             deciding.append((meaning, decision))
     if not deciding:
@@ -85,27 +92,29 @@ def find_meaning(source: str, reply: str, beam: Sequence[str] = ()) -> str | Non
         meaning, decision = found
         slot = meaning.grounded_index
         unsaid_hint = slot is not None and f" {meaning.args[slot][1:]} " not in f"{said} "
-        return misfit(decision.read_as or meaning, parsed.utterance) is not None, \
+        return misfit(decision.read_as or meaning, parsed.utterance, lexicon) is not None, \
             unsaid_hint and meaning.args[slot] != "#"
 
     return min(deciding, key=rank)[0].format()  # min keeps the first of equals
 
 
 def training_example(source: str, reply: str, beam: Sequence[str] = (),
-                     conversation: str = "") -> dict[str, Any] | None:
+                     conversation: str = "", domain: Any = None) -> dict[str, Any] | None:
     """A JSONL record as `nlu_data` writes them (source, meaning, target, category,
-    template, ...) teaching that `source` gets `reply`; None when no meaning gives it."""
-    meaning = find_meaning(source, reply, beam)
+    template, ...) teaching that `source` gets `reply`; None when no meaning gives it.
+    `domain`: the NLU's (None: the kitchen)."""
+    meaning = find_meaning(source, reply, beam, domain)
     if meaning is None:
         return None
-    response = parse_response(reply)
+    verbs, responses = _grammar(domain)
+    response = parse_response(reply, responses)
     if response is not None:
         category = "clarification"
     else:
-        call = parse_meaning(reply)
+        call = parse_meaning(reply, verbs)
         category = (f"api_{'one' if len(call.args) == 1 else 'two'}_"
                     f"{'point' if '#' in reply else 'nopoint'}")
-    parsed = parse_meaning(meaning)
+    parsed = parse_meaning(meaning, verbs)
     slot = parsed.grounded_index
     hint = parsed.args[slot][1:] or None if slot is not None else None
     return {"source": source, "meaning": meaning, "target": reply, "category": category,

@@ -25,7 +25,7 @@ import re
 import unicodedata
 from dataclasses import dataclass, field
 from functools import lru_cache
-from typing import Mapping
+from typing import Container, Mapping
 
 import prompts
 
@@ -163,11 +163,23 @@ class Response:
     slots: tuple[str, ...] = field(default_factory=tuple)
 
 
+class _VerbGrammar:
+    """Every verb the grammar can write (a skill name): for calls read back from a store,
+    which were checked against their domain's verbs when they were made."""
+
+    _VERB = re.compile(r"[a-z][a-z0-9]*(?:-[a-z0-9]+)*")
+
+    def __contains__(self, verb: object) -> bool:
+        return isinstance(verb, str) and self._VERB.fullmatch(verb) is not None
+
+
+ANY_VERB = _VerbGrammar()
+
 # Lower case, but a name keeps the capitals the user wrote ("carry #, Maria").
 _ARG_RE = re.compile(r"#?[A-Za-z0-9][A-Za-z0-9 '\-./&:]*|#")
 
 
-def _parse_call(text: str, *, allow_bare_hash: bool, verbs: frozenset[str] | None = None) -> ApiCall:
+def _parse_call(text: str, *, allow_bare_hash: bool, verbs: Container[str] | None = None) -> ApiCall:
     stripped = text.strip()
     verb, _, rest = stripped.partition(" ")
     if verb not in (verbs if verbs is not None else verb_classes()):
@@ -232,7 +244,7 @@ def parse_response(text: str, responses: Mapping[str, str] | None = None) -> Res
     return None
 
 
-def parse_target(text: str, verbs: frozenset[str] | None = None,
+def parse_target(text: str, verbs: Container[str] | None = None,
                  responses: Mapping[str, str] | None = None) -> ApiCall | Response:
     """Validate a final NLU output (DESIGN §3). Raises TargetGrammarError when malformed.
     `verbs`: the API verbs of the domain (default: the kitchen's); `responses`: its
@@ -245,7 +257,7 @@ def parse_target(text: str, verbs: frozenset[str] | None = None,
     return _parse_call(text, allow_bare_hash=False, verbs=verbs)
 
 
-def parse_meaning(text: str, verbs: frozenset[str] | None = None) -> ApiCall:
+def parse_meaning(text: str, verbs: Container[str] | None = None) -> ApiCall:
     """Validate a model output in the meaning grammar (an API call where `#` may stand alone
     or carry the user's hint noun). Raises TargetGrammarError when malformed. `verbs`: the
     API verbs of the domain (default: the kitchen's)."""

@@ -77,7 +77,7 @@ class Builder:
         self.refs = References(knob_set, self.domain)
         self.wording = Wording(knob_set, tuple(corpus.one), tuple(corpus.carryable), self.domain)
         self.surface = Surface(knob_set, self.domain)
-        self.fixed = frozenset(lang["fixed_categories"])
+        self.fixed = frozenset(lang["place_categories"])
         self.has_carry = "carry" in self.verbs
         self.can_deliver = self.has_carry and bool(lang["destination_rooms"])
         self.room_verbs = [verb for verb in lang["room_verbs"] if verb in self.verbs]

@@ -59,7 +59,7 @@ class Corpus:
         self.resolve = self.domain.lexicon.resolve_hint
         self.skip = set(lang["skip_verb_classes"])
         self.bad_verbs = set(lang["bad_surface_verbs"])
-        self.fixed = frozenset(lang["fixed_categories"])
+        self.fixed = frozenset(lang["place_categories"])
         self.curated = {k: tuple(VerbForm.of_said(v) for v in vs) for k, vs in lang["surface_verbs"].items()}
         self.not_places = set(lang["not_places"])
         self.one: list[Task] = []

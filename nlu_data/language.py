@@ -25,8 +25,8 @@ DOMAIN_KEYS = frozenset({
     "coco_pools", "distractors", "any_object_verbs", "verb_lexicon", "rare_verbs", "instruments",
     "instrument_kinds", "instrument_categories", "mass_categories", "object_parts",
     "object_part_holders", "background_places", "not_places", "bad_surface_verbs",
-    "skip_verb_classes", "fixed_categories", "drink_labels", "food_labels", "drink_categories",
-    "food_categories", "fallback_distractors",
+    "skip_verb_classes", "place_categories", "drink_labels", "food_labels", "drink_categories",
+    "food_categories", "spare_distractors",
 })
 PLACE_CATEGORY = "place"  # the category of a domain's `place: true` objects and its places
 OTHER_CATEGORY = "other"  # a noun of the activities that is no object of the domain
@@ -69,8 +69,8 @@ def domain_lists(domain: "Domain") -> dict[str, Any]:
         "instrument_categories": [], "mass_categories": [], "object_parts": {}, "object_part_holders": [],
         "background_places": list(domain.places) + [o.label for o in domain.objects if o.place],
         "not_places": [], "bad_surface_verbs": [], "skip_verb_classes": [],
-        "fixed_categories": [PLACE_CATEGORY], "drink_labels": [], "food_labels": [], "drink_categories": [],
-        "food_categories": [], "fallback_distractors": list(domain.labels[:2]),
+        "place_categories": [PLACE_CATEGORY], "drink_labels": [], "food_labels": [], "drink_categories": [],
+        "food_categories": [], "spare_distractors": list(domain.labels[:2]),
     }
     unknown = sorted(set(domain.generator) - DOMAIN_KEYS)
     if unknown:

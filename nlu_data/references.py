@@ -34,8 +34,8 @@ class References:
         self.synonyms = domain.lexicon.synonyms
         self.resolve = domain.lexicon.resolve_hint
         self.categories = category_words_for(domain)
-        self.fixed = frozenset(lang["fixed_categories"])
-        self.fallback = tuple(lang["fallback_distractors"])
+        self.fixed = frozenset(lang["place_categories"])
+        self.fallback = tuple(lang["spare_distractors"])
 
     def coco_for(self, thing: Thing, verb: str, rng: random.Random, second: bool = False) -> str:
         """The COCO label a pointed object is shown as. The second object of a two-entity

@@ -90,3 +90,13 @@ def test_data_generate_and_predict_take_the_domain_option(tmp_path, capsys):
     assert '"name": "tiny"' in (tmp_path / "d" / "meta.json").read_text(encoding="utf-8")
     assert main(["data", "generate", "--domain", str(tmp_path / "none.yaml"), "--out", str(tmp_path / "e")]) == 2
     assert "--domain " in capsys.readouterr().err
+
+
+def test_a_stored_turn_of_another_domain_reads_back():
+    from dialog_agent.dialog.state import DialogState, Turn, TurnKind
+    from dialog_agent.nlu_io import ApiCall, TargetGrammarError, parse_meaning
+
+    turn = Turn(TurnKind.API_CALL, "charge #lamp", DialogState.RESOLVED, api_call=ApiCall("charge", ("#lamp",)))
+    assert Turn.from_dict(turn.to_dict()).api_call == turn.api_call  # a store holds any domain's calls
+    with pytest.raises(TargetGrammarError, match="unknown verb 'charge'"):
+        parse_meaning("charge #lamp")  # the kitchen's grammar has no such skill

@@ -77,7 +77,7 @@ class InteractiveSession(ChatSession):
         last = story["turns"][-1]
         for key in [k for k in last if k.startswith("expect")]:
             del last[key]
-        last.update(corrected_expectations(reply, held.gesture.entries))
+        last.update(corrected_expectations(reply, held.gesture.entries, getattr(self.nlu, "domain", None)))
         story["name"] = prompts.sentence("stories", "corrected_name", cid=held.id)
         story["description"] = prompts.sentence("stories", "corrected_description",
                                                 cid=held.id, reply=reply)
@@ -96,7 +96,8 @@ class InteractiveSession(ChatSession):
         beam = [str(h.get("text", "")) for h in data.get("hypotheses") or []]
         beam.insert(0, str(data.get("meaning") or ""))
         example = training_example(str(data.get("source", "")), reply,
-                                   [m for m in beam if m], conversation=conv.id)
+                                   [m for m in beam if m], conversation=conv.id,
+                                   domain=getattr(self.nlu, "domain", None))
         if example is None:
             self.tell("correction_no_example", "yellow", source=data.get("source", ""))
             return

@@ -12,7 +12,7 @@ from enum import Enum
 from typing import Any, Iterable, Sequence
 
 from dialog_agent.cache import SeenObject, PointingCache
-from dialog_agent.nlu_io import ApiCall, parse_meaning
+from dialog_agent.nlu_io import ANY_VERB, ApiCall, parse_meaning
 
 
 class _Names(str, Enum):
@@ -162,7 +162,7 @@ class Turn:
             kind=TurnKind(data["kind"]),
             text=str(data["text"]),
             state=DialogState(data["state"]),
-            api_call=parse_meaning(data["api_call"]) if data.get("api_call") else None,
+            api_call=parse_meaning(data["api_call"], ANY_VERB) if data.get("api_call") else None,
             grounded=SeenObject.from_dict(data["grounded"]) if data.get("grounded") else None,
             nlu_output=data.get("nlu_output"),
             malformed=bool(data.get("malformed", False)),
@@ -195,7 +195,7 @@ class PendingConfirmation:
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> "PendingConfirmation":
         return cls(
-            call=parse_meaning(data["call"]),
+            call=parse_meaning(data["call"], ANY_VERB),
             candidate=SeenObject.from_dict(data["candidate"]),
             nlu_output=str(data.get("nlu_output", "")),
             rejected=[int(i) for i in data.get("rejected", [])],
@@ -228,7 +228,7 @@ class SecondObject:
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> "SecondObject":
         return cls(
-            call=parse_meaning(data["call"]),
+            call=parse_meaning(data["call"], ANY_VERB),
             grounded=SeenObject.from_dict(data["grounded"]) if data.get("grounded") else None,
             nlu_output=str(data.get("nlu_output", "")),
             slot=int(data["slot"]),

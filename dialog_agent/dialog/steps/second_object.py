@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from typing import Sequence
 
-import prompts
 from dialog_agent.cache import SeenObject
 from dialog_agent.dialog.context import StepContext
 from dialog_agent.dialog.state import ConversationState, SecondObject, Turn, TurnKind
@@ -35,7 +34,7 @@ def deliver(
     conv.hold_second(SecondObject(call, grounded, output, slot, candidates, list(rejected)))
     labels = {e.label for e in candidates}
     if len(labels) == 1:
-        text = prompts.sentence("responses", "which_one_class", A=candidates[0].label)
+        text = ctx.domain.sentence("which_one_class", A=candidates[0].label)
     else:
         text = narrowed_question(candidates)
     return question(ctx, conv, text, output)

@@ -5,14 +5,14 @@
 # such a file gets these lists made from its domain file (nlu_data/language.py).
 
 # EPIC noun categories of things that stay where they are (a destination, not a thing to bring).
-fixed_categories: [furniture, storage, appliances]
+place_categories: [furniture, storage, appliances]
 # The labels and EPIC categories a "I'm thirsty"/"I'm hungry" delivery goes with.
 drink_labels: [bottle, cup, wine glass]
 food_labels: [banana, apple, sandwich, orange, broccoli, carrot, hot dog, pizza, donut, cake]
 drink_categories: [drinks]
 food_categories: [fruits and nuts, prepared food, baked goods and grains]
 # The distractors when no other label fits.
-fallback_distractors: [person, chair]
+spare_distractors: [person, chair]
 
 # COCO labels a pointed object is swapped for, by EPIC noun category (the pointing
 # candidates are COCO labels). `handheld` is what a person points at on a table.
