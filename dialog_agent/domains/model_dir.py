@@ -16,6 +16,8 @@ from dialog_agent.domains.model import Domain
 DOMAIN_SUBDIR = "domain"
 CARD_KEY = "domain"
 MODEL_SUBDIR = "model"  # a shipped domain's trained model: dialog_agent/domains/<name>/model/
+SCENES_SUBDIR = "scenes"  # a domain's demo scenes, beside its domain file (dialog_agent.scenes)
+SCENE_SUFFIXES = (".json", ".png", ".jpg", ".jpeg")
 
 
 def is_shipped(domain: Domain) -> bool:
@@ -53,9 +55,16 @@ def copy_domain(domain: Domain, out: Path) -> dict[str, Any]:
     """Copy a domain's files into `out/domain/` (a shipped domain is named, not copied) and
     return the card entry. Raises DomainError for a file that is not beside the domain file."""
     target = Path(out) / DOMAIN_SUBDIR
-    for path, relative in travelling_files(domain):
+    files = travelling_files(domain)
+    for path, relative in files:
         (target / relative).parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(path, target / relative)
+    scenes = domain.path.parent / SCENES_SUBDIR
+    if files and scenes.is_dir():  # its demo scenes and their pictures travel too (not hashed)
+        for path in sorted(scenes.iterdir()):
+            if path.is_file() and path.suffix.lower() in SCENE_SUFFIXES:
+                (target / SCENES_SUBDIR).mkdir(parents=True, exist_ok=True)
+                shutil.copyfile(path, target / SCENES_SUBDIR / path.name)
     return card_entry(domain)
 
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 SCENES_DIR = Path(__file__).resolve().parent
-DOMAIN_SCENES = "scenes"  # a domain's own demo scenes: a folder beside its domain file
+DOMAIN_SCENES = "scenes"  # a domain's own demo scenes: a folder beside its domain file (docs/domains.md)
 
 
 def _own_dir(domain) -> Path | None:
