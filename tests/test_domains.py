@@ -176,3 +176,25 @@ activities: [find the hammer, where is the saw, bring the saw to the shelf, find
     asked = [s for s in samples if s.surface_verb == "where is {x}"]
     assert asked and all(s.frame == "plain" for s in asked)
     assert not any(" you where" in s.source.lower() or "please where" in s.source.lower() for s in asked)
+
+
+def test_a_model_directory_carries_its_domain(tmp_path):
+    from dialog_agent.domains.model_dir import card_entry, check_fits, copy_domain, model_domain
+
+    tiny = load_domain(TINY)
+    entry = copy_domain(tiny, tmp_path)
+    assert entry["file"] == "domain/domain.yaml" and entry["verbs"] == ["carry", "charge", "recycle"]
+    assert (tmp_path / "domain" / "activities.txt").is_file()
+    assert (tmp_path / "domain" / "scenes" / "two_lamps.json").is_file()
+    back = model_domain(tmp_path, {"domain": entry})
+    assert back.verbs == tiny.verbs and back.sha256 == tiny.sha256 and back.path.parent == tmp_path / "domain"
+    kitchen = kitchen_domain()
+    assert model_domain(tmp_path, {}) is kitchen  # a card from before domains: the kitchen
+    shipped = card_entry(kitchen)
+    assert shipped["shipped"] is True and "file" not in shipped
+    assert model_domain(tmp_path, {"domain": shipped}) is kitchen
+    with pytest.raises(DomainError, match="the domain kitchen does not fit the model"):
+        check_fits(kitchen, {"domain": entry}, tmp_path)
+    (tmp_path / "domain" / "activities.txt").write_text("charge the lamp\n", encoding="utf-8")
+    with pytest.raises(DomainError, match="not the ones the model was trained with"):
+        model_domain(tmp_path, {"domain": entry})

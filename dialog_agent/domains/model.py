@@ -86,9 +86,10 @@ class Domain:
 
         return Lexicon.of_domain(self)
 
-    @cached_property
+    @property
     def sha256(self) -> str:
-        """One digest over the bytes of the domain file and the files it names, in order."""
+        """One digest over the bytes of the domain file and the files it names, in order,
+        as they are on disk now (a model directory's copy is checked against its card)."""
         digest = hashlib.sha256()
         for path in self.files:
             digest.update(path.name.encode("utf-8") + b"\0")
