@@ -26,5 +26,5 @@ class OpenNLU(MeaningNLU):
 
 if __name__ == "__main__":
     ConversationStore.__init__.__kwdefaults__["busy_timeout_s"] = float(sys.argv[1])
-    app._load_nlu = lambda model_dir, threads=1: OpenNLU()
+    app._load_nlu = lambda model_dir, threads=1, domain=None: OpenNLU()
     sys.exit(main(sys.argv[2:]))
