@@ -5,12 +5,12 @@ from __future__ import annotations
 
 import json
 
-from cli.domain_option import add_domain_option, load_domain_option
+from cli.domain_option import add_domain_option, load_domain_option, model_label
 from cli.errors import CliError
 from cli.progress import Progress, add_progress_option, status, wanted
 from dialog_agent.flag_ranges import BEAMS, count, threads
 from dialog_agent.nlu.precision import add_precision_flag
-from dialog_agent.paths import MODEL_HELP, model_name
+from dialog_agent.paths import MODEL_HELP
 
 
 def register(subparsers) -> None:
@@ -66,7 +66,7 @@ def run(args) -> int:
         bar.advance(done - bar.done)
 
     try:
-        with status(f"loading the NLU model ({model_name(args.model)})...", show):
+        with status(f"loading the NLU model ({model_label(args.model, args.domain)})...", show):
             nlu = load_nlu(args.model, args.encoder_precision, domain=load_domain_option(args.domain)
                            if args.domain is not None else None)
         data = load_eval_set(args.data, source=args.source, target=args.target, split=args.split,
@@ -82,7 +82,7 @@ def run(args) -> int:
     except (CheckpointError, DataError) as error:
         raise CliError(str(error)) from None
     info["fit_checks"] = nlu.fit_checks
-    result = {**report.as_dict(), "run": info, "model": model_name(args.model)}
+    result = {**report.as_dict(), "run": info, "model": model_label(args.model, args.domain)}
     if args.json_out:
         with open(args.json_out, "w", encoding="utf-8") as handle:
             json.dump(result, handle, indent=2)
@@ -91,7 +91,7 @@ def run(args) -> int:
         return 0
     console = Console()
     ranking = "" if nlu.fit_checks else ", no fit checks"
-    console.print(report_table(report, f"NLU {model_name(args.model)} on {info['file']} (beam {args.beams}{ranking})"))
+    console.print(report_table(report, f"NLU {model_label(args.model, args.domain)} on {info['file']} (beam {args.beams}{ranking})"))
     console.print(
         f"malformed outputs: {report.malformed} of {report.total}; "
         f"{info['seconds']} s ({1000 * info['seconds'] / max(info['samples'], 1):.1f} ms/sample)"

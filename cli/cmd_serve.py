@@ -12,11 +12,11 @@ import argparse
 import os
 import sys
 
-from cli.domain_option import add_domain_option, load_domain_option
+from cli.domain_option import add_domain_option, load_domain_option, model_label
 from cli.errors import CliError
 from dialog_agent.clarifiers import CLARIFIER_KINDS
 from dialog_agent.flag_ranges import int_in, threads
-from dialog_agent.paths import MODEL_HELP, model_name
+from dialog_agent.paths import MODEL_HELP
 from dialog_agent.serve.settings import DEFAULT_HOST, DEFAULT_PORT, TOKEN_ENV
 
 
@@ -78,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
         sock.close()
         raise
     print(f"dialog-agent serve: listening on {address(sock)}", flush=True)
-    print(f"  model: {model_name(args.model)}", flush=True)
+    print(f"  model: {model_label(args.model, args.domain)}", flush=True)
     print(f"  store: {describe_store(args.store)}", flush=True)
     print(f"  token: {'required' if token else 'none (loopback only)'}"
           f"{'; CORS: ' + ', '.join(args.cors) if args.cors else ''}", flush=True)
@@ -98,9 +98,9 @@ def _app(args: argparse.Namespace, store, token: str | None):
         nlu = load_service_nlu(args.model, args.threads, load_domain_option(args.domain)
                                if args.domain is not None else None)
     except (OSError, ValueError) as error:
-        raise CliError(f"cannot load the NLU model ({model_name(args.model)}): {error}") from None
+        raise CliError(f"cannot load the NLU model ({model_label(args.model, args.domain)}): {error}") from None
     settings = ServeSettings(token=token, cors_origins=tuple(args.cors),
-                             model_name=model_name(args.model),
+                             model_name=model_label(args.model, args.domain),
                              store_name=describe_store(args.store), domain=nlu.domain)
     try:
         clarifier = make_clarifier(kind=args.clarifier, domain=nlu.domain)

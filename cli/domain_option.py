@@ -22,3 +22,13 @@ def load_domain_option(value):
         return load_domain(value)
     except DomainError as error:
         raise CliError(f"--domain {error}") from None
+
+
+def model_label(model: str | None, domain: str | None) -> str:
+    """How messages name the model `--model MODEL --domain DOMAIN` runs on: the model as
+    given, or (without --model) the model of the named domain."""
+    from dialog_agent.paths import model_name
+
+    if model is not None or domain is None:
+        return model_name(model)
+    return f"the model of the domain {domain}"

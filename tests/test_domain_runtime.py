@@ -100,3 +100,13 @@ def test_a_stored_turn_of_another_domain_reads_back():
     assert Turn.from_dict(turn.to_dict()).api_call == turn.api_call  # a store holds any domain's calls
     with pytest.raises(TargetGrammarError, match="unknown verb 'charge'"):
         parse_meaning("charge #lamp")  # the kitchen's grammar has no such skill
+
+
+def test_predict_refuses_a_domain_that_does_not_fit_the_model(capsys):
+    assert main(["predict", "--model", "minilm", "--domain", str(TINY_DIR)]) == 2  # the kitchen's model
+    err = capsys.readouterr().err
+    assert "the domain tiny does not fit the model" in err and err.count("\n") == 1
+    assert main(["predict", "--domain", str(TINY_DIR)]) == 2
+    assert "the domain tiny ships no trained model: give --model DIR" in capsys.readouterr().err
+    assert main(["predict", "--domain", "nowhere.yaml"]) == 2
+    assert "--domain nowhere.yaml: no such domain file" in capsys.readouterr().err

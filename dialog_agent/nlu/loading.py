@@ -33,22 +33,32 @@ def load_nlu(model_dir: str | Path | None = None, encoder_precision: str | None 
     except DomainError as error:
         raise CheckpointError(str(error)) from None
     directory = nlu_model_dir(model_dir if model_dir is not None or chosen is None else domain_model(chosen))
-    nlu = _load_kind(directory, encoder_precision)
     try:
-        if chosen is not None:
-            check_fits(chosen, nlu.card, directory)
+        if chosen is not None:  # before the weights are read: a wrong pair fails at once
+            check_fits(chosen, _card_of(directory), directory)
+        nlu = _load_kind(directory, encoder_precision)
         nlu.domain = chosen if chosen is not None else model_domain(directory, nlu.card)
     except DomainError as error:
         raise CheckpointError(str(error)) from None
     return nlu
 
 
+def _card_of(directory: Path) -> dict:
+    """The model card of a directory as JSON ({} when there is none or it is unreadable:
+    the model's own loader reports that)."""
+    import json
+
+    try:
+        card = json.loads((Path(directory) / "model_card.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    return card if isinstance(card, dict) else {}
+
+
 def served_domain(model_dir: str | Path | None = None, domain: "Domain | str | Path | None" = None) -> "Domain":
     """The domain an NLU of `model_dir` (or of `domain`) will serve, known before the model
     is loaded (its card is read, not its weights): the chat shows its scene meanwhile.
     Raises CheckpointError."""
-    import json
-
     from dialog_agent.domains import DomainError, load_domain
     from dialog_agent.domains.model_dir import model_domain
 
@@ -56,9 +66,7 @@ def served_domain(model_dir: str | Path | None = None, domain: "Domain | str | P
         if domain is not None:
             return load_domain(domain)
         directory = nlu_model_dir(model_dir)
-        card_path = Path(directory) / "model_card.json"
-        card = json.loads(card_path.read_text(encoding="utf-8")) if card_path.is_file() else {}
-        return model_domain(directory, card if isinstance(card, dict) else {})
+        return model_domain(directory, _card_of(directory))
     except (DomainError, OSError, ValueError) as error:
         raise CheckpointError(str(error)) from None
 
