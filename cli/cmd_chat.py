@@ -1,7 +1,7 @@
 """`dialog-agent chat`: talk to the robot in the terminal, pointing simulated by /point.
 
 What the README's first command starts. Startup order matters: the scene is printed before
-anything heavy is imported, and the NLU model (torch) loads in the background while the
+anything heavy is imported, and the NLU model loads in the background while the
 user reads the scene and types the first request.
 """
 from __future__ import annotations
@@ -64,7 +64,7 @@ def add_chat_arguments(parser: argparse.ArgumentParser) -> None:
                         metavar="S", help="seconds after a question in which a new gesture "
                         "answers it (default: %(default)s)")
     parser.add_argument("--threads", type=threads(), default=ChatOptions.threads, metavar="N",
-                        help="torch CPU threads for the NLU (default 1: fastest for one "
+                        help="CPU threads for the NLU (default 1: fastest for one "
                         "sentence at a time)")
     parser.add_argument("--debug", action="store_true",
                         help="after each turn, show the NLU source line, the meaning, the ranked "

@@ -8,7 +8,6 @@ import json
 from cli.errors import CliError
 from cli.progress import Progress, add_progress_option, status, wanted
 from dialog_agent.flag_ranges import BEAMS, count, threads
-from dialog_agent.nlu.precision import add_precision_flag
 from dialog_agent.paths import MODEL_HELP, model_name
 
 
@@ -30,11 +29,10 @@ def register(subparsers) -> None:
     parser.add_argument("--limit", type=count(), default=None, help="evaluate the first N samples only")
     parser.add_argument("--json", action="store_true", help="print the metrics as JSON")
     parser.add_argument("--json-out", default=None, help="also write the metrics as JSON to this file")
-    parser.add_argument("--threads", type=threads(), default=2, help="torch CPU threads")
+    parser.add_argument("--threads", type=threads(), default=2, help="CPU threads of the NLU's arithmetic")
     parser.add_argument("--no-fit-checks", action="store_true",
                         help="take the best hypothesis that parses, without the fit re-ranking and "
                         "whole-phrase mending (dialog_agent/nlu/consistency.py): to measure what they add")
-    add_precision_flag(parser)
     add_progress_option(parser)
     parser.set_defaults(func=run)
 
@@ -44,7 +42,6 @@ def run(args) -> int:
         raise CliError("--beams must be at least 1")
     if args.limit is not None and args.limit < 1:
         raise CliError("--limit must be at least 1")
-    import torch
     from rich.console import Console
 
     from dialog_agent.nlu.errors import CheckpointError
@@ -53,7 +50,9 @@ def run(args) -> int:
     from training.eval_data import load_eval_set
     from training.evaluate import evaluate, report_table
 
-    torch.set_num_threads(args.threads)
+    from dialog_agent.nlu.threads import set_threads
+
+    set_threads(args.threads)
     show = wanted(args.progress)
     bar: Progress | None = None
 
@@ -65,7 +64,7 @@ def run(args) -> int:
 
     try:
         with status(f"loading the NLU model ({model_name(args.model)})...", show):
-            nlu = load_nlu(args.model, args.encoder_precision)
+            nlu = load_nlu(args.model)
         data = load_eval_set(args.data, source=args.source, target=args.target, split=args.split,
                              limit=args.limit)
         if args.no_fit_checks:

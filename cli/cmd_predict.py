@@ -11,7 +11,6 @@ import sys
 
 from cli.errors import CliError
 from dialog_agent.flag_ranges import BEAMS, threads
-from dialog_agent.nlu.precision import add_precision_flag
 from dialog_agent.nlu_io import MAX_SOURCE_CHARS, excerpt
 from dialog_agent.paths import MODEL_HELP
 
@@ -25,8 +24,7 @@ def register(subparsers) -> None:
     )
     parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
     parser.add_argument("--beams", type=BEAMS, default=4, help="beam size (1 = greedy)")
-    parser.add_argument("--threads", type=threads(), default=2, help="torch CPU threads")
-    add_precision_flag(parser)
+    parser.add_argument("--threads", type=threads(), default=2, help="CPU threads of the NLU's arithmetic")
     parser.set_defaults(func=run)
 
 
@@ -75,14 +73,13 @@ def _decode(line: bytes) -> str:
 def run(args) -> int:
     if args.beams < 1:
         raise CliError("--beams must be at least 1")
-    import torch
-
     from dialog_agent.nlu.errors import CheckpointError
     from dialog_agent.nlu.loading import load_nlu
+    from dialog_agent.nlu.threads import set_threads
 
-    torch.set_num_threads(args.threads)
+    set_threads(args.threads)
     try:
-        nlu = load_nlu(args.model, args.encoder_precision)
+        nlu = load_nlu(args.model)
     except CheckpointError as error:
         raise CliError(str(error)) from None
     failures = 0

@@ -39,7 +39,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="allow browser requests from ORIGIN (repeatable; default none)")
     parser.add_argument("--clarifier", choices=CLARIFIER_KINDS, default=CLARIFIER_KINDS[0])
     parser.add_argument("--threads", type=threads(), default=1, metavar="N",
-                        help="torch CPU threads (default 1)")
+                        help="CPU threads of the NLU (default 1)")
     parser.add_argument("--access-log", action="store_true", help="log every request")
     parser.set_defaults(func=run)
 

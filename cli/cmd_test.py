@@ -33,7 +33,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--clarifier", choices=CLARIFIER_KINDS,
                         help="use this clarifier for every story (default: each story's config)")
     parser.add_argument("--threads", type=threads(), default=1, metavar="N",
-                        help="torch CPU threads (default 1: one short sentence at a time "
+                        help="CPU threads of the NLU (default 1: one short sentence at a time "
                         "decodes fastest on one thread)")
     parser.add_argument("-q", "--quiet", action="store_true",
                         help="print only failures and the summary line")
@@ -43,11 +43,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def load_nlu_for(model_dir: str | None, threads: int = 1) -> Any:
     """The NLU the stories run against; a missing or broken model is a one-line error."""
-    import torch
-
     from dialog_agent.nlu.loading import load_nlu
+    from dialog_agent.nlu.threads import set_threads
 
-    torch.set_num_threads(max(1, threads))
+    set_threads(threads)
     try:
         return load_nlu(model_dir)
     except (OSError, ValueError) as error:

@@ -89,7 +89,7 @@ def build_cache(encoder, samples: list[Sample], split_path: Path, cache_dir: Pat
         for start in range(0, len(order), batch_size):
             rows = order[start : start + batch_size]
             encoded = encoder.tokenize([sources[r].pointing for r in rows], [sources[r].utterance for r in rows])
-            features = encoder.features(encoded).to(torch.float16)
+            features = torch.from_numpy(encoder.features(encoded)).to(torch.float16)
             for b, r in enumerate(rows):
                 pieces[r] = features[b, : lengths[r]].clone()
         offsets = torch.zeros(len(chunk) + 1, dtype=torch.long)

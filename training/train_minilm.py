@@ -75,19 +75,20 @@ class CachedNLU:
 
         class _Cached(MiniLmNLU):
             def encode(self, flags, utterances):
-                import torch
+                import numpy as np
 
                 rows = [views_by_source[(f, u)] for f, u in zip(flags, utterances)]
                 length = max(cache.rows(i).shape[0] for i, _ in rows)
-                features = torch.zeros((len(rows), length, cache.width))
-                mask = torch.zeros((len(rows), length), dtype=torch.bool)
+                features = np.zeros((len(rows), length, cache.width), dtype=np.float32)
+                mask = np.zeros((len(rows), length), dtype=bool)
                 for b, (i, _) in enumerate(rows):
                     f = cache.rows(i)
-                    features[b, : f.shape[0]] = f.float()
+                    features[b, : f.shape[0]] = f.float().numpy()
                     mask[b, : f.shape[0]] = True
                 return features, mask, [v for _, v in rows]
 
-        return _Cached(encoder, decoder, {"length_penalty": 1.0})
+        # validated with the numpy engine `predict` runs, on the decoder's current weights
+        return _Cached(encoder, decoder.runtime(), {"length_penalty": 1.0})
 
 
 @dataclass
@@ -347,7 +348,9 @@ def train(options: TrainOptions, command: str, log: Callable[[str], None] = _say
     from dialog_agent.nlu.minilm.files import save_model
 
     if options.threads:
-        torch.set_num_threads(options.threads)
+        from dialog_agent.nlu.threads import set_threads
+
+        set_threads(options.threads)  # the encoder's BLAS (numpy) and the decoder's torch
     splits = read_splits(options)
     encoder, files = load_encoder(options)
     torch.manual_seed(options.seed)

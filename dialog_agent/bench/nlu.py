@@ -31,7 +31,6 @@ from dialog_agent.bench.support import BenchError, script_main
 from dialog_agent.flag_ranges import count, threads
 from dialog_agent.nlu.base import NluPrediction
 from dialog_agent.nlu.model_input import normalize_source
-from dialog_agent.nlu.precision import add_precision_flag
 from dialog_agent.nlu.t5.encoding import SPIECE_FILE, Tokenizer, output_to_model_text
 from dialog_agent.paths import EMBEDDED_NLU_DIR, MODEL_HELP
 
@@ -156,20 +155,20 @@ def main(argv: list[str] | None = None) -> int:
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
     parser.add_argument("--quick", action="store_true", help="fewer repetitions (t5-large: 2 utterances)")
-    parser.add_argument("--threads", type=threads(), default=2, help="torch CPU threads")
+    parser.add_argument("--threads", type=threads(), default=2,
+                        help="CPU threads of ours (numpy's BLAS) and of the T5 baselines (torch)")
     parser.add_argument("--no-large", action="store_true", help="skip the t5-large architecture")
     parser.add_argument("--json", default=None, help="also write the numbers to this JSON file")
-    add_precision_flag(parser)
     parser.add_argument("--cold-runs", type=count(0, 100), default=3, metavar="N",
                         help="fresh predict processes timed against fresh torch imports (0: skip)")
 
 
-def _load(model: str | None, encoder_precision: str | None = None):
+def _load(model: str | None):
     from dialog_agent.nlu.errors import CheckpointError
     from dialog_agent.nlu.loading import load_nlu
 
     try:
-        return load_nlu(model, encoder_precision)
+        return load_nlu(model)
     except CheckpointError as error:
         raise BenchError(str(error)) from None
 
@@ -255,12 +254,13 @@ def run(args) -> int:
         cold = cold_start(args.model, args.cold_runs)
         console.print(cold_start_table(cold))
         console.print(cold_start_verdict(cold))
-    torch.set_num_threads(args.threads)
-    nlu = _load(args.model, args.encoder_precision)
+    from dialog_agent.nlu.threads import set_threads
+
+    set_threads(args.threads)  # ours (numpy's BLAS) and torch's (the baselines), torch being loaded
+    nlu = _load(args.model)
     params = nlu.parameter_count()
-    precision = getattr(getattr(nlu, "encoder", None), "bert", None)
-    precision = f", encoder {precision.precision}" if precision is not None else ""
-    console.print(f"threads {torch.get_num_threads()}, {len(SOURCES)} utterances, torch {torch.__version__}{precision}")
+    console.print(f"threads {torch.get_num_threads()}, {len(SOURCES)} utterances, torch {torch.__version__} "
+                  f"(the baselines; ours: {type(nlu).__name__})")
     ours, predictions = bench_embedded(nlu, SOURCES, repeats=2 if args.quick else 5)
     own_in, own_out = nlu.lengths(SOURCES, num_beams=4)
     lengths = t5_lengths(SOURCES, predictions)

@@ -24,13 +24,12 @@ INTERRUPTED = 130  # the exit code of a chat stopped by Ctrl-C during a turn
 
 
 def _load_nlu(model_dir: str | None, threads: int = 1):
-    """Runs in the loader thread. One torch thread by default: decoding one short sentence
+    """Runs in the loader thread. One thread by default: decoding one short sentence
     is ~100x faster on one thread than on two busy ones (measured on the shared 2 cores)."""
-    import torch
-
     from dialog_agent.nlu.loading import load_nlu
+    from dialog_agent.nlu.threads import set_threads
 
-    torch.set_num_threads(max(1, threads))
+    set_threads(threads)
     return load_nlu(model_dir or None)
 
 
@@ -50,6 +49,9 @@ def build_clarifier(console: Console, options: ChatOptions):
                                    clip_pretrained=pretrained, clip_checkpoint=checkpoint)
     except (OSError, ValueError) as error:
         raise ChatError(f"--clarifier clip: {error}") from None
+    from dialog_agent.nlu.threads import apply_to_torch
+
+    apply_to_torch()  # CLIP runs on torch: the thread count the NLU's loader chose, if it did already
     reason = getattr(clarifier, "fallback_reason", None)
     if reason:
         console.print(plain(chat_sentence("warning", message=reason), "yellow"))

@@ -30,7 +30,7 @@ class ChatOptions:
     confirm: bool = _DIALOG.confirm
     max_rounds: int = _DIALOG.max_rounds
     pointing_window: float = _DIALOG.pointing_window_s  # seconds
-    threads: int = 1  # torch CPU threads for the NLU
+    threads: int = 1  # CPU threads for the NLU (and CLIP)
     debug: bool = False  # after each turn, the NLU's hypotheses, the cache and the state
     corrections_dir: str | None = None  # `interactive`: where /correct saves; None: a plain chat
     # the scene picture and video perception (dialog_agent/chat/media.py)

@@ -32,9 +32,8 @@ def manager_factory(nlu: Any, clarifier: Any, store: Any, *, clock: Clock = time
 
 def load_service_nlu(model: str | None, threads: int = 1) -> BatchingNLU:
     """The NLU a server runs on, micro-batched. Raises CheckpointError / OSError / ValueError."""
-    import torch
-
     from dialog_agent.nlu.loading import load_nlu
+    from dialog_agent.nlu.threads import set_threads
 
-    torch.set_num_threads(max(1, threads))
+    set_threads(threads)
     return BatchingNLU(load_nlu(model))

@@ -1,20 +1,19 @@
-"""BERT's forward pass (post-norm, exact GELU) in plain tensor ops, built straight from a
-safetensors state dict and the model's `config.json`.
+"""BERT's forward pass (post-norm, exact GELU) in numpy, built straight from a safetensors
+state dict and the model's `config.json`.
 
-The frozen encoder needs only the arithmetic, not `transformers` (whose import alone costs
-seconds and hundreds of MB at every start of `predict`, `chat` or `test`), and at one short
-sentence per request HF's forward spends much of its time on bookkeeping (mask building,
-module calls, output objects). `tests/test_nlu_minilm.py` checks this against
-`transformers.BertModel`'s hidden states.
+The frozen encoder needs only the arithmetic, not `transformers` or torch (whose imports
+alone cost seconds and hundreds of MB at every start of `predict`, `chat` or `test`), and
+at one short sentence per request a tensor library spends much of its time on per-call
+bookkeeping. `tests/test_nlu_minilm.py` checks this against `transformers.BertModel`'s
+hidden states (1e-5), on a tiny random BERT and on the real weights.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-import torch
-import torch.nn.functional as F
+import numpy as np
 
-from dialog_agent.nlu.minilm.dense import Dense
+from dialog_agent.nlu.minilm.ops import FLOAT, attention, gelu, key_bias, layer_norm
 
 
 class BertWeightsError(ValueError):
@@ -71,8 +70,8 @@ class BertShape:
         return names
 
 
-def checked_state(state: dict[str, torch.Tensor], shape: BertShape) -> dict[str, torch.Tensor]:
-    """The fp32 weights of `state`, named without the `bert.` prefix some copies keep, each
+def checked_state(state: dict[str, np.ndarray], shape: BertShape) -> dict[str, np.ndarray]:
+    """The float32 weights of `state`, named without the `bert.` prefix some copies keep, each
     present with its expected shape (BertWeightsError otherwise). The pooler and the
     `position_ids` buffer some transformers versions save are not weights: dropped."""
     state = {key.removeprefix("bert."): value for key, value in state.items()}
@@ -86,25 +85,22 @@ def checked_state(state: dict[str, torch.Tensor], shape: BertShape) -> dict[str,
     for key, size in expected.items():
         if tuple(state[key].shape) != size:
             raise BertWeightsError(f"weights do not fit the config ({key}: {tuple(state[key].shape)}, expected {size})")
-    return {key: state[key].to(torch.float32) for key in expected}
+        if not np.issubdtype(state[key].dtype, np.floating):
+            raise BertWeightsError(f"weights do not fit the config ({key}: {state[key].dtype}, expected floats)")
+    return {key: np.asarray(state[key], dtype=FLOAT) for key in expected}
 
 
-class PlainBert:
-    """The forward pass on transposed weights (see module doc)."""
+class NumpyBert:
+    """The forward pass on transposed (in, out) weights, query/key/value fused (see module doc)."""
 
-    def __init__(self, state: dict[str, torch.Tensor], shape: BertShape, precision: str = "fp32") -> None:
-        """`state` as `checked_state` returns it; `precision` (`precision.PRECISIONS`) of the
-        linear layers that read a layer norm's output (query/key/value and the first
-        feed-forward one, 58% of the weights): one scale per activation tensor fits those.
-        The attention output and the GELU output (BERT's outlier activations) stay fp32: all
-        four in int8 changed 1 of the 302 human-style requests, these two none (docs/nlu.md)."""
-        self.parameter_count = sum(value.numel() for value in state.values())
-        self.precision = precision
+    def __init__(self, state: dict[str, np.ndarray], shape: BertShape) -> None:
+        """`state` as `checked_state` returns it."""
+        self.parameter_count = sum(int(value.size) for value in state.values())
 
-        def t(name: str, chosen: str = "fp32") -> Dense:
-            return Dense(state[name + ".weight"].t().contiguous(), state[name + ".bias"], chosen)
+        def linear(name: str) -> tuple[np.ndarray, np.ndarray]:
+            return np.ascontiguousarray(state[name + ".weight"].T), state[name + ".bias"]
 
-        def norm(name: str) -> tuple[torch.Tensor, torch.Tensor]:
+        def norm(name: str) -> tuple[np.ndarray, np.ndarray]:
             return state[name + ".weight"], state[name + ".bias"]
 
         self.shape = shape
@@ -116,49 +112,32 @@ class PlainBert:
         self.layers = []
         for i in range(shape.layers):
             p = f"encoder.layer.{i}."
-            q, k, v = (state[p + f"attention.self.{name}.weight"].t() for name in ("query", "key", "value"))
-            bias = torch.cat([state[p + f"attention.self.{name}.bias"] for name in ("query", "key", "value")])
+            names = [p + f"attention.self.{name}" for name in ("query", "key", "value")]
+            qkv = (np.ascontiguousarray(np.concatenate([state[n + ".weight"] for n in names]).T),
+                   np.concatenate([state[n + ".bias"] for n in names]))
             self.layers.append({
-                "qkv": Dense(torch.cat([q, k, v], dim=1).contiguous(), bias, precision),
-                "out": t(p + "attention.output.dense"), "norm1": norm(p + "attention.output.LayerNorm"),
-                "ff1": t(p + "intermediate.dense", precision), "ff2": t(p + "output.dense"),
+                "qkv": qkv, "out": linear(p + "attention.output.dense"),
+                "norm1": norm(p + "attention.output.LayerNorm"),
+                "ff1": linear(p + "intermediate.dense"), "ff2": linear(p + "output.dense"),
                 "norm2": norm(p + "output.LayerNorm"),
             })
 
-    def __call__(self, input_ids, attention_mask, token_type_ids, depth: int | None = None) -> list:
+    def __call__(self, input_ids: np.ndarray, attention_mask: np.ndarray, token_type_ids: np.ndarray,
+                 depth: int | None = None) -> list[np.ndarray]:
         """Hidden states [embeddings, layer 1, ..., layer `depth`] (default: all layers), each
-        (N, L, d): a model that reads only lower layers does not pay for the upper ones."""
+        (N, L, d) float32: a model that reads only lower layers does not pay for the upper ones."""
         n, length = input_ids.shape
-        if self.precision == "int8" and n > 1:
-            return self._rows_alone(input_ids, attention_mask, token_type_ids, depth)
         x = self.words[input_ids] + self.positions[:length][None] + self.types[token_type_ids]
         d = x.shape[-1]
-        x = F.layer_norm(x, (d,), *self.embed_norm, self.eps)
-        bias = torch.zeros((n, 1, 1, length), dtype=x.dtype).masked_fill(attention_mask[:, None, None, :] == 0,
-                                                                           torch.finfo(x.dtype).min)
-        hidden = [x]
-        dk = d // self.heads
+        x = layer_norm(x, *self.embed_norm, self.eps).reshape(n * length, d)
+        bias = key_bias(np.asarray(attention_mask) != 0)
+        hidden = [x.reshape(n, length, d)]
+        heads, dk = self.heads, d // self.heads
         for w in self.layers[:depth]:
-            qkv = w["qkv"](x)
-            q, k, v = qkv.view(n, length, 3, self.heads, dk).permute(2, 0, 3, 1, 4).unbind(0)
-            attn = F.scaled_dot_product_attention(q, k, v, attn_mask=bias).transpose(1, 2).reshape(n, length, d)
-            x = F.layer_norm(w["out"](attn, x), (d,), *w["norm1"], self.eps)
-            h = F.gelu(w["ff1"](x))
-            x = F.layer_norm(w["ff2"](h, x), (d,), *w["norm2"], self.eps)
-            hidden.append(x)
-        return hidden
-
-    def _rows_alone(self, input_ids, attention_mask, token_type_ids, depth: int | None) -> list:
-        """int8 quantises each activation tensor with one scale, so a batch would make a row's
-        numbers depend on the other rows (and their padding): each row runs alone on its own
-        pieces, and the padding positions of the result are zeros (masked downstream)."""
-        n, length = input_ids.shape
-        hidden: list = []
-        for row, size in enumerate(attention_mask.sum(dim=1).tolist()):
-            alone = self(input_ids[row : row + 1, :size], attention_mask[row : row + 1, :size],
-                         token_type_ids[row : row + 1, :size], depth)
-            if not hidden:
-                hidden = [torch.zeros((n, length, layer.shape[-1]), dtype=layer.dtype) for layer in alone]
-            for whole, layer in zip(hidden, alone):
-                whole[row, :size] = layer[0]
+            qkv = (x @ w["qkv"][0] + w["qkv"][1]).reshape(n, length, 3, heads, dk).transpose(2, 0, 3, 1, 4)
+            attn = attention(qkv[0], qkv[1], qkv[2], bias).transpose(0, 2, 1, 3).reshape(n * length, d)
+            x = layer_norm(x + (attn @ w["out"][0] + w["out"][1]), *w["norm1"], self.eps)
+            h = gelu(x @ w["ff1"][0] + w["ff1"][1])
+            x = layer_norm(x + (h @ w["ff2"][0] + w["ff2"][1]), *w["norm2"], self.eps)
+            hidden.append(x.reshape(n, length, d))
         return hidden

@@ -7,26 +7,31 @@
 
 Every file is read through the bounded readers (a regular file, a size limit), the card
 and config are validated against `schema.py`, the weights must have the card's sha256, and
-their names and shapes are compared with a decoder built on the meta device before a real
-one is built: a foreign, damaged or hostile directory is one CheckpointError line.
+their names and shapes are compared with the decoder's (`pointer_config.decoder_shapes`)
+before anything is built from them: a foreign, damaged or hostile directory is one
+CheckpointError line. Reading needs no torch (the weights become numpy arrays for
+`pointer_runtime.PointerRuntime`); only `save_model`, which training calls, imports it.
 """
 from __future__ import annotations
 
 import hashlib
 import json
+import math
 from pathlib import Path
-from typing import Any
-
-import torch
+from typing import TYPE_CHECKING, Any
 
 from dialog_agent.bounded_io import BoundedReadError, load_json, read_bytes, read_text
 from dialog_agent.nlu.errors import CheckpointError
-from dialog_agent.nlu.minilm import dense
 from dialog_agent.nlu.minilm.encoder import EncoderError, MiniLmEncoder
 from dialog_agent.nlu.minilm.model import MiniLmNLU
-from dialog_agent.nlu.minilm.pointer import PointerConfig, PointerDecoder
+from dialog_agent.nlu.minilm.pointer_config import PointerConfig, decoder_shapes
+from dialog_agent.nlu.minilm.pointer_runtime import PointerRuntime
 from dialog_agent.nlu.minilm.schema import CARD_KIND, check_card, check_config, check_encoder_fit
-from dialog_agent.nlu.precision import DEFAULT_ENCODER_PRECISION, PrecisionError, check_precision
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from dialog_agent.nlu.minilm.pointer import PointerDecoder
 
 CARD_FILE = "model_card.json"
 CONFIG_FILE = "config.json"
@@ -41,6 +46,7 @@ __all__ = ["CARD_KIND", "load_decoder", "read_checked", "load_minilm_nlu", "is_m
 def save_model(decoder: PointerDecoder, card: dict, out_dir: Path) -> None:
     """Write the three files; the card records the weights' sha256, the weights go last
     via a temporary name."""
+    import torch
     from safetensors.torch import save
 
     out_dir = Path(out_dir)
@@ -72,10 +78,10 @@ def is_minilm_dir(model_dir: Path) -> bool:
     return isinstance(card, dict) and card.get("kind") == CARD_KIND
 
 
-def _read_weights(path: Path, sha256: str) -> dict[str, torch.Tensor]:
+def _read_weights(path: Path, sha256: str) -> dict[str, np.ndarray]:
     """The tensors of decoder.safetensors, whose bytes must have the card's sha256."""
     from safetensors import SafetensorError
-    from safetensors.torch import load
+    from safetensors.numpy import load
 
     try:
         data = read_bytes(path, MAX_WEIGHTS_BYTES, WEIGHTS_FILE)
@@ -87,15 +93,16 @@ def _read_weights(path: Path, sha256: str) -> dict[str, torch.Tensor]:
                               "replaced file; refusing to load it")
     try:
         return load(data)
-    except (SafetensorError, OSError, ValueError, RuntimeError) as error:
+    except (SafetensorError, OSError, ValueError, RuntimeError, TypeError, KeyError) as error:
         raise CheckpointError(f"{path}: unreadable safetensors ({str(error)[:120]})") from None
 
 
-def _check_shapes(config: PointerConfig, state: dict[str, torch.Tensor], path: Path) -> None:
-    """The weights are exactly the decoder's tensors, in a float type (meta device: no memory)."""
-    with torch.device("meta"):
-        expected = {k: tuple(v.shape) for k, v in PointerDecoder(config).state_dict().items()}
-    size = sum(int(torch.Size(shape).numel()) for shape in expected.values())
+def _check_shapes(config: PointerConfig, state: dict[str, np.ndarray], path: Path) -> None:
+    """The weights are exactly the decoder's tensors, in a float type."""
+    import numpy as np
+
+    expected = decoder_shapes(config)
+    size = sum(math.prod(shape) for shape in expected.values())
     if size > MAX_DECODER_PARAMETERS:
         raise CheckpointError(f"{path.parent / CONFIG_FILE}: describes {size} decoder weights; at most "
                               f"{MAX_DECODER_PARAMETERS} are accepted")
@@ -106,7 +113,7 @@ def _check_shapes(config: PointerConfig, state: dict[str, torch.Tensor], path: P
         raise CheckpointError(f"{path}: weights do not fit {CONFIG_FILE} ({which})")
     for key, shape in expected.items():
         tensor = state[key]
-        if tuple(tensor.shape) != shape or not tensor.dtype.is_floating_point:
+        if tuple(tensor.shape) != shape or not np.issubdtype(tensor.dtype, np.floating):
             raise CheckpointError(f"{path}: weights do not fit {CONFIG_FILE} ({key}: {tensor.dtype} "
                                   f"{tuple(tensor.shape)}, expected a float {shape})")
 
@@ -124,7 +131,7 @@ def _read_directory(model_dir: Path):
     return card, card_doc, config_doc
 
 
-def read_checked(model_dir: Path) -> tuple[PointerConfig, dict[str, torch.Tensor], dict]:
+def read_checked(model_dir: Path) -> tuple[PointerConfig, dict[str, np.ndarray], dict]:
     """Everything a model directory holds, checked, before a decoder is built: its config,
     weights (the card's sha256, the config's names and shapes) and card (CheckpointError)."""
     model_dir = Path(model_dir)
@@ -135,42 +142,21 @@ def read_checked(model_dir: Path) -> tuple[PointerConfig, dict[str, torch.Tensor
     return config, state, card
 
 
-def load_decoder(model_dir: Path) -> tuple[PointerDecoder, dict]:
-    """The decoder (fp32) and card of a model directory (raises CheckpointError)."""
+def load_decoder(model_dir: Path) -> tuple[PointerRuntime, dict]:
+    """The decoder (the numpy engine, float32) and card of a model directory (raises
+    CheckpointError)."""
     config, state, card = read_checked(model_dir)
-    decoder = PointerDecoder(config)
-    decoder.load_state_dict({k: v.float() for k, v in state.items()})
-    return decoder.eval(), card
+    return PointerRuntime(config, state), card
 
 
-def encoder_precision(card: dict, precision: str | None = None) -> str:
-    """`precision` if given, else the card's `encoder_precision`, else the default: int8, or
-    fp32 on a torch without int8 kernels (`dense.int8_available`). Raises CheckpointError for
-    a name `precision.PRECISIONS` lacks, or int8 asked for where it cannot run."""
-    chosen = precision if precision is not None else card.get("encoder_precision")
-    if chosen is None:
-        return DEFAULT_ENCODER_PRECISION if dense.int8_available() else "fp32"
-    try:
-        check_precision(chosen)
-    except PrecisionError as error:
-        raise CheckpointError(f"encoder {error}") from None
-    if chosen == "int8" and not dense.int8_available():
-        raise CheckpointError("encoder precision int8 needs torch's quantized CPU kernels, which this torch "
-                              "lacks: use --encoder-precision fp32")
-    return chosen
-
-
-def load_minilm_nlu(model_dir: Path, encoder: MiniLmEncoder | None = None,
-                    precision: str | None = None) -> MiniLmNLU:
-    """A MiniLM NLU directory plus the verified encoder of the pinned wheel, its linear layers
-    in `precision` (None: `encoder_precision(card)`; ignored when `encoder` is given)."""
+def load_minilm_nlu(model_dir: Path, encoder: MiniLmEncoder | None = None) -> MiniLmNLU:
+    """A MiniLM NLU directory plus the verified encoder of the pinned wheel (or `encoder`)."""
     decoder, card = load_decoder(model_dir)
     card_doc = check_card(card, Path(model_dir) / CARD_FILE)
     layers = tuple(card_doc.encoder_layers)
     if encoder is None:
-        chosen = encoder_precision(card, precision)
         try:
-            encoder = MiniLmEncoder.from_files(layers=layers, precision=chosen)
+            encoder = MiniLmEncoder.from_files(layers=layers)
         except EncoderError as error:
             raise CheckpointError(str(error)) from None
     config_doc = check_config(decoder.config.to_dict(), Path(model_dir) / CONFIG_FILE)

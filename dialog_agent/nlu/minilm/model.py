@@ -5,16 +5,17 @@ span-constrained beam search: the first token is a verb, an argument starts at a
 the utterance and continues with the next piece or ends at a word end, `#` at most once,
 at most two arguments, never the same span twice. Hypotheses are rendered as meaning
 strings and picked exactly as for the T5 NLU (grammar, `decide`, fit checks, mending).
+All of it runs in numpy (`bert.py`, `pointer_runtime.py`): no torch at run time.
 """
 from __future__ import annotations
 
 from typing import Sequence
 
-import torch
+import numpy as np
 
 from dialog_agent.nlu.beam import Hypothesis, ScoredText
 from dialog_agent.nlu.minilm.encoder import MiniLmEncoder
-from dialog_agent.nlu.minilm.pointer import PointerDecoder
+from dialog_agent.nlu.minilm.pointer_runtime import PointerRuntime
 from dialog_agent.nlu.minilm.search import beam_search
 from dialog_agent.nlu.minilm.spans import PieceView, SpanRule, render
 from dialog_agent.nlu.ranking import RankedNLU, ranking_options
@@ -30,7 +31,7 @@ POINTER_RANKING = (1.0, False)
 class MiniLmNLU(RankedNLU):
     """MiniLM encoder + pointer decoder; the picking of a hypothesis is `RankedNLU`'s."""
 
-    def __init__(self, encoder: MiniLmEncoder, decoder: PointerDecoder, card: dict, *,
+    def __init__(self, encoder: MiniLmEncoder, decoder: PointerRuntime, card: dict, *,
                  fit_checks: bool | None = None, length_penalty: float | None = None) -> None:
         super().__init__(
             card, target_field="meaning", model_input="no-labels",
@@ -38,16 +39,15 @@ class MiniLmNLU(RankedNLU):
             fit_checks=True if fit_checks is None else fit_checks,
             ranking=ranking_options(card, *POINTER_RANKING))
         self.encoder = encoder
-        self.decoder = decoder.eval()
+        self.decoder = decoder
         self.tokenizer = encoder.tokenizer
 
-    def encode(self, flags: list[bool], utterances: list[str]) -> tuple[torch.Tensor, torch.Tensor, list[PieceView]]:
+    def encode(self, flags: list[bool], utterances: list[str]) -> tuple[np.ndarray, np.ndarray, list[PieceView]]:
         """Encoder features (N, L, width), their mask (N, L) and the pieces of each utterance."""
         encoded = self.encoder.tokenize(flags, utterances)
         views = [PieceView(u.lower(), s, w, u) for u, s, w in zip(utterances, encoded.utterance_spans, encoded.word_starts)]
-        return self.encoder.features(encoded), encoded.attention_mask.bool(), views
+        return self.encoder.features(encoded), encoded.attention_mask != 0, views
 
-    @torch.inference_mode()
     def _search(self, normalized: Sequence[str], num_beams: int, batch_size: int,
                 utterances: Sequence[str] | None = None) -> tuple[list[int], list[list[Hypothesis]], list[PieceView]]:
         """Per source: the WordPiece pieces the encoder read ([CLS] flag [SEP] utterance [SEP]),
@@ -84,5 +84,4 @@ class MiniLmNLU(RankedNLU):
 
     def parameter_count(self) -> int:
         """Weights run per request: the frozen encoder's and the decoder's."""
-        return self.encoder.parameter_count() + \
-            sum(p.numel() for p in self.decoder.parameters())
+        return self.encoder.parameter_count() + self.decoder.parameter_count

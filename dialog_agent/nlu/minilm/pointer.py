@@ -1,4 +1,5 @@
-"""A small decoder that writes meanings over frozen encoder features, copying by pointing.
+"""A small decoder that writes meanings over frozen encoder features, copying by pointing
+(torch: the module that is trained; `pointer_runtime.py` runs the same arithmetic in numpy).
 
 A meaning (`pour milk, #bowl`) is a verb, then at most two arguments, each a span of what
 the user said, `#`-marked when pointing grounds it. So the decoder's output vocabulary is
@@ -6,43 +7,22 @@ tiny: the verbs, `#`, `,` and end, plus one "copy piece j" choice per utterance 
 the encoder input. A step costs a few small matrix products instead of a softmax over
 30,522 WordPiece pieces, and an argument can only be something the user said.
 
-Output ids: 0 = start, 1 = end, 2 = `#`, 3 = `,`, 4.. = verbs; `FIXED + j` copies piece j.
-The embedding of a copy token is a projection of the encoder state of the copied piece.
+Output ids (`pointer_config.py`): 0 = start, 1 = end, 2 = `#`, 3 = `,`, 4.. = verbs;
+`FIXED + j` copies piece j. The embedding of a copy token is a projection of the encoder
+state of the copied piece.
 """
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field
 
 import torch
 import torch.nn.functional as F
 from torch import nn
 
-START, END, HASH, COMMA = 0, 1, 2, 3
-SPECIAL = 4
+from dialog_agent.nlu.minilm.pointer_config import COMMA, END, HASH, SPECIAL, START, PointerConfig
+from dialog_agent.nlu.minilm.pointer_runtime import PointerRuntime
 
-
-@dataclass
-class PointerConfig:
-    """Shape of the decoder; `verbs` fixes the verb ids (index + SPECIAL)."""
-
-    feature_width: int
-    verbs: list[str] = field(default_factory=list)
-    d_model: int = 256
-    heads: int = 4
-    d_ff: int = 1024
-    adapter_layers: int = 1
-    decoder_layers: int = 2
-    max_length: int = 16
-    max_pieces: int = 128
-    dropout: float = 0.1
-
-    @property
-    def fixed(self) -> int:
-        return SPECIAL + len(self.verbs)
-
-    def to_dict(self) -> dict:
-        return asdict(self)
+__all__ = ["COMMA", "END", "HASH", "SPECIAL", "START", "PointerConfig", "PointerDecoder"]
 
 
 class _Block(nn.Module):
@@ -77,15 +57,9 @@ class _Block(nn.Module):
         k, v = self.cross_kv(memory).chunk(2, dim=-1)
         return self._split(k), self._split(v)
 
-    def forward(self, x: torch.Tensor, self_mask: torch.Tensor | None, memory_kv=None, memory_mask=None,
-                cache: list | None = None) -> torch.Tensor:
-        """`cache` (incremental decoding): [k, v] of the earlier positions, extended in place."""
+    def forward(self, x: torch.Tensor, self_mask: torch.Tensor | None, memory_kv=None,
+                memory_mask=None) -> torch.Tensor:
         q, k, v = (self._split(t) for t in self.qkv(self.norm1(x)).chunk(3, dim=-1))
-        if cache is not None:
-            if cache:
-                k = torch.cat([cache[0], k], dim=2)
-                v = torch.cat([cache[1], v], dim=2)
-            cache[:] = [k, v]
         attn = F.scaled_dot_product_attention(q, k, v, attn_mask=self_mask)
         x = x + self.dropout(self.out(self._merge(attn)))
         if self.cross:
@@ -95,47 +69,12 @@ class _Block(nn.Module):
         return x + self.dropout(self.ff2(self.dropout(F.gelu(self.ff1(self.norm3(x))))))
 
 
-def _t(linear: nn.Linear) -> tuple[torch.Tensor, torch.Tensor]:
-    """A linear layer as a contiguous (in, out) matrix and its bias: at a few rows per step
-    `x @ W + b` reads the weights faster than `F.linear` (see t5.fast_decode._transposed)."""
-    return linear.weight.detach().t().contiguous(), linear.bias.detach()
-
-
-def _fast_block_step(block: _Block, w: dict, x: torch.Tensor, memory_kv, memory_mask, cache: list) -> torch.Tensor:
-    """`_Block.forward` for one position in eval mode, on (N, d) rows, without module calls.
-    `cache`: [keys and values of the earlier positions] (its own layout), extended in place."""
-    n, d = x.shape
-    heads, dk = block.heads, d // block.heads
-    h = F.layer_norm(x, (d,), block.norm1.weight, block.norm1.bias, block.norm1.eps)
-    qkv = torch.addmm(w["qkv"][1], h, w["qkv"][0]).view(n, 3, heads, 1, dk)
-    # keys and values of all positions as one (n, 2, heads, positions, dk) tensor: one cat per
-    # step here and one reorder per step in the beam search, instead of two each
-    kv = torch.cat([cache[0], qkv[:, 1:]], dim=3) if cache else qkv[:, 1:]
-    cache[:] = [kv]
-    attn = F.scaled_dot_product_attention(qkv[:, 0], kv[:, 0], kv[:, 1]).reshape(n, d)
-    x = x + torch.addmm(w["out"][1], attn, w["out"][0])
-    h = F.layer_norm(x, (d,), block.norm2.weight, block.norm2.bias, block.norm2.eps)
-    q = torch.addmm(w["cross_q"][1], h, w["cross_q"][0]).view(n, heads, 1, dk)
-    attn = F.scaled_dot_product_attention(q, memory_kv[0], memory_kv[1], attn_mask=memory_mask).reshape(n, d)
-    x = x + torch.addmm(w["cross_out"][1], attn, w["cross_out"][0])
-    h = F.layer_norm(x, (d,), block.norm3.weight, block.norm3.bias, block.norm3.eps)
-    return x + torch.addmm(w["ff2"][1], F.gelu(torch.addmm(w["ff1"][1], h, w["ff1"][0])), w["ff2"][0])
-
-
 class PointerDecoder(nn.Module):
     """Adapter over the frozen features + causal decoder with a fixed head and a copy head."""
 
-    _fast: list | None = None
-
-    def train(self, mode: bool = True):
-        self._fast = None  # transposed weights are rebuilt from the (possibly changed) parameters
-        return super().train(mode)
-
-    def _fast_weights(self) -> list[dict]:
-        if self._fast is None:
-            names = ("qkv", "out", "cross_q", "cross_out", "ff1", "ff2")
-            self._fast = [{name: _t(getattr(block, name)) for name in names} for block in self.blocks]
-        return self._fast
+    def runtime(self) -> PointerRuntime:
+        """The numpy engine with this decoder's current weights (what `predict` runs)."""
+        return PointerRuntime(self.config, {k: v.detach().float().numpy() for k, v in self.state_dict().items()})
 
     def __init__(self, config: PointerConfig) -> None:
         super().__init__()
@@ -178,15 +117,6 @@ class PointerDecoder(nn.Module):
                 ~(mask if copyable is None else copyable), float("-inf"))[:, None, :],
         }
 
-    @staticmethod
-    def expand(state: dict, beams: int) -> dict:
-        if beams == 1:
-            return state
-        rep = lambda t: t.repeat_interleave(beams, 0)  # noqa: E731
-        return {"memory": rep(state["memory"]), "bias": rep(state["bias"]),
-                "kv": [(rep(k), rep(v)) for k, v in state["kv"]], "keys": rep(state["keys"]),
-                "copy": rep(state["copy"]), "pointer_bias": rep(state["pointer_bias"])}
-
     def embed(self, tokens: torch.Tensor, state: dict, start: int = 0) -> torch.Tensor:
         """tokens (N, T) in output-id space -> (N, T, d), positions from `start`."""
         fixed = self.config.fixed
@@ -218,15 +148,3 @@ class PointerDecoder(nn.Module):
         for block, kv in zip(self.blocks, state["kv"]):
             x = block(x, causal, kv, state["bias"])
         return self.logits(x, state)
-
-    def step(self, tokens: torch.Tensor, position: int, state: dict, caches: list[list]) -> torch.Tensor:
-        """Incremental decoding: log-probabilities (N, fixed + L) of the token after `tokens` (N,)."""
-        x = self.embed(tokens[:, None], state, start=position)
-        if self.training:
-            for block, kv, cache in zip(self.blocks, state["kv"], caches):
-                x = block(x, None, kv, state["bias"], cache=cache)
-            return torch.log_softmax(self.logits(x, state)[:, 0], dim=-1)
-        x = x[:, 0]
-        for block, weights, kv, cache in zip(self.blocks, self._fast_weights(), state["kv"], caches):
-            x = _fast_block_step(block, weights, x, kv, state["bias"], cache)
-        return torch.log_softmax(self.logits(x[:, None], state)[:, 0], dim=-1)

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from typing import Sequence
 
 from dialog_agent.nlu.casing import as_written
-from dialog_agent.nlu.minilm.pointer import COMMA, END, HASH, SPECIAL, START
+from dialog_agent.nlu.minilm.pointer_config import COMMA, END, HASH, SPECIAL, START
 from dialog_agent.nlu_io import ApiCall
 
 
