@@ -4,6 +4,7 @@ from __future__ import annotations
 import importlib.util
 import json
 
+import numpy as np
 import pytest
 import torch
 
@@ -94,15 +95,14 @@ def test_constrained_beam_writes_only_verbs_and_spans_said(tiny_encoder):
     verbs = sorted(verb_classes())
     torch.manual_seed(1)
     decoder = PointerDecoder(PointerConfig(feature_width=tiny_encoder.width, verbs=verbs, d_model=32, heads=2,
-                                           d_ff=64)).eval()
+                                           d_ff=64)).runtime()
     # "open it" allows fewer continuations than there are beams: dead beams must not be extended
     utterances = ["put the apple in the sink", "bring me this", "open it"]
     encoded = tiny_encoder.tokenize([False, True, True], utterances)
     views = [PieceView(u, s, w) for u, s, w in zip(utterances, encoded.utterance_spans, encoded.word_starts)]
     fixed = decoder.config.fixed
     rules = [SpanRule(v, fixed, len(verbs)) for v in views]
-    with torch.inference_mode():
-        hyps = beam_search(decoder, tiny_encoder.features(encoded), encoded.attention_mask.bool(), rules, num_beams=8)
+    hyps = beam_search(decoder, tiny_encoder.features(encoded), encoded.attention_mask != 0, rules, num_beams=8)
     for utterance, view, row in zip(utterances, views, hyps):
         assert row
         for tokens in (h.tokens for h in row):
@@ -154,13 +154,12 @@ def test_beam_wider_than_the_allowed_outputs_returns_only_valid_ones(tiny_encode
     """One verb and a two-word utterance allow fewer continuations than there are beams."""
     torch.manual_seed(2)
     decoder = PointerDecoder(PointerConfig(feature_width=tiny_encoder.width, verbs=["open"], d_model=32, heads=2,
-                                           d_ff=64)).eval()
+                                           d_ff=64)).runtime()
     utterances = ["open it", "open the fridge"]
     encoded = tiny_encoder.tokenize([True, False], utterances)
     views = [PieceView(u, s, w) for u, s, w in zip(utterances, encoded.utterance_spans, encoded.word_starts)]
     rules = [SpanRule(v, decoder.config.fixed, 1) for v in views]
-    with torch.inference_mode():
-        hyps = beam_search(decoder, tiny_encoder.features(encoded), encoded.attention_mask.bool(), rules, num_beams=6)
+    hyps = beam_search(decoder, tiny_encoder.features(encoded), encoded.attention_mask != 0, rules, num_beams=6)
     for view, row in zip(views, hyps):
         meanings = [render(tokens, view, ["open"], decoder.config.fixed) for tokens in (h.tokens for h in row)]
         assert meanings and len(set(meanings)) == len(meanings)
@@ -198,26 +197,6 @@ def test_shipped_minilm_model_reads_requests_through_load_nlu():
     assert out == ["open fridge", "carry #cup", "insert milk, fridge"]
 
 
-def test_fast_inference_step_matches_the_module_step():
-    torch.manual_seed(3)
-    decoder = PointerDecoder(PointerConfig(feature_width=16, verbs=["open", "take"], d_model=32, heads=2, d_ff=64,
-                                           dropout=0.0))
-    features, mask = torch.randn(2, 7, 16), torch.ones(2, 7, dtype=torch.bool)
-    mask[1, 5:] = False
-
-    def run(training: bool) -> torch.Tensor:
-        decoder.train(training)
-        with torch.no_grad():
-            state, caches = decoder.encode(features, mask), [[] for _ in decoder.blocks]
-            return torch.stack([decoder.step(torch.full((2,), t), position, state, caches)
-                                for position, t in enumerate([0, 4, decoder.config.fixed + 2, 2])])
-
-    slow, fast = run(True), run(False)
-    finite = torch.isfinite(slow)
-    assert torch.equal(finite, torch.isfinite(fast))
-    assert torch.allclose(slow[finite], fast[finite], atol=1e-5)
-
-
 def _reference_bert(files: EncoderFiles):
     """`transformers.BertModel` on the same files: the reference the plain forward pass must equal."""
     from safetensors.torch import load_file
@@ -230,24 +209,26 @@ def _reference_bert(files: EncoderFiles):
     return model.eval()
 
 
-def _hidden_states(model, encoded):
+def _hidden_states(model, encoded) -> list[np.ndarray]:
     with torch.no_grad():
-        return model(input_ids=encoded.input_ids, attention_mask=encoded.attention_mask,
-                     token_type_ids=encoded.token_type_ids, output_hidden_states=True).hidden_states
+        out = model(input_ids=torch.from_numpy(encoded.input_ids), attention_mask=torch.from_numpy(encoded.attention_mask),
+                    token_type_ids=torch.from_numpy(encoded.token_type_ids), output_hidden_states=True)
+    return [layer.numpy() for layer in out.hidden_states]
 
 
-def test_plain_bert_forward_matches_bert_model(tiny_files, tiny_encoder):
+def test_numpy_bert_forward_matches_bert_model(tiny_files, tiny_encoder):
     encoded = tiny_encoder.tokenize([True, False], ["bring me this cup", "open the fridge please"])
     reference = _hidden_states(_reference_bert(tiny_files), encoded)
-    expected = torch.cat([reference[i] for i in tiny_encoder.layers], dim=-1)
+    expected = np.concatenate([reference[i] for i in tiny_encoder.layers], axis=-1)
     got = tiny_encoder.features(encoded)
-    mask = encoded.attention_mask.bool()
-    assert torch.allclose(got[mask], expected[mask], atol=1e-5)
+    mask = encoded.attention_mask != 0
+    assert got.dtype == np.float32
+    assert np.allclose(got[mask], expected[mask], atol=1e-5)
     assert tiny_encoder.parameter_count() == sum(p.numel() for p in _reference_bert(tiny_files).parameters())
 
 
 @pytest.mark.skipif(importlib.util.find_spec(minilm.PACKAGE) is None, reason="MiniLM wheel not installed")
-def test_plain_bert_on_the_real_weights_matches_bert_model_and_its_tokenizer():
+def test_numpy_bert_on_the_real_weights_matches_bert_model_and_its_tokenizer():
     """The shipped encoder: the same hidden states as BertModel, and the `tokenizers` pieces
     are the ids transformers' own tokenizer gives for the same pairs."""
     from transformers import BertTokenizerFast
@@ -258,12 +239,12 @@ def test_plain_bert_on_the_real_weights_matches_bert_model_and_its_tokenizer():
     encoded = encoder.tokenize([flag == "yes" for flag, _ in pairs], [u for _, u in pairs])
     reference_ids = BertTokenizerFast.from_pretrained(str(files.directory), local_files_only=True)(
         [flag for flag, _ in pairs], [u for _, u in pairs], padding=True, return_tensors="pt")
-    assert torch.equal(encoded.input_ids, reference_ids["input_ids"])
-    assert torch.equal(encoded.token_type_ids, reference_ids["token_type_ids"])
+    assert np.array_equal(encoded.input_ids, reference_ids["input_ids"].numpy())
+    assert np.array_equal(encoded.token_type_ids, reference_ids["token_type_ids"].numpy())
     reference = _hidden_states(_reference_bert(files), encoded)
-    mask = encoded.attention_mask.bool()
+    mask = encoded.attention_mask != 0
     got = encoder.features(encoded)
-    assert torch.allclose(got[mask], torch.cat([reference[3], reference[6]], dim=-1)[mask], atol=1e-5)
+    assert np.allclose(got[mask], np.concatenate([reference[3], reference[6]], axis=-1)[mask], atol=1e-5)
 
 
 def test_a_config_or_weights_of_another_shape_is_a_one_line_error(tiny_files, tmp_path):
@@ -278,17 +259,19 @@ def test_a_config_or_weights_of_another_shape_is_a_one_line_error(tiny_files, tm
         minilm.load_bert(EncoderFiles(tmp_path, tiny_files.sha256))
 
 
-def test_predict_runs_without_importing_transformers():
-    """The cold start of every command: the encoder needs no `transformers` at run time."""
+def test_predict_runs_without_importing_torch_or_transformers():
+    """The cold start of every command: the MiniLM NLU runs on numpy, with neither torch nor
+    `transformers` imported (`dialog-agent predict` itself, in a fresh process)."""
     import subprocess
     import sys
 
-    code = ("import sys\nfrom dialog_agent.nlu.loading import load_nlu\n"
-            "print(load_nlu().predict(['yes | cup, cup | bring me that'])[0])\n"
-            "print('transformers' in sys.modules)")
+    code = ("import io, sys\nfrom cli.main import main\n"
+            "sys.stdin = io.StringIO('yes | cup, cup | bring me that\\n')\n"
+            "code = main(['predict', '--threads', '1'])\n"
+            "print(code, 'torch' in sys.modules, 'transformers' in sys.modules)")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-2000:]
-    assert done.stdout.split("\n")[:2] == ["Which cup do you mean?", "False"]
+    assert done.stdout.split("\n")[:2] == ["Which cup do you mean?", "0 False False"]
 
 
 def test_an_encoder_that_reads_lower_layers_stops_there_with_the_same_values(tiny_files):
@@ -300,8 +283,8 @@ def test_an_encoder_that_reads_lower_layers_stops_there_with_the_same_values(tin
     depth = len(reference) - 1
     for layers in [(1,), (0, 1), (-1,), (1, depth)]:
         encoder = MiniLmEncoder.from_files(tiny_files, layers=layers)
-        expected = torch.cat([reference[i] for i in layers], dim=-1)
-        assert torch.allclose(encoder.features(encoded), expected, atol=1e-5)
+        expected = np.concatenate([reference[i] for i in layers], axis=-1)
+        assert np.allclose(encoder.features(encoded), expected, atol=1e-5)
     computed = encoder.bert(encoded.input_ids, encoded.attention_mask, encoded.token_type_ids, depth=1)
     assert len(computed) == 2  # the embeddings and layer 1 only
 

@@ -13,14 +13,15 @@ import numpy as np
 
 FLOAT = np.float32
 
-# erf by Abramowitz & Stegun 7.1.26 (|error| < 1.5e-7), the approximation torch's own
-# vectorised float32 erf uses: numpy has no erf, and scipy.special costs 0.5 s to import.
+# erf by Abramowitz & Stegun 7.1.26 (|error| < 1.5e-7, 5e-7 in float32 arithmetic; GELU
+# then stays within 5e-7 of the exact one, torch's within 1e-6): numpy has no erf, and
+# scipy.special costs 0.5 s and 25 MB to import.
 _ERF_P = 0.3275911
 _ERF_A = (1.061405429, -1.453152027, 1.421413741, -0.284496736, 0.254829592)
 
 
 def erf(x: np.ndarray) -> np.ndarray:
-    """The error function, elementwise, float32 (within 1.5e-7 of the exact one)."""
+    """The error function, elementwise, float32 (within 5e-7 of the exact one)."""
     a = np.abs(x)
     t = 1.0 / (1.0 + FLOAT(_ERF_P) * a)
     poly = FLOAT(_ERF_A[0])
