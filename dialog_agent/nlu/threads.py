@@ -27,6 +27,11 @@ def set_threads(count: int) -> None:
         apply_to_torch()
 
 
+def chosen_threads() -> int | None:
+    """The count `set_threads` was given last (None: never called)."""
+    return _chosen[0] if _chosen else None
+
+
 def apply_to_torch() -> None:
     """Give torch the count `set_threads` chose (nothing when none was chosen)."""
     if _chosen:

@@ -21,40 +21,58 @@ _ERF_A = (1.061405429, -1.453152027, 1.421413741, -0.284496736, 0.254829592)
 
 
 def erf(x: np.ndarray) -> np.ndarray:
-    """The error function, elementwise, float32 (within 5e-7 of the exact one)."""
+    """The error function, elementwise, float32 (within 5e-7 of the exact one). In place on
+    temporaries: at a few rows per call the cost is the number of numpy calls, not the math."""
     a = np.abs(x)
-    t = 1.0 / (1.0 + FLOAT(_ERF_P) * a)
-    poly = FLOAT(_ERF_A[0])
+    t = a * FLOAT(_ERF_P)
+    t += FLOAT(1.0)
+    np.reciprocal(t, out=t)
+    poly = t * FLOAT(_ERF_A[0])
     for coefficient in _ERF_A[1:]:
-        poly = poly * t + FLOAT(coefficient)
-    return np.copysign(1.0 - poly * t * np.exp(-a * a), x).astype(FLOAT, copy=False)
+        poly += FLOAT(coefficient)
+        poly *= t
+    np.multiply(a, a, out=a)
+    np.negative(a, out=a)
+    np.exp(a, out=a)
+    poly *= a
+    np.subtract(FLOAT(1.0), poly, out=poly)
+    return np.copysign(poly, x, out=poly)
 
 
 def gelu(x: np.ndarray) -> np.ndarray:
     """GELU with erf (BERT's and `torch.nn.functional.gelu`'s default, not the tanh one)."""
-    return FLOAT(0.5) * x * (FLOAT(1.0) + erf(x * FLOAT(0.7071067811865476)))
+    out = erf(x * FLOAT(0.7071067811865476))
+    out += FLOAT(1.0)
+    out *= x
+    out *= FLOAT(0.5)
+    return out
 
 
 def layer_norm(x: np.ndarray, weight: np.ndarray, bias: np.ndarray, eps: float) -> np.ndarray:
     """Normalise the last axis (biased variance, as torch), then scale and shift."""
-    mean = x.mean(axis=-1, keepdims=True)
-    centred = x - mean
-    variance = np.mean(centred * centred, axis=-1, keepdims=True)
-    return centred / np.sqrt(variance + FLOAT(eps)) * weight + bias
+    scale = FLOAT(1.0 / x.shape[-1])
+    centred = x - x.sum(axis=-1, keepdims=True) * scale
+    variance = np.square(centred).sum(axis=-1, keepdims=True)
+    variance *= scale
+    variance += FLOAT(eps)
+    np.sqrt(variance, out=variance)
+    centred /= variance
+    centred *= weight
+    centred += bias
+    return centred
 
 
 def softmax(x: np.ndarray) -> np.ndarray:
-    """Softmax over the last axis; a row of only -inf gives zeros, never NaN."""
-    top = x.max(axis=-1, keepdims=True)
-    e = np.exp(x - np.where(np.isfinite(top), top, FLOAT(0.0)))
-    total = e.sum(axis=-1, keepdims=True)
-    return e / np.where(total > 0, total, FLOAT(1.0))
+    """Softmax over the last axis (each row needs one finite value: a -inf row is NaN)."""
+    e = x - x.max(axis=-1, keepdims=True)
+    np.exp(e, out=e)
+    e /= e.sum(axis=-1, keepdims=True)
+    return e
 
 
 def log_softmax(x: np.ndarray) -> np.ndarray:
     """log(softmax(x)) over the last axis (-inf stays -inf)."""
-    top = x.max(axis=-1, keepdims=True)
-    shifted = x - top
+    shifted = x - x.max(axis=-1, keepdims=True)
     return shifted - np.log(np.exp(shifted).sum(axis=-1, keepdims=True))
 
 
