@@ -17,45 +17,20 @@ import numpy as np
 
 from dialog_agent.nlu.minilm import onnx_proto as proto
 from dialog_agent.nlu.minilm.bert import BertShape
+from dialog_agent.nlu.minilm.onnx_graph import Graph, session
 from dialog_agent.nlu.minilm.ops import FLOAT, key_bias
 
 
-class _Graph:
-    """Nodes and initializers, named in the order they are added."""
-
-    def __init__(self) -> None:
-        self.nodes: list[proto.Message] = []
-        self.initializers: list[proto.Message] = []
-        self.count = 0
-
-    def const(self, array: np.ndarray, name: str | None = None) -> str:
-        name = name or f"c{len(self.initializers)}"
-        self.initializers.append(proto.tensor(name, array))
-        return name
-
-    def op(self, op: str, *inputs: str, output: str | None = None, **attributes) -> str:
-        return self.ops(op, *inputs, outputs=[output] if output else 1, **attributes)[0]
-
-    def ops(self, op: str, *inputs: str, outputs: int | list[str] = 1, **attributes) -> list[str]:
-        """A node of several outputs (`outputs`: how many, or their names)."""
-        if isinstance(outputs, int):
-            outputs = [f"t{self.count + 1 + i}" for i in range(outputs)]
-        self.count += len(outputs)
-        self.nodes.append(proto.node(op, list(inputs), outputs, **attributes))
-        return outputs
+def _norm(g: Graph, x: str, state: dict, name: str, eps: float) -> str:
+    return g.layer_norm(x, state[name + ".weight"], state[name + ".bias"], eps)
 
 
-def _layer_norm(g: _Graph, x: str, state: dict, name: str, eps: float) -> str:
-    return g.op("LayerNormalization", x, g.const(state[name + ".weight"]), g.const(state[name + ".bias"]),
-                axis=-1, epsilon=float(eps))
-
-
-def _linear(g: _Graph, x: str, weight: np.ndarray, bias: np.ndarray) -> str:
+def _linear(g: Graph, x: str, weight: np.ndarray, bias: np.ndarray) -> str:
     """x @ weight.T + bias for a Linear's (out, in) weight and (rows, in) x."""
     return g.op("Gemm", x, g.const(weight), g.const(bias), transB=1)
 
 
-def _layer(g: _Graph, x: str, state: dict, p: str, shape: BertShape) -> str:
+def _layer(g: Graph, x: str, state: dict, p: str, shape: BertShape) -> str:
     d, heads = shape.hidden, shape.heads
     names = [p + f"attention.self.{name}" for name in ("query", "key", "value")]
     qkv = _linear(g, x, np.concatenate([state[n + ".weight"] for n in names]),
@@ -67,12 +42,10 @@ def _layer(g: _Graph, x: str, state: dict, p: str, shape: BertShape) -> str:
     probs = g.op("Softmax", g.op("Add", scores, "bias"), axis=-1)
     context = g.op("Reshape", g.op("Transpose", g.op("MatMul", probs, v), perm=[0, 2, 1, 3]), "flat_shape")
     attended = _linear(g, context, state[p + "attention.output.dense.weight"], state[p + "attention.output.dense.bias"])
-    x = _layer_norm(g, g.op("Add", x, attended), state, p + "attention.output.LayerNorm", shape.eps)
+    x = _norm(g, g.op("Add", x, attended), state, p + "attention.output.LayerNorm", shape.eps)
     h = _linear(g, x, state[p + "intermediate.dense.weight"], state[p + "intermediate.dense.bias"])
-    erf = g.op("Erf", g.op("Mul", h, g.const(np.array(1 / math.sqrt(2), FLOAT))))
-    h = g.op("Mul", g.op("Mul", h, g.const(np.array(0.5, FLOAT))), g.op("Add", erf, g.const(np.array(1.0, FLOAT))))
-    out = _linear(g, h, state[p + "output.dense.weight"], state[p + "output.dense.bias"])
-    return _layer_norm(g, g.op("Add", x, out), state, p + "output.LayerNorm", shape.eps)
+    out = _linear(g, g.gelu(h), state[p + "output.dense.weight"], state[p + "output.dense.bias"])
+    return _norm(g, g.op("Add", x, out), state, p + "output.LayerNorm", shape.eps)
 
 
 def bert_model(state: dict[str, np.ndarray], shape: BertShape, depth: int) -> bytes:
@@ -80,11 +53,11 @@ def bert_model(state: dict[str, np.ndarray], shape: BertShape, depth: int) -> by
     `types` (N, L), `positions` (L,), `bias` (N, 1, 1, L), `flat_shape` [N * L, hidden],
     `heads_shape` [N, L, heads, hidden / heads]; outputs h0 (embeddings) ... h<depth>, each
     (N * L, hidden)."""
-    g = _Graph()
+    g = Graph()
     embedded = g.op("Add", g.op("Add", g.op("Gather", g.const(state["embeddings.word_embeddings.weight"]), "ids"),
                                 g.op("Gather", g.const(state["embeddings.position_embeddings.weight"]), "positions")),
                     g.op("Gather", g.const(state["embeddings.token_type_embeddings.weight"]), "types"))
-    hidden = [_layer_norm(g, g.op("Reshape", embedded, "flat_shape"), state, "embeddings.LayerNorm", shape.eps)]
+    hidden = [_norm(g, g.op("Reshape", embedded, "flat_shape"), state, "embeddings.LayerNorm", shape.eps)]
     for i in range(depth):
         hidden.append(_layer(g, hidden[-1], state, f"encoder.layer.{i}.", shape))
     outputs = [g.op("Identity", h, output=f"h{i}") for i, h in enumerate(hidden)]
@@ -101,18 +74,11 @@ class OrtBert:
     (the weights are packed into it when it is made, and not kept twice)."""
 
     def __init__(self, state: dict[str, np.ndarray], shape: BertShape, depth: int | None = None) -> None:
-        import onnxruntime
-
         self.shape = shape
         self.depth = shape.layers if depth is None else depth
         self.parameter_count = sum(int(value.size) for value in state.values())
         self.layers = list(range(shape.layers))  # what `MiniLmEncoder.features` counts
-        options = onnxruntime.SessionOptions()
-        options.intra_op_num_threads = current_threads()
-        options.inter_op_num_threads = 1
-        options.log_severity_level = 3
-        self.session = onnxruntime.InferenceSession(bert_model(state, shape, self.depth), options,
-                                                    providers=["CPUExecutionProvider"])
+        self.session = session(bert_model(state, shape, self.depth))
 
     def __call__(self, input_ids: np.ndarray, attention_mask: np.ndarray, token_type_ids: np.ndarray,
                  depth: int | None = None) -> list[np.ndarray]:
@@ -129,10 +95,3 @@ class OrtBert:
                  "heads_shape": np.array([n, length, self.shape.heads, d // self.shape.heads], np.int64)}
         outputs = self.session.run([f"h{i}" for i in range(depth + 1)], feeds)
         return [h.reshape(n, length, d) for h in outputs]
-
-
-def current_threads() -> int:
-    """The thread count `threads.set_threads` chose (1 when none was)."""
-    from dialog_agent.nlu.threads import chosen_threads
-
-    return chosen_threads() or 1

@@ -1,5 +1,6 @@
-"""The pointer decoder at run time, in numpy: its memory over the encoder features, then one
-step per output token for all beam hypotheses of a batch at once.
+"""The pointer decoder at run time, without torch: its memory over the encoder features in
+numpy (once per request), then one step per output token for all beam hypotheses of a
+batch at once, run by ONNX Runtime (`pointer_graph.py`).
 
 The same arithmetic as `pointer.PointerDecoder` (torch, used to train it) in eval mode:
 `tests/test_nlu_numpy.py` checks each step's log-probabilities against the torch decoder's
@@ -14,7 +15,7 @@ import math
 
 import numpy as np
 
-from dialog_agent.nlu.minilm.ops import FLOAT, attention, gelu, key_bias, layer_norm, log_softmax
+from dialog_agent.nlu.minilm.ops import FLOAT, attention, gelu, key_bias, layer_norm
 from dialog_agent.nlu.minilm.pointer_config import PointerConfig, decoder_shapes
 
 _LINEARS = ("qkv", "out", "cross_q", "cross_kv", "cross_out", "ff1", "ff2")
@@ -55,6 +56,8 @@ class PointerRuntime:
         self.fixed_head = _linear(state, "fixed_head")
         self.pointer_q = _linear(state, "pointer_q")
         self.pointer_k = _linear(state, "pointer_k")
+        self._step = None
+        self._outputs = ["logp"] + [f"cache_out{i}" for i in range(config.decoder_layers)]
 
     def _split(self, x: np.ndarray) -> np.ndarray:
         """(N, L, d) -> (N, heads, L, d / heads)."""
@@ -76,14 +79,17 @@ class PointerRuntime:
             h = layer_norm(x, *w["norm3"], self.eps)
             x = x + (gelu(h @ w["ff1"][0] + w["ff1"][1]) @ w["ff2"][0] + w["ff2"][1])
         memory = layer_norm(x, *self.memory_norm, self.eps)
-        kv = []
+        kv = []  # the cross-attention keys and values of each block over the memory
         for w in self.blocks:
             k, v = np.split(memory @ w["cross_kv"][0] + w["cross_kv"][1], 2, axis=-1)
             kv.append((self._split(k), self._split(v)))
         pointer_keys = memory @ self.pointer_k[0] + self.pointer_k[1]
-        return {"kv": kv, "bias": bias, "copy": memory @ self.copy_embed[0] + self.copy_embed[1],
-                "keys": pointer_keys.transpose(0, 2, 1) * FLOAT(1.0 / math.sqrt(d)),
-                "pointer_bias": key_bias(mask if copyable is None else copyable)[:, 0]}
+        state = {"bias": bias, "copy": memory @ self.copy_embed[0] + self.copy_embed[1],
+                 "keys": np.ascontiguousarray(pointer_keys.transpose(0, 2, 1)) * FLOAT(1.0 / math.sqrt(d)),
+                 "pointer_bias": key_bias(mask if copyable is None else copyable)[:, 0]}
+        for i, (k, v) in enumerate(kv):
+            state[f"mk{i}"], state[f"mv{i}"] = np.ascontiguousarray(k.transpose(0, 1, 3, 2)), v
+        return state
 
     def _embed(self, tokens: np.ndarray, position: int, state: dict, beams: int) -> np.ndarray:
         """(N * beams,) output ids -> (N * beams, d): a fixed id's embedding or the copied
@@ -94,33 +100,32 @@ class PointerRuntime:
         x = np.where((tokens >= fixed)[:, None], copied, self.fixed_embed[np.minimum(tokens, fixed - 1)])
         return x + self.positions[position]
 
-    def _block_step(self, w: dict, x: np.ndarray, kv: tuple, bias: np.ndarray, cache: list, beams: int) -> np.ndarray:
-        """One decoder block for one position of every hypothesis; `cache` holds the (rows, 2,
-        heads, positions, dk) keys and values of the earlier positions, extended in place."""
-        rows, d = x.shape
-        heads, dk = self.heads, d // self.heads
-        h = layer_norm(x, *w["norm1"], self.eps)
-        qkv = (h @ w["qkv"][0] + w["qkv"][1]).reshape(rows, 3, heads, 1, dk)
-        keys = np.concatenate([cache[0], qkv[:, 1:]], axis=3) if cache else qkv[:, 1:]
-        cache[:] = [keys]
-        attn = attention(qkv[:, 0], keys[:, 0], keys[:, 1]).reshape(rows, d)
-        x = x + (attn @ w["out"][0] + w["out"][1])
-        h = layer_norm(x, *w["norm2"], self.eps)
-        # the beams of a source as the query rows of one attention over its memory
-        q = (h @ w["cross_q"][0] + w["cross_q"][1]).reshape(rows // beams, beams, heads, dk).transpose(0, 2, 1, 3)
-        attn = attention(q, kv[0], kv[1], bias).transpose(0, 2, 1, 3).reshape(rows, d)
-        x = x + (attn @ w["cross_out"][0] + w["cross_out"][1])
-        h = layer_norm(x, *w["norm3"], self.eps)
-        return x + (gelu(h @ w["ff1"][0] + w["ff1"][1]) @ w["ff2"][0] + w["ff2"][1])
-
     def step(self, tokens: np.ndarray, position: int, state: dict, caches: list[list], beams: int = 1) -> np.ndarray:
         """Log-probabilities (N * beams, fixed + L) of the token after `tokens` (N * beams,),
-        the hypotheses of source b being rows b * beams ... b * beams + beams - 1."""
-        x = self._embed(tokens, position, state, beams)
-        for w, kv, cache in zip(self.blocks, state["kv"], caches):
-            x = self._block_step(w, x, kv, state["bias"], cache, beams)
-        h = layer_norm(x, *self.final_norm, self.eps)
-        fixed = h @ self.fixed_head[0] + self.fixed_head[1]
-        query = (h @ self.pointer_q[0] + self.pointer_q[1]).reshape(-1, beams, h.shape[-1])
-        pointer = (np.matmul(query, state["keys"]) + state["pointer_bias"]).reshape(h.shape[0], -1)
-        return log_softmax(np.concatenate([fixed, pointer], axis=-1))
+        the hypotheses of source b being rows b * beams ... b * beams + beams - 1. `caches`
+        (one list per block) hold the keys and values of the earlier positions, replaced by
+        the grown ones."""
+        rows, d = tokens.shape[0], self.config.d_model
+        sources, length = state["bias"].shape[0], state["bias"].shape[-1]
+        heads = self.heads
+        feeds = {"x": self._embed(tokens, position, state, beams), "bias": state["bias"], "keys": state["keys"],
+                 "pointer_bias": state["pointer_bias"], "rows_shape": np.array([rows, d], np.int64),
+                 "beam_shape": np.array([sources, beams, heads, d // heads], np.int64),
+                 "query_shape": np.array([sources, beams, d], np.int64),
+                 "logits_shape": np.array([rows, length], np.int64)}
+        for i, cache in enumerate(caches):
+            feeds[f"cache{i}"] = cache[0] if cache else np.zeros((rows, 2, heads, 0, d // heads), FLOAT)
+            feeds[f"mk{i}"], feeds[f"mv{i}"] = state[f"mk{i}"], state[f"mv{i}"]
+        logp, *grown = self._session().run(self._outputs, feeds)
+        for cache, keys in zip(caches, grown):
+            cache[:] = [keys]
+        return logp
+
+    def _session(self):
+        """The step's ONNX Runtime session, made at the first step (it packs the weights)."""
+        if self._step is None:
+            from dialog_agent.nlu.minilm.onnx_graph import session
+            from dialog_agent.nlu.minilm.pointer_graph import step_model
+
+            self._step = session(step_model(self))
+        return self._step
