@@ -74,11 +74,15 @@ class OrtBert:
     (the weights are packed into it when it is made, and not kept twice)."""
 
     def __init__(self, state: dict[str, np.ndarray], shape: BertShape, depth: int | None = None) -> None:
+        """Empties `state`: once the model bytes hold the weights, the arrays are let go
+        before the session copies them (the peak memory of a start is three copies, not four)."""
         self.shape = shape
         self.depth = shape.layers if depth is None else depth
         self.parameter_count = sum(int(value.size) for value in state.values())
         self.layers = list(range(shape.layers))  # what `MiniLmEncoder.features` counts
-        self.session = session(bert_model(state, shape, self.depth))
+        model = bert_model(state, shape, self.depth)
+        state.clear()
+        self.session = session(model)
 
     def __call__(self, input_ids: np.ndarray, attention_mask: np.ndarray, token_type_ids: np.ndarray,
                  depth: int | None = None) -> list[np.ndarray]:

@@ -121,7 +121,9 @@ def load_bert(files: EncoderFiles, layers: tuple[int, ...] | None = None) -> Ort
         raise EncoderError(f"{files.config}: the encoder has hidden states 0 to {shape.layers}, not {list(layers)}")
     depth = max(i % (shape.layers + 1) for i in layers) if layers else None
     try:
-        return OrtBert(checked_state(state, shape), shape, depth)
+        checked = checked_state(state, shape)
+        del state  # OrtBert lets the arrays go once they are in the model bytes
+        return OrtBert(checked, shape, depth)
     except BertWeightsError as error:
         raise EncoderError(f"{files.weights}: {error} ({files.config})") from None
 

@@ -58,4 +58,5 @@ def session(model: bytes):
     options.intra_op_num_threads = chosen_threads() or 1
     options.inter_op_num_threads = 1
     options.log_severity_level = 3
+    options.enable_cpu_mem_arena = False  # a request's few MB need no arena; it only grows the peak
     return onnxruntime.InferenceSession(model, options, providers=["CPUExecutionProvider"])
