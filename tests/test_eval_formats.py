@@ -44,7 +44,7 @@ def fake(monkeypatch):
     import dialog_agent.nlu.loading as loading
 
     nlu = _FakeNlu({s: p for s, _, p in ROWS})
-    monkeypatch.setattr(loading, "load_nlu", lambda model=None, encoder_precision=None: nlu)
+    monkeypatch.setattr(loading, "load_nlu", lambda model=None: nlu)
     return nlu
 
 

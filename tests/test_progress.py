@@ -92,7 +92,7 @@ def test_a_terminal_gets_a_bar_that_goes_away():
 
 
 def _eval(data_dir, monkeypatch, capsys, *extra):
-    monkeypatch.setattr("dialog_agent.nlu.loading.load_nlu", lambda model=None, encoder_precision=None: BatchedNLU())
+    monkeypatch.setattr("dialog_agent.nlu.loading.load_nlu", lambda model=None: BatchedNLU())
     assert main(["eval", "--data", str(data_dir), "--json", "--threads", "1", *extra]) == 0
     return capsys.readouterr()
 

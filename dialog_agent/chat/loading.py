@@ -1,6 +1,6 @@
 """What the chat shows while the NLU model loads in the background (issue 13 item 9).
 
-The model (torch + weights) takes seconds to load on a busy CPU. The chat starts it in a
+The model (its weights; torch too for the scratch model) takes seconds to load on a busy CPU. The chat starts it in a
 thread (`LazyNLU`) and lets the user read the scene and type meanwhile; this module makes
 that visible: a line at the start, a prompt that says the model is still loading, a note
 once it is ready, and, when the first request has to wait, a message that counts the

@@ -6,8 +6,8 @@ Pointing is simulated: `/point 2 5` tells the scene provider that the user now p
 objects 2 and 5, at the current time, and the manager decides whether that answers a
 question (within the pointing window) or just updates what it sees.
 
-The NLU may still be loading when the session starts (torch is slow to import): it is given
-as a `LazyNLU`, and the first utterance waits for it.
+The NLU may still be loading when the session starts (a second or more; seconds where a
+model runs on torch): it is given as a `LazyNLU`, and the first utterance waits for it.
 """
 from __future__ import annotations
 
@@ -36,8 +36,8 @@ def chat_sentence(key: str, **fields: Any) -> str:
 class LazyNLU:
     """An NLU built in a background thread; `predict` waits until it is there.
 
-    Why: loading the model imports torch (seconds), and the user should see the scene and
-    type the first request meanwhile."""
+    Why: loading the model takes a second or more (its weights; torch too for the scratch
+    model), and the user should see the scene and type the first request meanwhile."""
 
     def __init__(self, build: Callable[[], Any], description: str) -> None:
         self.description = description

@@ -116,14 +116,13 @@ def _build_and_predict(directory: Path, encoder) -> None:  # noqa: ANN001 (a Min
 
 def fuzz_minilm_dirs(count: int, seed: int = 0, build_every: int = 25) -> FuzzTally:
     """The embedded MiniLM directory, mutated (see the module doc)."""
-    import torch
-
     from dialog_agent.nlu.errors import CheckpointError
     from dialog_agent.nlu.minilm.encoder import MiniLmEncoder
     from dialog_agent.nlu.minilm.files import read_checked
+    from dialog_agent.nlu.threads import set_threads
     from dialog_agent.paths import nlu_model_dir
 
-    torch.set_num_threads(1)
+    set_threads(1)
     rng = random.Random(seed)
     source = nlu_model_dir("minilm")
     originals = {name: (source / name).read_bytes() for name in FILES}
