@@ -84,6 +84,8 @@ def test_bench_prints_the_table_for_either_kind_of_model(model_dir, monkeypatch,
     # each baseline's ratio is against ours timed between that baseline's beam-4 runs
     for name in ("t5-small", "t5-large", "t5-large full"):
         assert result[name]["ours_beam4_p95_beside"] > 0
+        assert 0 < result[name]["ours_beam4_p95_cpu_beside"] and 0 < result[name]["4"]["p95_cpu"]
+    assert "[CPU time: " in printed  # the ratio of the work, next to the wall-clock one
     for numbers in result.values():
         assert 0 < numbers["4"]["p50"] <= numbers["4"]["p95"] and numbers["4"]["throughput"] > 0
     assert result["t5-small"]["params"] < result["t5-large"]["params"]

@@ -79,6 +79,14 @@ def _time(fn) -> float:
     return time.perf_counter() - started
 
 
+def _timed(fn) -> tuple[float, float]:
+    """Wall-clock and CPU seconds of `fn()`. At one thread both models compute in the calling
+    thread, so its CPU time is their work without the waits a shared machine adds."""
+    started, cpu = time.perf_counter(), time.thread_time()
+    fn()
+    return time.perf_counter() - started, time.thread_time() - cpu
+
+
 def bench_embedded(nlu, sources: list[str], repeats: int) -> tuple[dict, list[NluPrediction]]:
     """Latency per utterance (greedy, beam 4) and batch throughput of the real pipeline,
     and its beam-4 predictions."""
@@ -135,15 +143,17 @@ def bench_baseline(arch: dict, input_lengths: list[int], output_lengths: list[in
 
     for beams in (1, 4):
         run(cases[:1], beams)  # warm-up
-        times = []
+        times, cpu = [], []
         for case in cases:
-            times.append(_time(lambda c=case: run([c], beams)))
+            wall, used = _timed(lambda c=case: run([c], beams))
+            times.append(wall)
+            cpu.append(used)
             if between is not None and beams == 4:
                 between()
         batch = (cases * ((batch_rows // len(cases)) + 1))[:batch_rows]
         batch_time = _time(lambda: run(batch, beams))
         result[beams] = {"p50": _percentile(times, 0.5), "p95": _percentile(times, 0.95),
-                         "throughput": len(batch) / batch_time}
+                         "p95_cpu": _percentile(cpu, 0.95), "throughput": len(batch) / batch_time}
     del model
     return result
 
@@ -173,15 +183,17 @@ def _load(model: str | None):
         raise BenchError(str(error)) from None
 
 
-def _baselines(args, nlu, lengths: tuple[list[int], list[int], list[int]], console) -> tuple[list, dict[str, float]]:
-    """The t5 architectures' rows, and ours' beam-4 p95 timed beside each of them."""
+def _baselines(args, nlu, lengths: tuple[list[int], list[int], list[int]],
+               console) -> tuple[list, dict[str, float], dict[str, float]]:
+    """The t5 architectures' rows, and ours' beam-4 p95 timed beside each of them (wall
+    clock, and CPU time)."""
     in_lengths, out_lengths, target_lengths = lengths
     rows = []
-    beside: dict[str, list[float]] = {}  # ours' beam-4 times taken between a baseline's runs
+    beside: dict[str, list[tuple[float, float]]] = {}  # ours' beam-4 times taken between a baseline's runs
 
     def timer(name: str) -> Callable[[], None]:
         beside[name] = []
-        return lambda: beside[name].extend(_time(lambda s=s: nlu.predict_detailed([s], num_beams=4))
+        return lambda: beside[name].extend(_timed(lambda s=s: nlu.predict_detailed([s], num_beams=4))
                                            for s in SOURCES)
 
     small = bench_baseline(T5_SMALL, in_lengths, out_lengths, 6 if args.quick else len(SOURCES), 16,
@@ -196,7 +208,8 @@ def _baselines(args, nlu, lengths: tuple[list[int], list[int], list[int]], conso
                               between=timer("t5-large full"))
         rows.append(("t5-large full", full["params"], full))
         console.print("t5-large done")
-    return rows, {name: _percentile(times, 0.95) for name, times in beside.items()}
+    return rows, {name: _percentile([wall for wall, _ in times], 0.95) for name, times in beside.items()}, \
+        {name: _percentile([cpu for _, cpu in times], 0.95) for name, times in beside.items()}
 
 
 def _latency_table(rows: list, ours: dict, ours_beside: dict[str, float]):
@@ -218,7 +231,8 @@ def _latency_table(rows: list, ours: dict, ours_beside: dict[str, float]):
     return table
 
 
-def _verdict(rows: list, ours: dict, ours_beside: dict[str, float], with_large: bool) -> str:
+def _verdict(rows: list, ours: dict, ours_beside: dict[str, float], with_large: bool,
+             ours_cpu: dict[str, float] | None = None) -> str:
     target_ok = ours[4]["p95"] <= 0.030
     verdict = f"beam-4 p95 {ours[4]['p95'] * 1e3:.1f} ms ({'meets' if target_ok else 'misses'} <= 30 ms)"
     if with_large:
@@ -226,10 +240,14 @@ def _verdict(rows: list, ours: dict, ours_beside: dict[str, float], with_large: 
             ratio = numbers[4]["p95"] / ours_beside[name]
             verdict += (f"; {ratio:.0f}x faster than {name} at beam-4 p95 (ours {ours_beside[name] * 1e3:.1f} ms "
                         f"beside it; {'meets' if ratio >= TARGET_RATIO else 'misses'} >= {TARGET_RATIO}x)")
+            if ours_cpu and name in ours_cpu and "p95_cpu" in numbers[4]:
+                verdict += (f" [CPU time: {numbers[4]['p95_cpu'] / ours_cpu[name]:.0f}x, ours "
+                            f"{ours_cpu[name] * 1e3:.1f} ms]")
     return verdict
 
 
-def _write_json(path: str, rows: list, ours_beside: dict[str, float], cold=None) -> None:
+def _write_json(path: str, rows: list, ours_beside: dict[str, float], cold=None,
+                ours_cpu: dict[str, float] | None = None) -> None:
     import json
     from dataclasses import asdict
 
@@ -237,6 +255,8 @@ def _write_json(path: str, rows: list, ours_beside: dict[str, float], cold=None)
               for name, count, numbers in rows}
     for name, p95 in ours_beside.items():
         report[name]["ours_beam4_p95_beside"] = p95
+        if ours_cpu and name in ours_cpu:
+            report[name]["ours_beam4_p95_cpu_beside"] = ours_cpu[name]
     if cold is not None:
         report["cold_start"] = {**asdict(cold), "ratio": cold.ratio}
     Path(path).write_text(json.dumps(report, indent=2))
@@ -268,7 +288,7 @@ def run(args) -> int:
                   f"output tokens mean {statistics.mean(own_out):.1f}; T5 baselines: input "
                   f"{statistics.mean(lengths[0]):.1f}, output {statistics.mean(lengths[1]):.1f}, "
                   f"full target {statistics.mean(lengths[2]):.1f}")
-    baseline_rows, ours_beside = _baselines(args, nlu, lengths, console)
+    baseline_rows, ours_beside, ours_cpu = _baselines(args, nlu, lengths, console)
     rows = [("ours" if args.model is None else Path(args.model).name, params, ours), *baseline_rows]
     console.print(_latency_table(rows, ours, ours_beside))
     console.print(f"ours: {type(nlu).__name__}.predict_detailed (full pipeline); t5-small / t5-large: "
@@ -276,10 +296,11 @@ def run(args) -> int:
                   "ours chose; 't5-large full': as many output tokens as the final target text has (what the "
                   "model of Constantin et al., trained on full targets, writes); ratio = model / ours, both "
                   "at beam-4 p95, ours timed on all utterances after each of that model's beam-4 runs (the "
-                  "same load of the machine for both)")
-    console.print(_verdict(rows, ours, ours_beside, not args.no_large))
+                  "same load of the machine for both); [CPU time]: the same ratio of the 95th percentiles of "
+                  "CPU time (one thread: the work, without the waits of a shared machine)")
+    console.print(_verdict(rows, ours, ours_beside, not args.no_large, ours_cpu))
     if args.json:
-        _write_json(args.json, rows, ours_beside, cold)
+        _write_json(args.json, rows, ours_beside, cold, ours_cpu)
     return 0
 
 
