@@ -1,28 +1,22 @@
 """How many CPU threads the NLU's arithmetic may use, set without importing torch.
 
-The MiniLM NLU runs on numpy, whose matrix products use the BLAS library numpy loaded
-(OpenBLAS); `threadpoolctl` caps that library's threads at run time, whatever was imported
-first. A model that runs on torch (the scratch T5, CLIP) imports it later: `apply_to_torch`
-gives it the same count then, and `set_threads` sets torch's too when it is already loaded.
-One short sentence decodes fastest on one thread (docs/nlu.md §5).
+The MiniLM NLU runs on ONNX Runtime, whose sessions take their intra-op thread count when
+they are made (`minilm/onnx_graph.session` reads `chosen_threads`). A model that runs on
+torch (the scratch T5, CLIP) imports it later: `apply_to_torch` gives it the same count
+then, and `set_threads` sets torch's too when it is already loaded. One short sentence
+decodes fastest on one thread (docs/nlu.md §5).
 """
 from __future__ import annotations
 
 import sys
 
 _chosen: list[int] = []  # the count last asked for (empty: the libraries' own defaults)
-_limits: list = []  # the threadpoolctl limiter, kept so the limit holds for the process
 
 
 def set_threads(count: int) -> None:
-    """Use at most `count` (>= 1) threads for the NLU's BLAS calls, and for torch's when it is
-    (or, through `apply_to_torch`, once it gets) imported."""
-    import numpy  # noqa: F401 (loads the BLAS library the limit applies to)
-    from threadpoolctl import threadpool_limits
-
-    count = max(1, int(count))
-    _chosen[:] = [count]
-    _limits[:] = [threadpool_limits(limits=count, user_api="blas")]
+    """Use at most `count` (>= 1) threads for the NLU sessions made from now on, and for
+    torch's when it is (or, through `apply_to_torch`, once it gets) imported."""
+    _chosen[:] = [max(1, int(count))]
     if "torch" in sys.modules:
         apply_to_torch()
 
@@ -33,7 +27,7 @@ def chosen_threads() -> int | None:
 
 
 def apply_to_torch() -> None:
-    """Give torch the count `set_threads` chose (nothing when none was chosen)."""
+    """Give torch the count `set_threads` chose (nothing when none was)."""
     if _chosen:
         import torch
 

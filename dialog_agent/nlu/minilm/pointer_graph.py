@@ -74,3 +74,50 @@ def step_model(runtime) -> bytes:  # noqa: ANN001 (a PointerRuntime: its weights
     outputs = [proto.value_info("logp", proto.FLOAT, ["rows", "w"])]
     outputs += [proto.value_info(f"cache_out{i}", proto.FLOAT, ["rows", 2, heads, "p1", dk]) for i in range(blocks)]
     return proto.serialize(g.nodes, g.initializers, inputs, outputs)
+
+
+def _dense(g: Graph, x: str, weight: tuple[np.ndarray, np.ndarray]) -> str:
+    """x @ W + b for (N, L, in) x and an (in, out) W."""
+    return g.op("Add", g.op("MatMul", x, g.const(weight[0])), g.const(weight[1]))
+
+
+def _heads(g: Graph, x: str, perm: list[int]) -> str:
+    """(N, L, d) -> (N, heads, L, dk) (perm [0, 2, 1, 3]) or its keys' transpose ([0, 2, 3, 1])."""
+    return g.op("Transpose", g.op("Reshape", x, "heads_shape"), perm=perm)
+
+
+def memory_model(runtime) -> bytes:  # noqa: ANN001 (a PointerRuntime: its weights and shape)
+    """The serialized ONNX model of the decoder's memory over a batch, once per request.
+    Inputs `features` (N, L, width), `bias` (N, 1, 1, L), `heads_shape` [N, L, heads, dk],
+    `flat_shape` [N, L, d]; outputs `copy` (N, L, d), `keys` (N, d, L) (scaled) and per block
+    `mk{i}` (N, heads, dk, L), `mv{i}` (N, heads, L, dk), as `step_model` reads them."""
+    g = Graph()
+    d, eps = runtime.config.d_model, runtime.eps
+    x = g.layer_norm(_dense(g, "features", runtime.in_proj), *runtime.in_norm, eps)
+    scale = g.const(np.array(1.0 / math.sqrt(d // runtime.heads), FLOAT))
+    for w in runtime.adapter:
+        h = g.layer_norm(x, *w["norm1"], eps)
+        q, k, v = g.ops("Split", _dense(g, h, w["qkv"]), outputs=3, axis=-1)
+        scores = g.op("Add", g.op("Mul", g.op("MatMul", _heads(g, q, [0, 2, 1, 3]), _heads(g, k, [0, 2, 3, 1])),
+                                  scale), "bias")
+        attended = g.op("MatMul", g.op("Softmax", scores, axis=-1), _heads(g, v, [0, 2, 1, 3]))
+        attended = g.op("Reshape", g.op("Transpose", attended, perm=[0, 2, 1, 3]), "flat_shape")
+        x = g.op("Add", x, _dense(g, attended, w["out"]))
+        x = g.op("Add", x, _dense(g, g.gelu(_dense(g, g.layer_norm(x, *w["norm3"], eps), w["ff1"])), w["ff2"]))
+    memory = g.layer_norm(x, *runtime.memory_norm, eps)
+    g.op("Identity", _dense(g, memory, runtime.copy_embed), output="copy")
+    keys = g.op("Mul", _dense(g, memory, runtime.pointer_k), g.const(np.array(1.0 / math.sqrt(d), FLOAT)))
+    g.op("Transpose", keys, output="keys", perm=[0, 2, 1])
+    for i, w in enumerate(runtime.blocks):
+        k, v = g.ops("Split", _dense(g, memory, w["cross_kv"]), outputs=2, axis=-1)
+        g.op("Identity", _heads(g, k, [0, 2, 3, 1]), output=f"mk{i}")
+        g.op("Identity", _heads(g, v, [0, 2, 1, 3]), output=f"mv{i}")
+    dk = d // runtime.heads
+    inputs = [proto.value_info("features", proto.FLOAT, ["n", "l", runtime.config.feature_width]),
+              proto.value_info("bias", proto.FLOAT, ["n", 1, 1, "l"]),
+              proto.value_info("heads_shape", proto.INT64, [4]), proto.value_info("flat_shape", proto.INT64, [3])]
+    outputs = [proto.value_info("copy", proto.FLOAT, ["n", "l", d]), proto.value_info("keys", proto.FLOAT, ["n", d, "l"])]
+    for i in range(len(runtime.blocks)):
+        outputs += [proto.value_info(f"mk{i}", proto.FLOAT, ["n", runtime.heads, dk, "l"]),
+                    proto.value_info(f"mv{i}", proto.FLOAT, ["n", runtime.heads, "l", dk])]
+    return proto.serialize(g.nodes, g.initializers, inputs, outputs)

@@ -1,9 +1,10 @@
-"""The pointer decoder at run time, without torch: its memory over the encoder features in
-numpy (once per request), then one step per output token for all beam hypotheses of a
-batch at once, run by ONNX Runtime (`pointer_graph.py`).
+"""The pointer decoder at run time, without torch: its memory over the encoder features
+once per request, then one step per output token for all beam hypotheses of a batch at
+once, both run by ONNX Runtime (`pointer_graph.py`); numpy holds the weights and does the
+embedding lookups and masks.
 
 The same arithmetic as `pointer.PointerDecoder` (torch, used to train it) in eval mode:
-`tests/test_nlu_numpy.py` checks each step's log-probabilities against the torch decoder's
+`tests/test_nlu_engine.py` checks each step's log-probabilities against the torch decoder's
 teacher-forced ones to 1e-5. What differs is the bookkeeping, chosen for a few rows per
 step: the memory is kept once per source (not copied per beam), the beams of a source
 attend to it in one matrix product, and the self-attention keys and values of all earlier
@@ -15,7 +16,7 @@ import math
 
 import numpy as np
 
-from dialog_agent.nlu.minilm.ops import FLOAT, attention, gelu, key_bias, layer_norm
+from dialog_agent.nlu.minilm.ops import FLOAT, key_bias
 from dialog_agent.nlu.minilm.pointer_config import PointerConfig, decoder_shapes
 
 _LINEARS = ("qkv", "out", "cross_q", "cross_kv", "cross_out", "ff1", "ff2")
@@ -56,39 +57,22 @@ class PointerRuntime:
         self.fixed_head = _linear(state, "fixed_head")
         self.pointer_q = _linear(state, "pointer_q")
         self.pointer_k = _linear(state, "pointer_k")
-        self._step = None
+        self._sessions: dict[str, object] = {}
         self._outputs = ["logp"] + [f"cache_out{i}" for i in range(config.decoder_layers)]
-
-    def _split(self, x: np.ndarray) -> np.ndarray:
-        """(N, L, d) -> (N, heads, L, d / heads)."""
-        n, length, d = x.shape
-        return x.reshape(n, length, self.heads, d // self.heads).transpose(0, 2, 1, 3)
 
     def encode(self, features: np.ndarray, mask: np.ndarray, copyable: np.ndarray | None = None) -> dict:
         """features (N, L, width), mask (N, L) bool (True = a piece) -> the decoder's memory, once
         per source. `copyable` (N, L) bool marks the pieces a copy may point at (default: `mask`)."""
         n, length, _ = features.shape
-        d = self.config.d_model
-        x = layer_norm(np.asarray(features, dtype=FLOAT) @ self.in_proj[0] + self.in_proj[1], *self.in_norm, self.eps)
+        d, heads = self.config.d_model, self.heads
         bias = key_bias(mask)
-        for w in self.adapter:
-            h = layer_norm(x, *w["norm1"], self.eps)
-            q, k, v = np.split(h @ w["qkv"][0] + w["qkv"][1], 3, axis=-1)
-            attn = attention(self._split(q), self._split(k), self._split(v), bias)
-            x = x + (attn.transpose(0, 2, 1, 3).reshape(n, length, d) @ w["out"][0] + w["out"][1])
-            h = layer_norm(x, *w["norm3"], self.eps)
-            x = x + (gelu(h @ w["ff1"][0] + w["ff1"][1]) @ w["ff2"][0] + w["ff2"][1])
-        memory = layer_norm(x, *self.memory_norm, self.eps)
-        kv = []  # the cross-attention keys and values of each block over the memory
-        for w in self.blocks:
-            k, v = np.split(memory @ w["cross_kv"][0] + w["cross_kv"][1], 2, axis=-1)
-            kv.append((self._split(k), self._split(v)))
-        pointer_keys = memory @ self.pointer_k[0] + self.pointer_k[1]
-        state = {"bias": bias, "copy": memory @ self.copy_embed[0] + self.copy_embed[1],
-                 "keys": np.ascontiguousarray(pointer_keys.transpose(0, 2, 1)) * FLOAT(1.0 / math.sqrt(d)),
-                 "pointer_bias": key_bias(mask if copyable is None else copyable)[:, 0]}
-        for i, (k, v) in enumerate(kv):
-            state[f"mk{i}"], state[f"mv{i}"] = np.ascontiguousarray(k.transpose(0, 1, 3, 2)), v
+        feeds = {"features": np.asarray(features, dtype=FLOAT), "bias": bias,
+                 "heads_shape": np.array([n, length, heads, d // heads], np.int64),
+                 "flat_shape": np.array([n, length, d], np.int64)}
+        names = ["copy", "keys"] + [f"m{kind}{i}" for i in range(len(self.blocks)) for kind in "kv"]
+        state = dict(zip(names, self._session("memory").run(names, feeds)))
+        state["bias"] = bias
+        state["pointer_bias"] = key_bias(mask if copyable is None else copyable)[:, 0]
         return state
 
     def _embed(self, tokens: np.ndarray, position: int, state: dict, beams: int) -> np.ndarray:
@@ -116,16 +100,18 @@ class PointerRuntime:
         for i, cache in enumerate(caches):
             feeds[f"cache{i}"] = cache[0] if cache else np.zeros((rows, 2, heads, 0, d // heads), FLOAT)
             feeds[f"mk{i}"], feeds[f"mv{i}"] = state[f"mk{i}"], state[f"mv{i}"]
-        logp, *grown = self._session().run(self._outputs, feeds)
+        logp, *grown = self._session("step").run(self._outputs, feeds)
         for cache, keys in zip(caches, grown):
             cache[:] = [keys]
         return logp
 
-    def _session(self):
-        """The step's ONNX Runtime session, made at the first step (it packs the weights)."""
-        if self._step is None:
+    def _session(self, which: str = "step"):
+        """The ONNX Runtime session of the memory or of a step, made at first use (it packs
+        the weights)."""
+        if which not in self._sessions:
+            from dialog_agent.nlu.minilm import pointer_graph
             from dialog_agent.nlu.minilm.onnx_graph import session
-            from dialog_agent.nlu.minilm.pointer_graph import step_model
 
-            self._step = session(step_model(self))
-        return self._step
+            build = pointer_graph.memory_model if which == "memory" else pointer_graph.step_model
+            self._sessions[which] = session(build(self))
+        return self._sessions[which]
