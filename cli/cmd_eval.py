@@ -9,7 +9,6 @@ from cli.domain_option import add_domain_option, load_domain_option, model_label
 from cli.errors import CliError
 from cli.progress import Progress, add_progress_option, status, wanted
 from dialog_agent.flag_ranges import BEAMS, count, threads
-from dialog_agent.nlu.precision import add_precision_flag
 from dialog_agent.paths import MODEL_HELP
 
 
@@ -32,11 +31,10 @@ def register(subparsers) -> None:
     parser.add_argument("--limit", type=count(), default=None, help="evaluate the first N samples only")
     parser.add_argument("--json", action="store_true", help="print the metrics as JSON")
     parser.add_argument("--json-out", default=None, help="also write the metrics as JSON to this file")
-    parser.add_argument("--threads", type=threads(), default=2, help="torch CPU threads")
+    parser.add_argument("--threads", type=threads(), default=2, help="CPU threads of the NLU's arithmetic")
     parser.add_argument("--no-fit-checks", action="store_true",
                         help="take the best hypothesis that parses, without the fit re-ranking and "
                         "whole-phrase mending (dialog_agent/nlu/consistency.py): to measure what they add")
-    add_precision_flag(parser)
     add_progress_option(parser)
     parser.set_defaults(func=run)
 
@@ -46,7 +44,6 @@ def run(args) -> int:
         raise CliError("--beams must be at least 1")
     if args.limit is not None and args.limit < 1:
         raise CliError("--limit must be at least 1")
-    import torch
     from rich.console import Console
 
     from dialog_agent.nlu.errors import CheckpointError
@@ -55,7 +52,9 @@ def run(args) -> int:
     from training.eval_data import load_eval_set
     from training.evaluate import evaluate, report_table
 
-    torch.set_num_threads(args.threads)
+    from dialog_agent.nlu.threads import set_threads
+
+    set_threads(args.threads)
     show = wanted(args.progress)
     bar: Progress | None = None
 
@@ -67,7 +66,7 @@ def run(args) -> int:
 
     try:
         with status(f"loading the NLU model ({model_label(args.model, args.domain)})...", show):
-            nlu = load_nlu(args.model, args.encoder_precision, domain=load_domain_option(args.domain)
+            nlu = load_nlu(args.model, domain=load_domain_option(args.domain)
                            if args.domain is not None else None)
         data = load_eval_set(args.data, source=args.source, target=args.target, split=args.split,
                              limit=args.limit)

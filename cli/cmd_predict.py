@@ -12,7 +12,6 @@ import sys
 from cli.domain_option import add_domain_option, load_domain_option
 from cli.errors import CliError
 from dialog_agent.flag_ranges import BEAMS, threads
-from dialog_agent.nlu.precision import add_precision_flag
 from dialog_agent.nlu_io import MAX_SOURCE_CHARS, excerpt
 from dialog_agent.paths import MODEL_HELP
 
@@ -27,8 +26,7 @@ def register(subparsers) -> None:
     parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
     add_domain_option(parser, default_help="the model's own")
     parser.add_argument("--beams", type=BEAMS, default=4, help="beam size (1 = greedy)")
-    parser.add_argument("--threads", type=threads(), default=2, help="torch CPU threads")
-    add_precision_flag(parser)
+    parser.add_argument("--threads", type=threads(), default=2, help="CPU threads of the NLU's arithmetic")
     parser.set_defaults(func=run)
 
 
@@ -77,14 +75,13 @@ def _decode(line: bytes) -> str:
 def run(args) -> int:
     if args.beams < 1:
         raise CliError("--beams must be at least 1")
-    import torch
-
     from dialog_agent.nlu.errors import CheckpointError
     from dialog_agent.nlu.loading import load_nlu
+    from dialog_agent.nlu.threads import set_threads
 
-    torch.set_num_threads(args.threads)
+    set_threads(args.threads)
     try:
-        nlu = load_nlu(args.model, args.encoder_precision, domain=load_domain_option(args.domain)
+        nlu = load_nlu(args.model, domain=load_domain_option(args.domain)
                        if args.domain is not None else None)
     except CheckpointError as error:
         raise CliError(str(error)) from None

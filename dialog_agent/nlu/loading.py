@@ -13,15 +13,15 @@ if TYPE_CHECKING:
     from dialog_agent.domains import Domain
 
 
-def load_nlu(model_dir: str | Path | None = None, encoder_precision: str | None = None,
+def load_nlu(model_dir: str | Path | None = None,
              domain: "Domain | str | Path | None" = None) -> RankedNLU:
     """Load a model directory, or an embedded model by name (None: the default, see
     `paths.DEFAULT_MODEL`, or the model of `domain`). Raises CheckpointError.
 
     A card of kind `dialog-agent-minilm-nlu` loads as a `MiniLmNLU` (frozen MiniLM encoder +
-    pointer decoder), anything else as a `T5NLU` checkpoint; both have the same interface.
-    `encoder_precision` (`fp32`/`int8`, None: the card's or the default) is the MiniLM
-    encoder's; a T5 model has no such choice (CheckpointError when one is asked for).
+    pointer decoder, run by ONNX Runtime and numpy: no torch is imported), anything else as a
+    `T5NLU` checkpoint (torch, imported here, its threads those `threads.set_threads` chose);
+    both have the same interface.
 
     The NLU comes back with its domain (`nlu.domain`): the one the directory carries, or
     `domain` when one is given (it must have the model's verbs)."""
@@ -36,7 +36,7 @@ def load_nlu(model_dir: str | Path | None = None, encoder_precision: str | None 
     try:
         if chosen is not None:  # before the weights are read: a wrong pair fails at once
             check_fits(chosen, _card_of(directory), directory)
-        nlu = _load_kind(directory, encoder_precision)
+        nlu = _load_kind(directory)
         nlu.domain = chosen if chosen is not None else model_domain(directory, nlu.card)
     except DomainError as error:
         raise CheckpointError(str(error)) from None
@@ -86,16 +86,15 @@ def domain_model(domain: "Domain") -> str | Path:
     return folder
 
 
-def _load_kind(directory: Path, encoder_precision: str | None) -> RankedNLU:
+def _load_kind(directory: Path) -> RankedNLU:
     from dialog_agent.nlu.minilm.files import is_minilm_dir
 
     if is_minilm_dir(directory):
         from dialog_agent.nlu.minilm.files import load_minilm_nlu
 
-        return load_minilm_nlu(directory, precision=encoder_precision)
-    if encoder_precision is not None:
-        raise CheckpointError(f"{directory}: a T5 model has no encoder precision to choose "
-                              "(--encoder-precision is for MiniLM models)")
+        return load_minilm_nlu(directory)
     from dialog_agent.nlu.t5.model import load_t5_nlu
+    from dialog_agent.nlu.threads import apply_to_torch
 
+    apply_to_torch()
     return load_t5_nlu(directory)
