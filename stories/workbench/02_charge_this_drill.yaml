@@ -1,0 +1,11 @@
+name: "\"charge this\" pointing at the drill"
+description: >
+  The second done-when dialog: one candidate and a generic reference ground the call on the
+  drill, a skill the kitchen does not have.
+scene: ../../dialog_agent/domains/workbench/scenes/two_screwdrivers.json
+turns:
+  - point: [3]
+  - user: "charge this"
+    expect_call: "charge #drill"
+    expect_grounded: 3
+    expect_state: resolved

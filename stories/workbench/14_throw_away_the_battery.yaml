@@ -1,0 +1,10 @@
+name: throw away the pointed battery
+description: >
+  "throw this away" with one candidate: a generic reference grounds the one battery.
+scene: ../../dialog_agent/domains/workbench/scenes/charging_corner.json
+turns:
+  - point: [1]
+  - user: "throw this away, it's dead"
+    expect_call: "throw #battery"
+    expect_grounded: 1
+    expect_state: resolved
