@@ -87,4 +87,6 @@ places: [bench, workbench, shelf, top shelf, bottom shelf, drawer, top drawer, b
 activities:
   train: activities_train.txt
   validation: activities_validation.txt
+# Words that point at a tool without naming which ("hand me that tool"): no hint.
+generic: [tool, tools, power tool, hand tool, part, parts, supply, supplies]
 responses: {}
