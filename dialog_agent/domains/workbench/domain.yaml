@@ -24,7 +24,7 @@ skills:
     say: [measure, get the length of, check the length of, take the measurements of]
     second: []
   find:
-    say: [find, look for, search for, locate, track down]
+    say: [find, look for, search for, locate, track down, "where is {x}", "where are {x}"]
     second: []
   throw:
     say: [throw away, bin, discard, get rid of, chuck out, throw out, toss out, dump]
