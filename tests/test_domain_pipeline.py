@@ -1,0 +1,84 @@
+"""A user's own domain, end to end, the way docs/domains.md walks it: a domain file ->
+`data generate --domain` -> `train` (the model directory carries its domain) -> a story on
+that domain passes with `test --model DIR`, and `predict` speaks the domain's verbs.
+
+This checks the pipeline, not the accuracy: the domain is tiny (tests/data/tiny_domain),
+the encoder a tiny random BERT laid out like the MiniLM wheel (tests/minilm_tiny.py) and the
+training budget a few hundred steps, so the whole path runs in seconds in CI.
+"""
+from __future__ import annotations
+
+import io
+import json
+from pathlib import Path
+
+import pytest
+
+from dialog_agent.nlu.minilm import encoder as minilm
+from dialog_agent.nlu.minilm.encoder import EncoderFiles, file_sha256
+from tests.minilm_tiny import write_tiny_encoder
+
+TINY_DOMAIN = Path(__file__).resolve().parent / "data" / "tiny_domain"
+
+SCENE = {
+    "objects": [
+        {"id": 1, "label": "lamp", "bbox": [60, 200, 200, 380], "attributes": {"colour": "yellow"}},
+        {"id": 2, "label": "phone", "bbox": [260, 300, 330, 380], "attributes": {"colour": "black"}},
+        {"id": 3, "label": "phone", "bbox": [400, 300, 470, 380], "attributes": {"colour": "white"}},
+    ],
+    "width": 640,
+    "height": 480,
+}
+
+STORY = """\
+name: the tiny domain's own skill and its own question
+scene: desk.json
+turns:
+  - point: [1]
+  - user: "charge this"
+    expect_call: "charge #lamp"
+    expect_grounded: 1
+    expect_state: resolved
+  - point: [2, 3]
+  - user: "bring me that"
+    expect: "Which of the phones do you mean?"
+    expect_state: awaiting_clarification
+  - user: "the white one"
+    expect_call: "carry #phone"
+    expect_grounded: 3
+"""
+
+
+@pytest.fixture(scope="module")
+def tiny_encoder_files(tmp_path_factory) -> EncoderFiles:
+    directory = write_tiny_encoder(tmp_path_factory.mktemp("encoder"))
+    return EncoderFiles(directory, file_sha256(directory / "model.safetensors"))
+
+
+def test_a_tiny_domain_goes_from_its_file_to_a_passing_story(tmp_path, tiny_encoder_files, monkeypatch, capsys):
+    from cli.main import main
+
+    monkeypatch.setattr(minilm, "package_files", lambda: tiny_encoder_files)
+    data, model = tmp_path / "data", tmp_path / "model"
+    assert main(["data", "generate", "--domain", str(TINY_DOMAIN), "--out", str(data), "--size", "600",
+                 "--val-size", "40", "--seed", "0", "--no-hf"]) == 0
+    assert main([
+        "train", "--kind", "minilm", "--data", str(data), "--out", str(model),
+        "--cache-dir", str(tmp_path / "cache"), "--max-steps", "300", "--eval-every", "300",
+        "--batch-size", "32", "--d-model", "32", "--d-ff", "64", "--heads", "2", "--warmup-steps", "10",
+        "--dropout", "0", "--lr", "3e-3", "--feature-layers", "1,2", "--no-progress"]) == 0
+    card = json.loads((model / "model_card.json").read_text(encoding="utf-8"))
+    assert (model / "domain.yaml").is_file()  # the model directory carries its domain
+    assert card["domain"]["name"] == "tiny"
+
+    stories = tmp_path / "stories"
+    stories.mkdir()
+    (stories / "desk.json").write_text(json.dumps(SCENE), encoding="utf-8")
+    (stories / "desk_story.yaml").write_text(STORY, encoding="utf-8")
+    capsys.readouterr()
+    assert main(["test", str(stories / "desk_story.yaml"), "--model", str(model)]) == 0, capsys.readouterr().out
+
+    monkeypatch.setattr("sys.stdin", io.StringIO("yes | lamp | charge this\nno |  | recycle the crate\n"))
+    capsys.readouterr()
+    assert main(["predict", "--model", str(model)]) == 0
+    assert capsys.readouterr().out.splitlines()[:2] == ["charge #lamp", "recycle crate"]
