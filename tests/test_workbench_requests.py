@@ -26,7 +26,7 @@ def test_each_target_is_what_the_workbench_decision_renders():
     for number, record in enumerate(_records(), start=1):
         source = parse_source(record["source"])
         meaning = parse_meaning(record["meaning"], verbs=domain.verbs)
-        decision = decide(source.pointing, source.labels, meaning, domain.lexicon.resolve_hint)
+        decision = decide(source.pointing, source.labels, meaning, domain.lexicon.resolve_hint, domain=domain)
         assert record["target"] == decision.text, f"line {number}: {record}"
         assert record["template"] == decision.response_key, f"line {number}: {record}"
 

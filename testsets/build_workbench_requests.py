@@ -28,7 +28,7 @@ def build_record(domain: Domain, source_text: str, meaning_text: str, note: str 
     """One JSONL record, its target decided with the domain's labels and words."""
     source = parse_source(source_text)
     meaning = parse_meaning(meaning_text, verbs=domain.verbs)
-    decision = decide(source.pointing, source.labels, meaning, domain.lexicon.resolve_hint)
+    decision = decide(source.pointing, source.labels, meaning, domain.lexicon.resolve_hint, domain=domain)
     parse_target(decision.text, verbs=domain.verbs, responses=domain.response_templates())
     record = {
         "source": source.format(),
