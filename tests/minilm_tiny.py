@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Iterable
 
 from tests.nlu_tiny_data import tiny_samples
 
@@ -22,8 +23,10 @@ def _words() -> list[str]:
     return sorted(words | {"yes", "no"})
 
 
-def write_tiny_encoder(directory: Path, hidden: int = 32) -> Path:
-    """DIR/{config.json, model.safetensors, tokenizer.json}; returns DIR."""
+def write_tiny_encoder(directory: Path, hidden: int = 32, words: Iterable[str] = (),
+                       max_positions: int = 64) -> Path:
+    """DIR/{config.json, model.safetensors, tokenizer.json}; returns DIR. `words`: more whole
+    words for the vocabulary (another domain's dataset), beside the tiny set's."""
     import torch
     from safetensors.torch import save_file
     from tokenizers import Tokenizer, models, normalizers, pre_tokenizers, processors
@@ -31,7 +34,7 @@ def write_tiny_encoder(directory: Path, hidden: int = 32) -> Path:
 
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
-    vocab = ["[PAD]", "[UNK]", "[CLS]", "[SEP]", "[MASK]"] + _words() + [f"##{c}" for c in "abcdefghijklmnopqrstuvwxyz"]
+    vocab = ["[PAD]", "[UNK]", "[CLS]", "[SEP]", "[MASK]"] + sorted(set(_words()) | set(words)) + [f"##{c}" for c in "abcdefghijklmnopqrstuvwxyz"]
     vocab += list("abcdefghijklmnopqrstuvwxyz?,.'!")
     ids = {piece: i for i, piece in enumerate(dict.fromkeys(vocab))}
     tokenizer = Tokenizer(models.WordPiece(ids, unk_token="[UNK]"))
@@ -43,7 +46,7 @@ def write_tiny_encoder(directory: Path, hidden: int = 32) -> Path:
     )
     tokenizer.save(str(directory / "tokenizer.json"))
     config = BertConfig(vocab_size=len(ids), hidden_size=hidden, num_hidden_layers=2, num_attention_heads=2,
-                        intermediate_size=2 * hidden, max_position_embeddings=64)
+                        intermediate_size=2 * hidden, max_position_embeddings=max_positions)
     torch.manual_seed(0)
     model = BertModel(config, add_pooling_layer=False)
     state = {k: v.contiguous() for k, v in model.state_dict().items()}

@@ -10,9 +10,8 @@ from __future__ import annotations
 
 import io
 import json
+import re
 from pathlib import Path
-
-import pytest
 
 from dialog_agent.nlu.minilm import encoder as minilm
 from dialog_agent.nlu.minilm.encoder import EncoderFiles, file_sha256
@@ -49,26 +48,31 @@ turns:
 """
 
 
-@pytest.fixture(scope="module")
-def tiny_encoder_files(tmp_path_factory) -> EncoderFiles:
-    directory = write_tiny_encoder(tmp_path_factory.mktemp("encoder"))
+def _encoder_for(data: Path, directory: Path) -> EncoderFiles:
+    """The tiny encoder with the dataset's words in its vocabulary, as the pinned wheel."""
+    words: set[str] = set()
+    for name in ("train.jsonl", "validation.jsonl"):
+        for line in (data / name).read_text(encoding="utf-8").splitlines():
+            words.update(re.findall(r"[a-z0-9]+", json.loads(line)["source"].lower()))
+    write_tiny_encoder(directory, words=words, max_positions=128)
     return EncoderFiles(directory, file_sha256(directory / "model.safetensors"))
 
 
-def test_a_tiny_domain_goes_from_its_file_to_a_passing_story(tmp_path, tiny_encoder_files, monkeypatch, capsys):
+def test_a_tiny_domain_goes_from_its_file_to_a_passing_story(tmp_path, monkeypatch, capsys):
     from cli.main import main
 
-    monkeypatch.setattr(minilm, "package_files", lambda: tiny_encoder_files)
     data, model = tmp_path / "data", tmp_path / "model"
     assert main(["data", "generate", "--domain", str(TINY_DOMAIN), "--out", str(data), "--size", "600",
                  "--val-size", "40", "--seed", "0", "--no-hf"]) == 0
+    files = _encoder_for(data, tmp_path / "encoder")
+    monkeypatch.setattr(minilm, "package_files", lambda: files)
     assert main([
-        "train", "--kind", "minilm", "--data", str(data), "--out", str(model),
-        "--cache-dir", str(tmp_path / "cache"), "--max-steps", "300", "--eval-every", "300",
-        "--batch-size", "32", "--d-model", "32", "--d-ff", "64", "--heads", "2", "--warmup-steps", "10",
+        "train", "--kind", "minilm", "--domain", str(TINY_DOMAIN), "--data", str(data), "--out", str(model),
+        "--cache-dir", str(tmp_path / "cache"), "--max-steps", "400", "--eval-every", "400",
+        "--batch-size", "32", "--d-model", "64", "--d-ff", "128", "--heads", "2", "--warmup-steps", "10",
         "--dropout", "0", "--lr", "3e-3", "--feature-layers", "1,2", "--no-progress"]) == 0
     card = json.loads((model / "model_card.json").read_text(encoding="utf-8"))
-    assert (model / "domain.yaml").is_file()  # the model directory carries its domain
+    assert (model / "domain" / "domain.yaml").is_file()  # the model directory carries its domain
     assert card["domain"]["name"] == "tiny"
 
     stories = tmp_path / "stories"
