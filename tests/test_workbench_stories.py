@@ -34,6 +34,7 @@ MEANINGS = {
     "give me the hammer": "carry #hammer",
     "put the pliers in the toolbox": "put #pliers, toolbox",
     "can you pass me the spanner?": "carry #spanner",
+    "please open the drawer": "open drawer",
     "please open the toolbox": "open toolbox",
     "scan that box": "scan #box",
     "charge this battery": "charge #battery",

@@ -3,7 +3,8 @@ description: >
   The done-when dialog of the workbench: the user points at both screwdrivers and names the
   screwdriver, so the hint names more than one candidate. The robot asks which one; "the red
   one" picks the red screwdriver by its pixels.
-scene: ../../dialog_agent/domains/workbench/scenes/two_screwdrivers.json
+domain: workbench
+scene: two_screwdrivers
 turns:
   - point: [1, 2]
   - user: "hand me that screwdriver"

@@ -2,7 +2,8 @@ name: "\"charge this\" pointing at the drill"
 description: >
   The second done-when dialog: one candidate and a generic reference ground the call on the
   drill, a skill the kitchen does not have.
-scene: ../../dialog_agent/domains/workbench/scenes/two_screwdrivers.json
+domain: workbench
+scene: two_screwdrivers
 turns:
   - point: [3]
   - user: "charge this"

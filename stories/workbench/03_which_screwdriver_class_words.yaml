@@ -2,7 +2,8 @@ name: two screwdrivers and "give me that", answered with a colour
 description: >
   No hint and two candidates of one label: "Which screwdriver do you mean?" The answer "the
   yellow one" picks the second screwdriver.
-scene: ../../dialog_agent/domains/workbench/scenes/two_screwdrivers.json
+domain: workbench
+scene: two_screwdrivers
 turns:
   - point: [1, 2]
   - user: "could you give me that?"

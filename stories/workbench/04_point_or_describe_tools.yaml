@@ -2,7 +2,8 @@ name: pliers and a wrench and "pass me that tool", answered with a description
 description: >
   Two different tools and a category word, which is no hint: the robot asks to point or
   describe; "the blue one" picks the pliers.
-scene: ../../dialog_agent/domains/workbench/scenes/bench.json
+domain: workbench
+scene: bench
 turns:
   - point: [2, 3]
   - user: "pass me that tool"

@@ -2,7 +2,8 @@ name: a gesture that hits nothing and a hammer the bench does not hold
 description: >
   The gesture hits no object and the named hammer is nowhere in the scene: "I cannot see
   the hammer. Please point exactly to it."
-scene: ../../dialog_agent/domains/workbench/scenes/bench.json
+domain: workbench
+scene: bench
 turns:
   - point: []
   - user: "hand me the hammer"

@@ -2,7 +2,8 @@ name: cannot see anything, then a gesture at the battery
 description: >
   A gesture at nothing and "charge this": the robot cannot see anything. Pointing at the
   battery 2 s later, inside the pointing window, grounds the original request.
-scene: ../../dialog_agent/domains/workbench/scenes/bench.json
+domain: workbench
+scene: bench
 turns:
   - point: []
   - user: "charge this"

@@ -2,7 +2,8 @@ name: one candidate that is not the named object
 description: >
   The user points at the battery but asks to charge the drill, which the bench does not
   hold: "I cannot see the drill, but I see a battery. Please point exactly to the drill."
-scene: ../../dialog_agent/domains/workbench/scenes/bench.json
+domain: workbench
+scene: bench
 turns:
   - point: [4]
   - user: "charge the drill"

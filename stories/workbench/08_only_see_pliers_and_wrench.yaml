@@ -2,7 +2,8 @@ name: two candidates, none of them the named object
 description: >
   Pliers and a wrench are pointed at but the user wants the hammer: the list says "pliers"
   without an article, a noun that is always plural.
-scene: ../../dialog_agent/domains/workbench/scenes/bench.json
+domain: workbench
+scene: bench
 turns:
   - point: [2, 3]
   - user: "give me the hammer"

@@ -2,7 +2,8 @@ name: put the pointed pliers into the toolbox
 description: >
   A two-argument request: the object is pointed at and named, the container is named. The
   call puts the pliers in the toolbox.
-scene: ../../dialog_agent/domains/workbench/scenes/bench.json
+domain: workbench
+scene: bench
 turns:
   - point: [2]
   - user: "put the pliers in the toolbox"

@@ -2,7 +2,8 @@ name: a synonym grounds the call
 description: >
   "spanner" is what many people call a wrench: the hint names the one wrench among the
   pointed candidates and grounds it without a question.
-scene: ../../dialog_agent/domains/workbench/scenes/bench.json
+domain: workbench
+scene: bench
 turns:
   - point: [2, 3]
   - user: "can you pass me the spanner?"

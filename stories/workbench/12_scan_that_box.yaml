@@ -1,7 +1,8 @@
 name: scan the pointed box
 description: >
   A named object among the pointed candidates: "scan that box" grounds the box.
-scene: ../../dialog_agent/domains/workbench/scenes/bench.json
+domain: workbench
+scene: bench
 turns:
   - point: [4, 5]
   - user: "scan that box"

@@ -2,7 +2,8 @@ name: two batteries, "charge this battery", answered with a colour
 description: >
   Two batteries are pointed at and the battery is named: "I see multiple batteries. Which
   battery do you mean?" (the plural of battery); "the green one" picks the second.
-scene: ../../dialog_agent/domains/workbench/scenes/charging_corner.json
+domain: workbench
+scene: charging_corner
 turns:
   - point: [1, 2]
   - user: "charge this battery"

@@ -1,7 +1,8 @@
 name: throw away the pointed battery
 description: >
   "throw this away" with one candidate: a generic reference grounds the one battery.
-scene: ../../dialog_agent/domains/workbench/scenes/charging_corner.json
+domain: workbench
+scene: charging_corner
 turns:
   - point: [1]
   - user: "throw this away, it's dead"
