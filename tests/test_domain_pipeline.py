@@ -31,6 +31,7 @@ SCENE = {
 
 STORY = """\
 name: the tiny domain's own skill and its own question
+domain: {domain}
 scene: desk.json
 turns:
   - point: [1]
@@ -78,7 +79,7 @@ def test_a_tiny_domain_goes_from_its_file_to_a_passing_story(tmp_path, monkeypat
     stories = tmp_path / "stories"
     stories.mkdir()
     (stories / "desk.json").write_text(json.dumps(SCENE), encoding="utf-8")
-    (stories / "desk_story.yaml").write_text(STORY, encoding="utf-8")
+    (stories / "desk_story.yaml").write_text(STORY.format(domain=TINY_DOMAIN), encoding="utf-8")
     capsys.readouterr()
     assert main(["test", str(stories / "desk_story.yaml"), "--model", str(model)]) == 0, capsys.readouterr().out
 
