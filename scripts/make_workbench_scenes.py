@@ -28,13 +28,13 @@ def _obj(id_: int, label: str, colour: str, bbox: tuple[int, int, int, int]) -> 
 
 WORKBENCH_SCENES: tuple[DemoScene, ...] = (
     # The done-when scene: two screwdrivers of different colours and a drill.
-    DemoScene("two_screwdrivers", (
+    DemoScene("drill_and_screwdrivers", (
         _obj(1, "screwdriver", "red", (90, 320, 280, 350)),
         _obj(2, "screwdriver", "yellow", (320, 320, 510, 350)),
         _obj(3, "drill", "blue", (230, 130, 410, 270)),
     ), pointed=(1, 2)),
     # A bench with a toolbox, pliers, a wrench, a battery and a parts box.
-    DemoScene("bench", (
+    DemoScene("toolbox_bench", (
         _obj(1, "toolbox", "red", (30, 140, 250, 290)),
         _obj(2, "pliers", "blue", (290, 320, 400, 360)),
         _obj(3, "wrench", "grey", (430, 325, 600, 350)),
@@ -42,7 +42,7 @@ WORKBENCH_SCENES: tuple[DemoScene, ...] = (
         _obj(5, "box", "white", (420, 150, 600, 280)),
     ), pointed=(2, 3)),
     # Two batteries, a cable and a drill: which battery, charge what.
-    DemoScene("charging_corner", (
+    DemoScene("two_batteries", (
         _obj(1, "battery", "black", (80, 300, 160, 370)),
         _obj(2, "battery", "green", (200, 300, 280, 370)),
         _obj(3, "cable", "orange", (400, 320, 520, 380)),

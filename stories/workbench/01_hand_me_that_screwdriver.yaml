@@ -4,7 +4,7 @@ description: >
   screwdriver, so the hint names more than one candidate. The robot asks which one; "the red
   one" picks the red screwdriver by its pixels.
 domain: workbench
-scene: two_screwdrivers
+scene: drill_and_screwdrivers
 turns:
   - point: [1, 2]
   - user: "hand me that screwdriver"

@@ -3,7 +3,7 @@ description: >
   The second done-when dialog: one candidate and a generic reference ground the call on the
   drill, a skill the kitchen does not have.
 domain: workbench
-scene: two_screwdrivers
+scene: drill_and_screwdrivers
 turns:
   - point: [3]
   - user: "charge this"

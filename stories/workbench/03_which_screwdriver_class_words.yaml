@@ -3,7 +3,7 @@ description: >
   No hint and two candidates of one label: "Which screwdriver do you mean?" The answer "the
   yellow one" picks the second screwdriver.
 domain: workbench
-scene: two_screwdrivers
+scene: drill_and_screwdrivers
 turns:
   - point: [1, 2]
   - user: "could you give me that?"

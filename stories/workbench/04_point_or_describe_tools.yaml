@@ -3,7 +3,7 @@ description: >
   Two different tools and a category word, which is no hint: the robot asks to point or
   describe; "the blue one" picks the pliers.
 domain: workbench
-scene: bench
+scene: toolbox_bench
 turns:
   - point: [2, 3]
   - user: "pass me that tool"

@@ -3,7 +3,7 @@ description: >
   The gesture hits no object and the named hammer is nowhere in the scene: "I cannot see
   the hammer. Please point exactly to it."
 domain: workbench
-scene: bench
+scene: toolbox_bench
 turns:
   - point: []
   - user: "hand me the hammer"

@@ -3,7 +3,7 @@ description: >
   A gesture at nothing and "charge this": the robot cannot see anything. Pointing at the
   battery 2 s later, inside the pointing window, grounds the original request.
 domain: workbench
-scene: bench
+scene: toolbox_bench
 turns:
   - point: []
   - user: "charge this"

@@ -3,7 +3,7 @@ description: >
   Pliers and a wrench are pointed at but the user wants the hammer: the list says "pliers"
   without an article, a noun that is always plural.
 domain: workbench
-scene: bench
+scene: toolbox_bench
 turns:
   - point: [2, 3]
   - user: "give me the hammer"

@@ -3,7 +3,7 @@ description: >
   A two-argument request: the object is pointed at and named, the container is named. The
   call puts the pliers in the toolbox.
 domain: workbench
-scene: bench
+scene: toolbox_bench
 turns:
   - point: [2]
   - user: "put the pliers in the toolbox"

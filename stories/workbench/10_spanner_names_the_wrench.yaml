@@ -3,7 +3,7 @@ description: >
   "spanner" is what many people call a wrench: the hint names the one wrench among the
   pointed candidates and grounds it without a question.
 domain: workbench
-scene: bench
+scene: toolbox_bench
 turns:
   - point: [2, 3]
   - user: "can you pass me the spanner?"

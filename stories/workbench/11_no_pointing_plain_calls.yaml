@@ -3,7 +3,7 @@ description: >
   p = no: the call has no `#`. The drawer is a place the robot is never shown, so nothing is
   grounded; the bench holds one toolbox, so "open the toolbox" acts on that one.
 domain: workbench
-scene: bench
+scene: toolbox_bench
 turns:
   - point: none
   - user: "please open the drawer"

@@ -2,7 +2,7 @@ name: scan the pointed box
 description: >
   A named object among the pointed candidates: "scan that box" grounds the box.
 domain: workbench
-scene: bench
+scene: toolbox_bench
 turns:
   - point: [4, 5]
   - user: "scan that box"

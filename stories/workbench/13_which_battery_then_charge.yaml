@@ -3,7 +3,7 @@ description: >
   Two batteries are pointed at and the battery is named: "I see multiple batteries. Which
   battery do you mean?" (the plural of battery); "the green one" picks the second.
 domain: workbench
-scene: charging_corner
+scene: two_batteries
 turns:
   - point: [1, 2]
   - user: "charge this battery"

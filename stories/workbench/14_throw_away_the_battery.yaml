@@ -2,7 +2,7 @@ name: throw away the pointed battery
 description: >
   "throw this away" with one candidate: a generic reference grounds the one battery.
 domain: workbench
-scene: charging_corner
+scene: two_batteries
 turns:
   - point: [1]
   - user: "throw this away, it's dead"
