@@ -74,14 +74,15 @@ def run(args: argparse.Namespace) -> int:
     if not files:
         raise CliError(f"no story files (*.yaml, *.yml) under {', '.join(map(str, paths))}")
 
+    chosen = load_domain_option(args.domain) if args.domain is not None else None
     stories, results = [], []
+    default_domain = chosen if chosen is not None or args.model is None else _model_domain(args.model)
     for path in files:
         try:
-            stories.append(load_story(path))
+            stories.append(load_story(path, default_domain))
         except StoryError as error:
             results.append(load_error_result(path, str(error)))
     show_progress = wanted(args.progress)
-    chosen = load_domain_option(args.domain) if args.domain is not None else None
     loaded: dict[Any, Any] = {}
 
     def nlu_for(story: Any) -> Any:
@@ -116,6 +117,18 @@ def run(args: argparse.Namespace) -> int:
             raise CliError(f"--junit {args.junit}: cannot write ({error.strerror or error})") from None
         console.print(f"JUnit XML: {written}", highlight=False)
     return 0 if all(result.passed for result in results) else 1
+
+
+def _model_domain(model: str) -> Any:
+    """The domain of `--model`, read from its card before its weights: the stories that name
+    no domain are checked against it (a model of another domain has other verbs and labels)."""
+    from dialog_agent.nlu.errors import CheckpointError
+    from dialog_agent.nlu.loading import served_domain
+
+    try:
+        return served_domain(model)
+    except CheckpointError as error:
+        raise CliError(f"cannot load the NLU model ({model_name(model)}): {error}") from None
 
 
 def _run_all(stories: list, nlu_for: Any, factory_for: Any, show_progress: bool) -> list:

@@ -110,3 +110,19 @@ def test_predict_refuses_a_domain_that_does_not_fit_the_model(capsys):
     assert "the domain tiny ships no trained model: give --model DIR" in capsys.readouterr().err
     assert main(["predict", "--domain", "nowhere.yaml"]) == 2
     assert "--domain nowhere.yaml: no such domain file" in capsys.readouterr().err
+
+
+def test_a_story_without_a_domain_key_is_read_on_the_domain_of_the_model_it_runs_on(tmp_path, capsys):
+    path = tmp_path / "no_domain_key.yaml"
+    path.write_text(STORY.replace(f"domain: {TINY_DIR / 'domain.yaml'}\n", "").replace(
+        "scene: two_lamps", f"scene: {SCENE}"), encoding="utf-8")
+    story = load_story(path, TINY)  # what `test --model DIR` does with the model's domain
+    assert story.domain is TINY
+    assert run_story(story, TinyNLU()).passed
+    workbench_story = Path(__file__).resolve().parents[1] / "stories" / "workbench" / "02_charge_this_drill.yaml"
+    text = workbench_story.read_text(encoding="utf-8")
+    bare = tmp_path / "bare_workbench.yaml"
+    bare.write_text("\n".join(line for line in text.splitlines() if not line.startswith("domain:")) + "\n",
+                    encoding="utf-8")
+    assert main(["test", "--model", "workbench", "--threads", "1", str(bare)]) == 0
+    assert "1 passed" in capsys.readouterr().out

@@ -86,8 +86,10 @@ def find_story_files(paths: Iterable[str | Path]) -> list[Path]:
     return found
 
 
-def load_story(path: str | Path) -> Story:
-    """Parse and check one story file (StoryError, one line, for anything wrong with it)."""
+def load_story(path: str | Path, default_domain: Any = None) -> Story:
+    """Parse and check one story file (StoryError, one line, for anything wrong with it).
+    A story without a `domain:` key is read on `default_domain` (None: the kitchen): the
+    domain of the model it is run on, so its calls and labels are checked against that."""
     path = Path(path)
     try:
         root, data = load_yaml(read_text(path, MAX_STORY_BYTES, "story file"), MAX_STORY_NODES)
@@ -97,13 +99,15 @@ def load_story(path: str | Path) -> Story:
             number, _, message = message[len("line "):].partition(": ")
             raise StoryError(f"{path}:{number}: {message}") from None
         raise StoryError(f"{path}: {message}") from None
-    return story_from_data(data, path, root)
+    return story_from_data(data, path, root, default_domain)
 
 
-def story_from_data(data: Any, path: Path, root: yaml.Node | None = None) -> Story:
-    """Build a Story from already-parsed YAML data (`root` only gives line numbers)."""
+def story_from_data(data: Any, path: Path, root: yaml.Node | None = None,
+                    default_domain: Any = None) -> Story:
+    """Build a Story from already-parsed YAML data (`root` only gives line numbers; a story
+    without `domain:` is read on `default_domain`)."""
     where = _Where(path, root)
-    domain = _domain(data, path, where)
+    domain = _domain(data, path, where) or default_domain
     try:
         doc = StoryDoc.model_validate(data, context={"domain": domain})
     except ValidationError as error:
