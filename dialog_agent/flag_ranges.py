@@ -75,7 +75,7 @@ def float_in(lo: float, hi: float, *, above: bool = False, why: str = "") -> Ran
 
 
 def threads() -> Ranged:
-    """CPU threads (numpy's BLAS, torch): 1 up to the cores there are (more gives nothing, and 100000 crashes)."""
+    """CPU threads (ONNX Runtime, torch): 1 up to the cores there are (more gives nothing, and 100000 crashes)."""
     return int_in(1, cores())
 
 

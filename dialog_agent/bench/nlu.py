@@ -166,7 +166,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
     parser.add_argument("--quick", action="store_true", help="fewer repetitions (t5-large: 2 utterances)")
     parser.add_argument("--threads", type=threads(), default=2,
-                        help="CPU threads of ours (numpy's BLAS) and of the T5 baselines (torch)")
+                        help="CPU threads of ours (ONNX Runtime) and of the T5 baselines (torch)")
     parser.add_argument("--no-large", action="store_true", help="skip the t5-large architecture")
     parser.add_argument("--json", default=None, help="also write the numbers to this JSON file")
     parser.add_argument("--cold-runs", type=count(0, 100), default=3, metavar="N",
@@ -276,7 +276,7 @@ def run(args) -> int:
         console.print(cold_start_verdict(cold))
     from dialog_agent.nlu.threads import set_threads
 
-    set_threads(args.threads)  # ours (numpy's BLAS) and torch's (the baselines), torch being loaded
+    set_threads(args.threads)  # ours (ONNX Runtime) and torch's (the baselines), torch being loaded
     nlu = _load(args.model)
     params = nlu.parameter_count()
     console.print(f"threads {torch.get_num_threads()}, {len(SOURCES)} utterances, torch {torch.__version__} "
