@@ -4,10 +4,14 @@ labels the perception reports, added as words at run time.
 Why the padding: a recording (or a synthesised request) that starts right at its first
 word loses that word, because the decoder's noise and cepstral-mean estimates need some
 frames before speech; 0.3 s on each side, of noise at the recording's own floor, gives
-them those frames.
+them those frames. The padding is pink noise (its power falls with frequency, as a quiet
+room's does): white noise is heard by the acoustic model as a fricative ("us", "if", "for"
+after the request, "sieve" for "give"). A word the decoder still places mostly in the
+padding is dropped: the padding is ours, not the speaker's.
 """
 from __future__ import annotations
 
+import re
 import time
 from dataclasses import dataclass
 from typing import Iterable
@@ -21,6 +25,8 @@ from dialog_agent.speech.errors import SpeechUnavailable
 PAD_SECONDS = 0.3
 PAD_NOISE = 1e-4  # the padding's (and dither's) level: about -80 dBFS
 MIN_SPEECH_RMS = 1e-3  # quieter than this (-60 dBFS) is silence: nothing to decode
+FRAME = RATE // 100  # pocketsphinx's frames are 10 ms
+_VARIANT = re.compile(r"\(\d+\)$")
 
 
 @dataclass(frozen=True)
@@ -81,16 +87,31 @@ class Recognizer:
         if len(samples) == 0 or float(np.sqrt(np.mean(samples.astype(np.float64) ** 2))) < MIN_SPEECH_RMS:
             return Transcript("", audio.seconds, time.perf_counter() - started)
         rng = np.random.default_rng(0)  # the same audio always gives the same words
-        pad = rng.normal(0.0, noise_floor(samples), int(PAD_SECONDS * RATE))
-        padded = np.concatenate([pad, samples, pad]).astype(np.float32)
+        level, pad = noise_floor(samples), int(PAD_SECONDS * RATE)
+        padded = np.concatenate([pink_noise(rng, pad, level), samples,
+                                 pink_noise(rng, pad, level)]).astype(np.float32)
         padded += rng.normal(0.0, PAD_NOISE, len(padded)).astype(np.float32)
         self._decoder.set_cmn(self._initial_mean)  # no carry-over from the last utterance
         self._decoder.start_utt()
         self._decoder.process_raw(to_pcm16(padded), False, True)
         self._decoder.end_utt()
-        hypothesis = self._decoder.hyp()
-        text = " ".join(words_of(hypothesis.hypstr)) if hypothesis is not None else ""
-        return Transcript(text, audio.seconds, time.perf_counter() - started)
+        words = self._recorded_words(pad // FRAME, (pad + len(samples)) // FRAME)
+        return Transcript(" ".join(words), audio.seconds, time.perf_counter() - started)
+
+    def _recorded_words(self, first: int, last: int) -> list[str]:
+        """The best path's words, less fillers and those mostly outside frames [first, last)."""
+        if self._decoder.hyp() is None:
+            return []
+        words = []
+        for segment in self._decoder.seg():
+            word = _VARIANT.sub("", segment.word)
+            if word.startswith(("<", "[", "+")):
+                continue
+            length = segment.end_frame + 1 - segment.start_frame
+            inside = min(segment.end_frame + 1, last) - max(segment.start_frame, first)
+            if 2 * inside >= length:
+                words.append(word)
+        return words_of(" ".join(words))
 
 
 def noise_floor(samples: np.ndarray, frame: int = 160) -> float:
@@ -101,6 +122,17 @@ def noise_floor(samples: np.ndarray, frame: int = 160) -> float:
         return PAD_NOISE
     levels = np.sort(np.sqrt(np.mean(frames.astype(np.float64) ** 2, axis=1)))
     return max(PAD_NOISE, float(levels[: max(1, len(levels) // 10)].mean()))
+
+
+def pink_noise(rng: np.random.Generator, length: int, level: float) -> np.ndarray:
+    """`length` samples of 1/f noise with standard deviation `level` (a quiet room's hum)."""
+    if length < 2:
+        return np.zeros(length)
+    spectrum = np.fft.rfft(rng.normal(0.0, 1.0, length))
+    frequencies = np.fft.rfftfreq(length, 1 / RATE)
+    frequencies[0] = frequencies[1]
+    noise = np.fft.irfft(spectrum / np.sqrt(frequencies), length)
+    return noise / (np.std(noise) + 1e-12) * level
 
 
 def _espeak_phones(word: str) -> str:

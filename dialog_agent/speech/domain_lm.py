@@ -1,5 +1,6 @@
 """The domain language model: what people say to the robot, as the NLU data generator
-writes it, turned into a trigram ARPA model and a dictionary cut to its words.
+writes it, turned into a Kneser-Ney trigram ARPA model (ngram.py) and a dictionary cut to its
+words.
 
 Why: pocketsphinx's general en-us model spreads its probability over all of English and
 gets most words of a short robot request wrong; the requests our generator writes (frames,
@@ -23,7 +24,7 @@ from dialog_agent.labels import COCO_LABELS
 # validation narrations (seed 1, en-us+klatt) 65,716 gave 12.7% WER, 20,000 15.8%.
 CORPUS_SIZE = 65_716
 CORPUS_SEED = 0
-FORMAT_VERSION = "2"  # bump when the corpus or the files change
+FORMAT_VERSION = "3"  # bump when the corpus or the files change (3: Kneser-Ney)
 ARPA_FILE, DICT_FILE, META_FILE = "domain.arpa", "domain.dict", "meta.json"
 WORD = re.compile(r"[a-z]+(?:'[a-z]+)?")
 
@@ -129,8 +130,7 @@ def _key(size: int, seed: int) -> str:
 
 def build(directory: Path, size: int = CORPUS_SIZE, seed: int = CORPUS_SEED) -> DomainModel:
     """Write the ARPA model, the dictionary and meta.json into `directory` (atomically)."""
-    from pocketsphinx.lm import ArpaBoLM
-
+    from dialog_agent.speech.ngram import KneserNey
     from dialog_agent.speech.pronounce import pronounce
 
     _, cmu_file = model_paths()
@@ -138,12 +138,12 @@ def build(directory: Path, size: int = CORPUS_SIZE, seed: int = CORPUS_SEED) -> 
     utterances, real = _generator_requests(size, seed)
     real |= _language_words()
     lines = build_corpus(utterances, cmu, real)
-    lm = ArpaBoLM(text="\n".join(lines) + "\n", add_start=True)
-    lm.compute()
+    lm = KneserNey(lines)
     vocabulary = sorted({w for line in lines for w in line.split()})
     directory.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=".building-", dir=directory.parent))
-    lm.write_file(str(work / ARPA_FILE))
+    with (work / ARPA_FILE).open("w", encoding="utf-8") as handle:
+        lm.write_arpa(handle)
     with (work / DICT_FILE).open("w", encoding="utf-8") as handle:
         for word in vocabulary:
             for n, phones in enumerate(cmu.get(word) or [pronounce(word)]):
