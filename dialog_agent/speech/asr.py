@@ -12,8 +12,10 @@ padding is dropped: the padding is ours, not the speaker's.
 from __future__ import annotations
 
 import re
+import tempfile
 import time
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Iterable
 
 import numpy as np
@@ -21,6 +23,7 @@ import numpy as np
 from dialog_agent.speech.audio import RATE, Audio, to_pcm16
 from dialog_agent.speech.domain_lm import DomainModel, domain_model, model_paths, read_cmu, words_of
 from dialog_agent.speech.errors import SpeechUnavailable
+from dialog_agent.speech.scene_slot import SLOTS, scene_names
 
 PAD_SECONDS = 0.3
 PAD_NOISE = 1e-4  # the padding's (and dither's) level: about -80 dBFS
@@ -43,8 +46,9 @@ class Transcript:
 
 
 class Recognizer:
-    """One pocketsphinx decoder with the domain model; `add_labels` teaches it the words of
-    the objects in view, `transcribe(audio)` decodes one utterance."""
+    """One pocketsphinx decoder with the domain model; `add_labels` tells it the objects in
+    view (their words are learnt, their names expected: scene_slot.py), `transcribe(audio)`
+    decodes one utterance."""
 
     def __init__(self, model: DomainModel | None = None, announce=None) -> None:
         try:
@@ -58,25 +62,60 @@ class Recognizer:
         self._initial_mean = self._decoder.get_cmn(False)
         self._cmu_file = cmu_file
         self._cmu: dict[str, list[str]] | None = None
+        self._dictionary = model.dictionary.read_text(encoding="utf-8")
+        self._learnt: list[str] = []  # dictionary lines of the words add_labels added
+        self._scene: dict[str, list[str]] = {}  # slot -> the names its pronunciations say
 
     def knows(self, word: str) -> bool:
         return self._decoder.lookup_word(word) is not None
 
     def add_labels(self, labels: Iterable[str]) -> list[str]:
-        """Add the words of these object labels that the recognizer does not know (CMU
-        pronunciation, else eSpeak's); returns the words added."""
+        """The objects in view now: add the words of their labels that the recognizer does
+        not know (CMU pronunciation, else eSpeak's) and expect their names until the next
+        call; returns the words added."""
+        labels = list(labels)
         added = []
         for label in labels:
             for word in words_of(label):
                 if self.knows(word):
                     continue
-                if self._cmu is None:
-                    self._cmu = read_cmu(self._cmu_file)
-                phones = (self._cmu.get(word) or [""])[0] or _espeak_phones(word)
+                phones = self._phones(word)
                 if phones:
                     self._decoder.add_word(word, phones, True)
+                    self._learnt.append(f"{word} {phones}")
                     added.append(word)
+        self._expect(scene_names(labels))
         return added
+
+    def _phones(self, word: str) -> str:
+        known = self._decoder.lookup_word(word)
+        if known:
+            return known
+        if self._cmu is None:
+            self._cmu = read_cmu(self._cmu_file)
+        return (self._cmu.get(word) or [""])[0] or _espeak_phones(word)
+
+    def _expect(self, names: dict[str, list[str]]) -> None:
+        """Make each slot's pronunciations these names (the dictionary is reloaded: a few
+        ms); of names that sound the same the first (the label's) is kept."""
+        scene: dict[str, list[str]] = {}
+        lines = []
+        for slot, words in names.items():
+            spoken: dict[str, str] = {}  # phones -> name
+            for name in words:
+                phones = [self._phones(w) for w in name.split()]
+                if all(phones):
+                    spoken.setdefault(" ".join(phones), name)
+            scene[slot] = list(spoken.values())
+            lines += [f"{slot}{f'({n + 1})' if n else ''} {phones}" for n, phones in enumerate(spoken)]
+        if scene == self._scene:
+            return
+        with tempfile.TemporaryDirectory() as folder:
+            path = Path(folder) / "scene.dict"
+            path.write_text(self._dictionary + "".join(f"{line}\n" for line in self._learnt + lines),
+                            encoding="utf-8")
+            self._decoder.load_dict(str(path))
+        self._scene = scene
 
     def transcribe(self, audio: Audio) -> Transcript:
         """The words in `audio` (16 kHz mono); "" for silence or noise without words."""
@@ -107,6 +146,9 @@ class Recognizer:
             word = _VARIANT.sub("", segment.word)
             if word.startswith(("<", "[", "+")):
                 continue
+            if word in SLOTS:  # sceneobject(3): the third name in view
+                variant = _VARIANT.search(segment.word)
+                word = self._scene[word][int(variant.group()[1:-1]) - 1 if variant else 0]
             length = segment.end_frame + 1 - segment.start_frame
             inside = min(segment.end_frame + 1, last) - max(segment.start_frame, first)
             if 2 * inside >= length:

@@ -19,14 +19,14 @@ from pathlib import Path
 from typing import Iterable
 
 from dialog_agent.labels import COCO_LABELS
+from dialog_agent.speech.spelling import words_of  # noqa: F401  (callers import it from here)
 
 # Generated requests: the generator's full training size. On 80 requests generated from the
 # validation narrations (seed 1, en-us+klatt) 65,716 gave 12.7% WER, 20,000 15.8%.
 CORPUS_SIZE = 65_716
 CORPUS_SEED = 0
-FORMAT_VERSION = "3"  # bump when the corpus or the files change (3: Kneser-Ney)
+FORMAT_VERSION = "5"  # bump when the corpus or the files change (3: Kneser-Ney, 4: scene slot)
 ARPA_FILE, DICT_FILE, META_FILE = "domain.arpa", "domain.dict", "meta.json"
-WORD = re.compile(r"[a-z]+(?:'[a-z]+)?")
 
 
 @dataclass(frozen=True)
@@ -42,11 +42,6 @@ class DomainModel:
     @property
     def dictionary(self) -> Path:
         return self.directory / DICT_FILE
-
-
-def words_of(text: str) -> list[str]:
-    """The words of a request as the recognizer spells them: lower case, no punctuation."""
-    return WORD.findall(text.lower())
 
 
 def cache_root() -> Path:
@@ -101,8 +96,10 @@ def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str]) -> 
     """One line of words per request; a request with a word that is neither in the CMU
     dictionary nor a real word (a typo of the generator's noise) is left out. Then the
     answers to the robot's questions (answers.py) and every COCO label once, so each can
-    be recognized."""
+    be recognized. Last, the scene-slot copy of every line that names an object
+    (scene_slot.py)."""
     from dialog_agent.speech.answers import answer_lines
+    from dialog_agent.speech.scene_slot import slot_lines
 
     lines = []
     for utterance in utterances:
@@ -111,7 +108,7 @@ def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str]) -> 
             lines.append(" ".join(words))
     lines += [" ".join(words_of(line)) for line in answer_lines()]
     lines += [" ".join(words_of(label)) for label in COCO_LABELS]
-    return lines
+    return lines + slot_lines(lines)
 
 
 def _key(size: int, seed: int) -> str:
@@ -132,6 +129,7 @@ def build(directory: Path, size: int = CORPUS_SIZE, seed: int = CORPUS_SEED) -> 
     """Write the ARPA model, the dictionary and meta.json into `directory` (atomically)."""
     from dialog_agent.speech.ngram import KneserNey
     from dialog_agent.speech.pronounce import pronounce
+    from dialog_agent.speech.scene_slot import SLOTS
 
     _, cmu_file = model_paths()
     cmu = read_cmu(cmu_file)
@@ -139,7 +137,7 @@ def build(directory: Path, size: int = CORPUS_SIZE, seed: int = CORPUS_SEED) -> 
     real |= _language_words()
     lines = build_corpus(utterances, cmu, real)
     lm = KneserNey(lines)
-    vocabulary = sorted({w for line in lines for w in line.split()})
+    vocabulary = sorted({w for line in lines for w in line.split()} - set(SLOTS))  # per scene
     directory.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=".building-", dir=directory.parent))
     with (work / ARPA_FILE).open("w", encoding="utf-8") as handle:

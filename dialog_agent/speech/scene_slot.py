@@ -1,0 +1,86 @@
+"""The scene slot: one word of the language model that stands for "an object in view".
+
+Why: the perception tells which objects are in view, and a person talking to the robot is
+likely to name one of them; but the language model cannot be rebuilt for every scene (a
+minute). So the corpus gets, next to each request that names an object ("bring me the
+mug"), a copy with that name replaced by SLOT ("bring me the sceneobject"); SLOT thus gets
+the probability of naming *some* object where an object is named. At run time SLOT's
+pronunciations in the dictionary are the names of the objects in view (label, plural,
+synonyms: "cup", "mug", ...; two names that sound the same are one), so those are heard
+with that probability, while every other name keeps its own. Changing the scene reloads the dictionary (milliseconds).
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Iterable
+
+from dialog_agent.speech.spelling import words_of
+
+SLOT, PLURAL_SLOT = "sceneobject", "sceneobjects"  # one name, or a name in the plural
+SLOTS = (SLOT, PLURAL_SLOT)
+
+
+def _names(label: str) -> tuple[list[str], list[str]]:
+    """The names of a label, singular and plural."""
+    from dialog_agent.labels import pluralize
+    from dialog_agent.lexicon import synonyms
+
+    singular, plural = [], []
+    for name in (label, *synonyms().get(label, ())):
+        if ":" in name or not words_of(name):  # the synonyms file's "control:remote"
+            continue
+        singular.append(" ".join(words_of(name)))
+        plural.append(" ".join(words_of(pluralize(name))))
+    return list(dict.fromkeys(singular)), list(dict.fromkeys(plural))
+
+
+@lru_cache(maxsize=1)
+def _object_phrases() -> dict[tuple[str, ...], str]:
+    """Every name of a COCO object (label, synonyms, plurals), as words -> the slot it is."""
+    from dialog_agent.labels import COCO_LABELS
+
+    table: dict[tuple[str, ...], str] = {}
+    for label in COCO_LABELS:
+        singular, plural = _names(label)
+        for name in singular:
+            table.setdefault(tuple(name.split()), SLOT)
+        for name in plural:
+            table.setdefault(tuple(name.split()), PLURAL_SLOT)
+    return table
+
+
+def scene_names(labels: Iterable[str]) -> dict[str, list[str]]:
+    """slot -> the names of the objects in view it stands for, each once (cup: SLOT -> cup,
+    mug, ...; PLURAL_SLOT -> cups, mugs, ...); a label that is no COCO object names itself."""
+    names: dict[str, list[str]] = {SLOT: [], PLURAL_SLOT: []}
+    for label in labels:
+        label = " ".join(words_of(label))
+        if not label:
+            continue
+        singular, plural = _names(label) if tuple(label.split()) in _object_phrases() else ([label], [])
+        names[SLOT] += singular
+        names[PLURAL_SLOT] += plural
+    return {slot: list(dict.fromkeys(words)) for slot, words in names.items()}
+
+
+def slot_line(line: str) -> str | None:
+    """`line` with each object name (the longest first) replaced by its slot; None if none."""
+    words = line.split()
+    table = _object_phrases()
+    longest = max(map(len, table))
+    out, i, found = [], 0, False
+    while i < len(words):
+        for n in range(min(longest, len(words) - i), 0, -1):
+            if tuple(words[i:i + n]) in table:
+                out.append(table[tuple(words[i:i + n])])
+                i, found = i + n, True
+                break
+        else:
+            out.append(words[i])
+            i += 1
+    return " ".join(out) if found else None
+
+
+def slot_lines(lines: Iterable[str]) -> list[str]:
+    """The SLOT copy of every line that names an object."""
+    return [copy for copy in map(slot_line, lines) if copy is not None]

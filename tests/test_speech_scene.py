@@ -1,0 +1,77 @@
+"""What the recognizer expects: the objects in view are heard (the scene slot), words the
+decoder places in its own padding are not words of the speaker, and the Kneser-Ney model
+it is built on is a proper distribution."""
+import math
+from types import SimpleNamespace
+
+import pytest
+
+from dialog_agent.speech.asr import Recognizer
+from dialog_agent.speech.ngram import KneserNey
+from dialog_agent.speech.scene_slot import PLURAL_SLOT, SLOT, scene_names, slot_line
+from speech_support import recognizer, spoken
+
+
+@pytest.fixture(scope="module")
+def asr():
+    return recognizer()
+
+
+def test_an_object_in_view_is_heard_where_the_plain_model_hears_another(asr):
+    audio = spoken("give me that donut")
+    asr.add_labels([])
+    assert "donut" not in asr.transcribe(audio).text.split()  # heard as "bowl ..." without the scene
+    asr.add_labels(["donut"])
+    assert asr.transcribe(audio).text == "give me that donut"
+    asr.add_labels(["bowl"])  # a new scene replaces the last one
+    assert "donut" not in asr.transcribe(audio).text.split()
+
+
+def test_a_synonym_of_an_object_in_view_is_heard_as_said(asr):
+    audio = spoken("look at that phone")
+    asr.add_labels([])
+    assert asr.transcribe(audio).text != "look at that phone"
+    asr.add_labels(["cell phone"])
+    assert asr.transcribe(audio).text == "look at that phone"
+
+
+def test_object_names_become_the_slot_in_the_corpus():
+    assert slot_line("bring me the red mug please") == f"bring me the red {SLOT} please"
+    assert slot_line("put the cell phone next to the cups") == f"put the {SLOT} next to the {PLURAL_SLOT}"
+    assert slot_line("open the drawer") is None
+
+
+def test_scene_names_are_the_labels_synonyms_and_plurals():
+    names = scene_names(["cup", "zxqlamp", ""])
+    assert names[SLOT][:2] == ["cup", "mug"] and "zxqlamp" in names[SLOT]
+    assert "cups" in names[PLURAL_SLOT] and "mugs" in names[PLURAL_SLOT]
+    assert scene_names([]) == {SLOT: [], PLURAL_SLOT: []}
+
+
+def _segment(word, start, end):
+    return SimpleNamespace(word=word, start_frame=start, end_frame=end)
+
+
+def test_words_in_the_padding_are_dropped_and_slot_variants_named():
+    fake = Recognizer.__new__(Recognizer)
+    fake._scene = {SLOT: ["cup", "mug"], PLURAL_SLOT: ["cups"]}
+    segments = [_segment("<sil>", 0, 29), _segment("if", 5, 33), _segment("give", 28, 60),
+                _segment("me", 61, 70), _segment(f"{SLOT}(2)", 71, 120), _segment("us", 118, 140),
+                _segment("</s>", 141, 150)]
+    fake._decoder = SimpleNamespace(hyp=lambda: object(), seg=lambda: iter(segments))
+    # the recording spans frames 30-125: "if" and "us" lie mostly in the padding
+    assert fake._recorded_words(30, 125) == ["give", "me", "mug"]
+    fake._decoder = SimpleNamespace(hyp=lambda: None, seg=lambda: iter(()))
+    assert fake._recorded_words(30, 125) == []
+
+
+def test_kneser_ney_gives_each_context_a_distribution():
+    lm = KneserNey(["bring me the cup", "bring me the mug", "bring the cup here", "put the cup down"])
+    vocabulary = [w for (w,) in lm.prob[1]]
+    for context in [("bring", "me"), ("the",), ("zebra", "the"), ()]:
+        total = sum(lm.lower((*context, w)) if context else lm.prob[1][(w,)] for w in vocabulary)
+        assert math.isclose(total, 1.0, rel_tol=1e-9), context
+    # a context seen with one follower keeps most of its mass for it
+    assert lm.lower(("bring", "me", "the")) > 0.7 > lm.lower(("bring", "me", "cup"))
+    with pytest.raises(ValueError):
+        KneserNey(["", "  "])
