@@ -75,3 +75,20 @@ def test_kneser_ney_gives_each_context_a_distribution():
     assert lm.lower(("bring", "me", "the")) > 0.7 > lm.lower(("bring", "me", "cup"))
     with pytest.raises(ValueError):
         KneserNey(["", "  "])
+
+
+def test_padding_imitates_the_recordings_own_background():
+    import numpy as np
+
+    from dialog_agent.speech.asr import PAD_NOISE, noise_floor, room_tone
+
+    rng = np.random.default_rng(1)
+    burst = np.zeros(16000, np.float32)
+    burst[4000:12000] = 0.5 * np.sin(np.arange(8000) / 5.0)
+    noisy = (burst + rng.normal(0, 0.01, 16000)).astype(np.float32)
+    pad = room_tone(np.random.default_rng(0), noisy, 4800, noise_floor(noisy))
+    assert len(pad) == 4800 and abs(float(np.std(pad)) - 0.01) < 0.002  # the room, not the tone
+    frames = {noisy[i:i + 160].tobytes() for i in range(0, 16000, 160)}
+    assert all(pad[i:i + 160].tobytes() in frames for i in range(0, 4800, 160))
+    silent = room_tone(np.random.default_rng(0), burst, 4800, noise_floor(burst))  # synthesised
+    assert noise_floor(burst) == PAD_NOISE and abs(float(np.std(silent)) - PAD_NOISE) < 1e-6
