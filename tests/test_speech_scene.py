@@ -92,3 +92,16 @@ def test_padding_imitates_the_recordings_own_background():
     assert all(pad[i:i + 160].tobytes() in frames for i in range(0, 4800, 160))
     silent = room_tone(np.random.default_rng(0), burst, 4800, noise_floor(burst))  # synthesised
     assert noise_floor(burst) == PAD_NOISE and abs(float(np.std(silent)) - PAD_NOISE) < 1e-6
+
+
+def test_the_same_audio_gives_the_same_words_after_a_noisy_one(asr):
+    import numpy as np
+
+    from dialog_agent.speech.audio import Audio
+
+    asr.add_labels(["cup"])
+    clean = spoken("bring me the red mug")
+    first = asr.transcribe(clean).text
+    noise = np.random.default_rng(0).normal(0, 0.05, len(clean.samples)).astype(np.float32)
+    asr.transcribe(Audio(clean.samples + noise, clean.rate))
+    assert asr.transcribe(clean).text == first

@@ -130,7 +130,8 @@ class Recognizer:
         padded = np.concatenate([room_tone(rng, samples, pad, level), samples,
                                  room_tone(rng, samples, pad, level)]).astype(np.float32)
         padded += rng.normal(0.0, PAD_NOISE, len(padded)).astype(np.float32)
-        self._decoder.set_cmn(self._initial_mean)  # no carry-over from the last utterance
+        self._decoder.reinit_feat()  # no carry-over from the last utterance (noise estimate)
+        self._decoder.set_cmn(self._initial_mean)  # (nor cepstral mean)
         self._decoder.start_utt()
         self._decoder.process_raw(to_pcm16(padded), False, True)
         self._decoder.end_utt()
