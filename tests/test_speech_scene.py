@@ -100,8 +100,8 @@ def test_the_same_audio_gives_the_same_words_after_a_noisy_one(asr):
     from dialog_agent.speech.audio import Audio
 
     asr.add_labels(["cup"])
-    clean = spoken("bring me the red mug")
+    clean = spoken("peel the banana")  # heard as "feel the banana" when the noise estimate stays
     first = asr.transcribe(clean).text
-    noise = np.random.default_rng(0).normal(0, 0.05, len(clean.samples)).astype(np.float32)
+    noise = np.random.default_rng(0).normal(0, 0.1, len(clean.samples)).astype(np.float32)
     asr.transcribe(Audio(clean.samples + noise, clean.rate))
     assert asr.transcribe(clean).text == first
