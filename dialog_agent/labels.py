@@ -6,7 +6,7 @@ a cup and bowls"); this module is the one place that knows English morphology fo
 from __future__ import annotations
 
 from collections import Counter
-from typing import Any, Iterable
+from typing import Iterable
 
 # Nouns that are already plural (or have no singular use): no article, no extra "s".
 PLURAL_ONLY = frozenset({
@@ -112,13 +112,3 @@ def counted_list(labels: Iterable[str]) -> str:
     counts = Counter(labels)
     parts = [with_article(label) if n == 1 else pluralize(label) for label, n in counts.items()]
     return join_words(parts)
-
-
-def __getattr__(name: str) -> Any:
-    """`COCO_LABELS`: the kitchen domain's labels (the 80 COCO classes, in COCO order), read
-    from its domain file (dialog_agent/domains/kitchen/domain.yaml) when first asked for."""
-    if name == "COCO_LABELS":
-        from dialog_agent.domains import kitchen_domain
-
-        return kitchen_domain().labels
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

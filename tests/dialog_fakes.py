@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dialog_agent.cache import SeenObject
 from dialog_agent.clarifiers.base import ClarifierResult
-from dialog_agent.labels import COCO_LABELS
+from dialog_agent.domains import kitchen_domain
 from dialog_agent.nlu.base import MeaningNLU
 
 VERBS = {"bring": "carry", "give": "carry", "carry": "carry", "take": "take",
@@ -23,7 +23,7 @@ def meaning_of(utterance: str) -> str:
     for i, word in enumerate(words):
         if word in DEMONSTRATIVES:
             noun = words[i + 1] if i + 1 < len(words) else ""
-            return f"{verb} #{noun}" if noun in COCO_LABELS else f"{verb} #"
+            return f"{verb} #{noun}" if noun in kitchen_domain().labels else f"{verb} #"
     return f"{verb} {words[-1]}"
 
 

@@ -10,7 +10,7 @@ import pytest
 from PIL import Image
 
 from dialog_agent.clarifiers.colours import colour_profile, dominant_colour
-from dialog_agent.labels import COCO_LABELS
+from dialog_agent.domains import kitchen_domain
 from dialog_agent.scenes import demo_scene_path, list_demo_scenes
 
 REPO = Path(__file__).resolve().parents[1]
@@ -41,7 +41,7 @@ def test_scene_file_is_valid_and_small(name):
     ids = [obj["id"] for obj in scene["objects"]]
     assert len(ids) == len(set(ids))
     for obj in scene["objects"]:
-        assert obj["label"] in COCO_LABELS
+        assert obj["label"] in kitchen_domain().labels
         x1, y1, x2, y2 = obj["bbox"]
         assert 0 <= x1 < x2 <= image.width and 0 <= y1 < y2 <= image.height
     assert set(scene["pointed"]) <= set(ids)

@@ -47,13 +47,13 @@ class KeywordNLU(MeaningNLU):
     resolve_hints = False
 
     def meaning(self, source) -> str:
-        from dialog_agent.labels import COCO_LABELS
+        from dialog_agent.domains import kitchen_domain
 
         words = source.utterance.lower().split()
         verb = next((self.VERBS[w] for w in words if w in self.VERBS), "take")
         slot = "#"
         for i, word in enumerate(words[:-1]):
-            if word in ("this", "that") and words[i + 1] in COCO_LABELS:
+            if word in ("this", "that") and words[i + 1] in kitchen_domain().labels:
                 slot = "#" + words[i + 1]
         return f"pour milk, {slot}" if verb == "pour" else f"{verb} {slot}"
 

@@ -19,7 +19,7 @@ from pydantic import BaseModel, ValidationError
 from dialog_agent.bounded_io import BoundedReadError, load_yaml, read_text
 from dialog_agent.domains.model import Activities, Domain, DomainObject, Skill
 from dialog_agent.domains.schema import DOMAIN_EXPECTED, ActivitiesDoc, DomainDoc, ObjectDoc, SkillDoc
-from dialog_agent.nlu_io import SourceFormatError, check_label
+from dialog_agent.label_text import SourceFormatError, check_label
 from dialog_agent.schema_errors import first_problem, quote
 from dialog_agent.yaml_lines import line_of
 

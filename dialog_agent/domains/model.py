@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Mapping
 
 if TYPE_CHECKING:
-    from dialog_agent.lexicon import Lexicon
+    from dialog_agent.domains.lexicon import Lexicon
 
 # What the second argument of a skill may be.
 SECOND_KINDS = ("place", "container", "person", "instrument")
@@ -81,10 +81,20 @@ class Domain:
 
     @cached_property
     def lexicon(self) -> "Lexicon":
-        """Which label a noun the user said names, rooms, generic words (dialog_agent.lexicon)."""
-        from dialog_agent.lexicon import Lexicon
+        """Which label a noun the user said names, rooms, generic words (`domains.lexicon`)."""
+        from dialog_agent.domains.lexicon import Lexicon
+        from dialog_agent.labels import pluralize
 
-        return Lexicon.of_domain(self)
+        synonyms = {obj.label: obj.synonyms for obj in self.objects if obj.synonyms}
+        groups = self.group_words
+        if groups is None:  # each category word (and its plural) covers its labels
+            derived: dict[str, list[str]] = {}
+            for obj in self.objects:
+                for word in obj.category:
+                    for form in (word, pluralize(word)):
+                        derived.setdefault(form, []).append(obj.label)
+            groups = derived
+        return Lexicon(self.labels, synonyms, self.places, self.generic, groups)
 
     @property
     def sha256(self) -> str:

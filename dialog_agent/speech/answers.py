@@ -11,7 +11,7 @@ from __future__ import annotations
 from itertools import product
 
 from dialog_agent.clarifiers.colours import BASIC_COLOURS
-from dialog_agent.labels import COCO_LABELS
+from dialog_agent.domains import kitchen_domain
 
 _SIDES = ("left", "right", "top", "bottom", "front", "back")
 _OPENERS = ("", "i mean ", "no ", "")  # "" twice: most answers start with the object
@@ -35,7 +35,7 @@ def _dialog_words() -> list[str]:
 def answer_lines() -> list[str]:
     """Answer phrases, each once: about 2,700 lines (an eighth of the request corpus)."""
     colours, relations, ordinals, middles = _clarifier_words()
-    labels = list(COCO_LABELS)
+    labels = list(kitchen_domain().labels)
     lines: list[str] = []
     for opener, colour in product(_OPENERS, colours):
         lines += [f"{opener}the {colour} one", f"{opener}{colour}", f"{opener}the {colour} one please"]

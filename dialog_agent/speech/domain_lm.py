@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable
 
-from dialog_agent.labels import COCO_LABELS
+from dialog_agent.domains import kitchen_domain
 from dialog_agent.speech.spelling import words_of  # noqa: F401  (callers import it from here)
 
 # Generated requests: the generator's full training size. On 80 requests generated from the
@@ -107,7 +107,7 @@ def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str]) -> 
         if words and all(w in cmu or w in real_words for w in words):
             lines.append(" ".join(words))
     lines += [" ".join(words_of(line)) for line in answer_lines()]
-    lines += [" ".join(words_of(label)) for label in COCO_LABELS]
+    lines += [" ".join(words_of(label)) for label in kitchen_domain().labels]
     return lines + slot_lines(lines)
 
 

@@ -37,10 +37,10 @@ def _names(label: str) -> tuple[list[str], list[str]]:
 @lru_cache(maxsize=1)
 def _object_phrases() -> dict[tuple[str, ...], str]:
     """Every name of a COCO object (label, synonyms, plurals), as words -> the slot it is."""
-    from dialog_agent.labels import COCO_LABELS
+    from dialog_agent.domains import kitchen_domain
 
     table: dict[tuple[str, ...], str] = {}
-    for label in COCO_LABELS:
+    for label in kitchen_domain().labels:
         singular, plural = _names(label)
         for name in singular:
             table.setdefault(tuple(name.split()), SLOT)
