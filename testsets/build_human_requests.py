@@ -13,7 +13,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from dialog_agent.decision import decide  # noqa: E402
-from dialog_agent.lexicon import resolve_hint  # noqa: E402
+from dialog_agent.domains import Domain, kitchen_domain  # noqa: E402
 from dialog_agent.nlu_io import parse_meaning, parse_source, parse_target  # noqa: E402
 from human_requests_data import ROWS  # noqa: E402
 
@@ -28,12 +28,15 @@ def category_of(pointing: bool, n_args: int, response_key: str | None) -> str:
     return f"api_{count}_{'point' if pointing else 'nopoint'}"
 
 
-def build_record(source_text: str, meaning_text: str, note: str | None = None) -> dict:
-    """One JSONL record with its target computed, as the dataset files write it."""
+def build_record(source_text: str, meaning_text: str, note: str | None = None,
+                 domain: Domain | None = None) -> dict:
+    """One JSONL record with its target computed, as the dataset files write it, with the
+    labels, verbs and wording of `domain` (None: the kitchen)."""
+    domain = domain or kitchen_domain()
     source = parse_source(source_text)
-    meaning = parse_meaning(meaning_text)
-    decision = decide(source.pointing, source.labels, meaning, resolve_hint)
-    parse_target(decision.text)
+    meaning = parse_meaning(meaning_text, verbs=domain.verbs)
+    decision = decide(source.pointing, source.labels, meaning, domain.lexicon.resolve_hint, domain=domain)
+    parse_target(decision.text, verbs=domain.verbs, responses=domain.response_templates())
     record = {
         "source": source.format(),
         "meaning": meaning.format(),
@@ -46,16 +49,19 @@ def build_record(source_text: str, meaning_text: str, note: str | None = None) -
     return record
 
 
+def write_records(records: list[dict], output: Path) -> None:
+    with output.open("w", encoding="utf-8") as handle:
+        for record in records:
+            handle.write(json.dumps(record, ensure_ascii=False) + "\n")
+    print(f"wrote {len(records)} requests to {output}")
+
+
 def build() -> list[dict]:
     return [build_record(*row) for row in ROWS]
 
 
 def main() -> int:
-    records = build()
-    with OUTPUT.open("w", encoding="utf-8") as handle:
-        for record in records:
-            handle.write(json.dumps(record, ensure_ascii=False) + "\n")
-    print(f"wrote {len(records)} requests to {OUTPUT}")
+    write_records(build(), OUTPUT)
     return 0
 
 
