@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 from fastapi.testclient import TestClient
 
+from one_thread_nlu import load_one_thread_nlu
 from dialog_agent.paths import EMBEDDED_NLU_DIR
 from dialog_agent.scenes import SCENES_DIR
 from dialog_agent.serve.app import create_app
@@ -25,14 +26,7 @@ STORY_FILES = sorted((Path(__file__).resolve().parents[1] / "stories").glob("*.y
 def embedded_nlu():
     if not (EMBEDDED_NLU_DIR / "model.safetensors").is_file():
         pytest.skip("embedded NLU model not built yet")
-    import torch
-
-    from dialog_agent.nlu.loading import load_nlu
-
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield load_nlu()
-    torch.set_num_threads(threads)
+    return load_one_thread_nlu()
 
 
 @pytest.fixture(scope="module")

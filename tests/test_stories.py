@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 
+from one_thread_nlu import load_one_thread_nlu
 from dialog_agent.nlu.base import MeaningNLU
 from dialog_agent.nlu_io import parse_response
 from dialog_agent.paths import EMBEDDED_NLU_DIR
@@ -106,14 +107,7 @@ def embedded_model_built() -> bool:
 def embedded_nlu():
     if not embedded_model_built():
         pytest.skip("embedded NLU model not built yet")
-    import torch
-
-    from dialog_agent.nlu.loading import load_nlu
-
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)  # one short sentence at a time: fastest on one thread
-    yield load_nlu()
-    torch.set_num_threads(threads)
+    return load_one_thread_nlu()
 
 
 @pytest.fixture(scope="module")

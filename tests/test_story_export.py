@@ -14,6 +14,7 @@ from rich.console import Console
 from cli import cmd_test
 from cli.main import main
 from dialog_fakes import FakeNLU
+from one_thread_nlu import load_one_thread_nlu
 from dialog_agent.chat.session import ChatSession
 from dialog_agent.clarifiers import make_clarifier
 from dialog_agent.dialog.store import ConversationStore
@@ -121,32 +122,24 @@ def test_a_story_keeps_a_scene_file_by_its_path(tmp_path):
 
 def test_a_conversation_with_the_embedded_model_replays_green_with_it(tmp_path, monkeypatch, capsys):
     """The default model end to end: a chat, its export, and `dialog-agent test` on it."""
-    import torch
-
     from dialog_agent.nlu.errors import CheckpointError
-    from dialog_agent.nlu.loading import load_nlu
 
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
     try:
-        nlu = load_nlu()
+        nlu = load_one_thread_nlu()
     except CheckpointError as error:
         pytest.skip(f"embedded NLU model not usable: {error}")
-    try:
-        console = Console(record=True, width=140, color_system=None)
-        clock = Clock()
-        session = ChatSession(console, demo_scene_path("kitchen_table"), nlu,
-                              make_clarifier("attribute"), clock=clock,
-                              store=ConversationStore(tmp_path / "chats.db"), conversation_id="m1")
-        for wait, line in [(0.0, "/point 3 4"), (1.0, "robot, bring me that"),
-                           (1.5, "the green one")]:
-            clock.now += wait
-            session.handle(line)
-        assert "grounded object: #4 cup (green)" in console.export_text()
-        assert main(["conversations", "export", "--store", str(tmp_path / "chats.db"),
-                     "--stories", "m1", "--out", str(tmp_path)]) == 0
-        monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads, domain=None: nlu)
-        assert main(["test", str(tmp_path / "conversation-m1.yaml")]) == 0
-        assert "1 passed" in capsys.readouterr().out
-    finally:
-        torch.set_num_threads(threads)
+    console = Console(record=True, width=140, color_system=None)
+    clock = Clock()
+    session = ChatSession(console, demo_scene_path("kitchen_table"), nlu,
+                          make_clarifier("attribute"), clock=clock,
+                          store=ConversationStore(tmp_path / "chats.db"), conversation_id="m1")
+    for wait, line in [(0.0, "/point 3 4"), (1.0, "robot, bring me that"),
+                       (1.5, "the green one")]:
+        clock.now += wait
+        session.handle(line)
+    assert "grounded object: #4 cup (green)" in console.export_text()
+    assert main(["conversations", "export", "--store", str(tmp_path / "chats.db"),
+                 "--stories", "m1", "--out", str(tmp_path)]) == 0
+    monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads, domain=None: nlu)
+    assert main(["test", str(tmp_path / "conversation-m1.yaml")]) == 0
+    assert "1 passed" in capsys.readouterr().out

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 
+from one_thread_nlu import load_one_thread_nlu
 from dialog_agent.domains import load_domain
 from dialog_agent.nlu.base import MeaningNLU
 from dialog_agent.nlu_io import parse_response
@@ -53,21 +54,14 @@ class OracleNLU(MeaningNLU):
 
 @pytest.fixture(scope="module")
 def workbench_nlu():
-    import torch
-
-    from dialog_agent.nlu.loading import load_nlu
-
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield load_nlu(domain="workbench")
-    torch.set_num_threads(threads)
+    return load_one_thread_nlu(domain="workbench")
 
 
 @pytest.fixture(scope="module")
 def clarifier_factory():
     from dialog_agent.stories.runner import default_clarifier_factory
 
-    return default_clarifier_factory()
+    return default_clarifier_factory(load_domain("workbench"))
 
 
 @pytest.mark.parametrize("path", STORY_FILES, ids=lambda p: p.stem)
