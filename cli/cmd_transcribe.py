@@ -22,12 +22,16 @@ def register(subparsers) -> None:
     parser.add_argument("--labels", default="", metavar="A, B",
                         help="object labels in view (comma-separated): words the recognizer "
                         "must know, as the perception would report them")
+    parser.add_argument("--domain", default=None, metavar="NAME|FILE",
+                        help="the domain whose language model and object names are heard "
+                        "(a shipped name such as workbench, or a domain file; default: the kitchen)")
     parser.add_argument("--names", action="store_true", help="prefix each line with FILE: ")
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     import prompts
+    from dialog_agent.domains import DomainError, load_domain
     from dialog_agent.speech.asr import Recognizer
     from dialog_agent.speech.audio import read_wav
     from dialog_agent.speech.errors import SpeechError, SpeechUnavailable
@@ -36,7 +40,11 @@ def run(args: argparse.Namespace) -> int:
         print(prompts.sentence("speech", "building_lm"), file=sys.stderr)
 
     try:
-        recognizer = Recognizer(announce=announce)
+        domain = load_domain(args.domain)
+    except DomainError as error:
+        raise CliError(f"--domain: {error}") from None
+    try:
+        recognizer = Recognizer(announce=announce, domain=domain)
     except SpeechUnavailable as error:
         raise CliError(str(error)) from None
     recognizer.add_labels(label for label in args.labels.split(",") if label.strip())

@@ -42,22 +42,26 @@ class FakeStream:
         return chunk
 
 
-_MODEL = None
+_MODELS: dict = {}
 
 
-def small_model():
-    """The tests' domain model: built once per test process into a temporary folder."""
-    global _MODEL
-    if _MODEL is None:
+def small_model(domain=None):
+    """The tests' model of `domain` (default the kitchen): built once per test process
+    into a temporary folder."""
+    from dialog_agent.domains import load_domain
+
+    domain = load_domain(domain)
+    if domain.sha256 not in _MODELS:
         import tempfile
 
         from dialog_agent.speech.domain_lm import domain_model
 
-        _MODEL = domain_model(size=TEST_LM_REQUESTS, root=Path(tempfile.mkdtemp(prefix="speech-lm-")))
-    return _MODEL
+        _MODELS[domain.sha256] = domain_model(size=TEST_LM_REQUESTS, domain=domain,
+                                              root=Path(tempfile.mkdtemp(prefix="speech-lm-")))
+    return _MODELS[domain.sha256]
 
 
-def recognizer():
+def recognizer(domain=None):
     from dialog_agent.speech.asr import Recognizer
 
-    return Recognizer(small_model())
+    return Recognizer(small_model(domain), domain=domain)

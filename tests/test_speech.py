@@ -154,7 +154,7 @@ def test_speak_then_transcribe_on_the_command_line(tmp_path, monkeypatch, capsys
     from cli.main import main
     from dialog_agent.speech import asr as asr_module
 
-    monkeypatch.setattr(asr_module, "domain_model", lambda announce=None: small_model())
+    monkeypatch.setattr(asr_module, "domain_model", lambda announce=None, domain=None: small_model(domain))
     wav = tmp_path / "request.wav"
     assert main(["speak", "please bring me that apple", "--out", str(wav)]) == 0
     (tmp_path / "bad.wav").write_text("hello")

@@ -148,8 +148,9 @@ def speech_front(session, options: ChatOptions, play=None, source=None,
             audio = utterances(source)
         else:
             audio, before_listening = _microphone(console)
-        recognizer = recognizer or Recognizer(
-            announce=lambda: console.print(plain(_say("building_lm"), "dim")))
+        recognizer = recognizer or Recognizer(  # hears the words of the domain served
+            announce=lambda: console.print(plain(_say("building_lm"), "dim")),
+            domain=getattr(session.nlu, "domain", None))
     except SpeechUnavailable as error:
         console.print(plain(_say("no_speech_input", reason=str(error)), "yellow"))
         return None

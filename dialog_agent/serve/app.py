@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import asyncio
 import re
+from functools import partial
 from typing import Annotated, Any
 
 from fastapi import FastAPI, HTTPException, Path, Request, Response, WebSocket
@@ -19,7 +20,7 @@ from dialog_agent import __version__
 from dialog_agent.serve import errors
 from dialog_agent.serve.conversations import ConversationService, ManagerFactory, Store
 from dialog_agent.serve.events import EventHub
-from dialog_agent.serve.listening import SharedRecognizer
+from dialog_agent.serve.listening import SharedRecognizer, default_recognizer
 from dialog_agent.serve.replies import public, rasa_out, reply_out
 from dialog_agent.serve.schemas import (
     ConversationList,
@@ -54,8 +55,8 @@ def create_app(make_manager: ManagerFactory, store: Store,
                settings: ServeSettings | None = None,
                recognizer: SharedRecognizer | None = None) -> FastAPI:
     """The service app. `store` stays the caller's to close. `recognizer` hears the
-    recordings sent to `/conversations/{id}/audio` (default: pocketsphinx with the domain
-    model, loaded on the first recording)."""
+    recordings sent to `/conversations/{id}/audio` (default: pocketsphinx with the language
+    model of the served domain, `settings.domain`, loaded on the first recording)."""
     settings = settings or ServeSettings()
     hub = EventHub()
     service = ConversationService(make_manager, store, settings, hub)
@@ -64,7 +65,7 @@ def create_app(make_manager: ManagerFactory, store: Store,
     app.state.service = service
     errors.install(app)
     _routes(app, service)
-    _audio_route(app, service, recognizer or SharedRecognizer())
+    _audio_route(app, service, recognizer or SharedRecognizer(partial(default_recognizer, settings.domain)))
     _websocket(app, service)
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=list(settings.cors_origins),

@@ -46,20 +46,21 @@ class Hearing:
     text: str
 
 
-def _default_recognizer() -> Transcribing:
+def default_recognizer(domain=None) -> Transcribing:
+    """pocketsphinx with the language model of `domain` (the served one; None: the kitchen)."""
     import logging
 
     from dialog_agent.speech.asr import Recognizer
 
     log = logging.getLogger("dialog_agent.serve")
     return Recognizer(announce=lambda: log.warning(
-        "building the speech language model (once, about a minute)"))
+        "building the speech language model (once, about a minute)"), domain=domain)
 
 
 class SharedRecognizer:
     """One recognizer per server, made on first use by `make`, called by one thread at a time."""
 
-    def __init__(self, make: Callable[[], Transcribing] = _default_recognizer) -> None:
+    def __init__(self, make: Callable[[], Transcribing] = default_recognizer) -> None:
         self._make = make
         self._recognizer: Transcribing | None = None
         self._lock = threading.Lock()

@@ -9,9 +9,12 @@ recognizer learns exactly what the dialog can act on.
 from __future__ import annotations
 
 from itertools import product
+from typing import TYPE_CHECKING
 
 from dialog_agent.clarifiers.colours import BASIC_COLOURS
-from dialog_agent.domains import kitchen_domain
+
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
 _SIDES = ("left", "right", "top", "bottom", "front", "back")
 _OPENERS = ("", "i mean ", "no ", "")  # "" twice: most answers start with the object
@@ -32,10 +35,13 @@ def _dialog_words() -> list[str]:
     return [*table["yes_words"], *table["no_words"], *table["cancel_words"]]
 
 
-def answer_lines() -> list[str]:
-    """Answer phrases, each once: about 2,700 lines (an eighth of the request corpus)."""
+def answer_lines(domain: "Domain | None" = None) -> list[str]:
+    """Answer phrases naming the labels of `domain` (default the kitchen), each once: for
+    the kitchen about 2,700 lines (an eighth of the request corpus)."""
+    from dialog_agent.domains import load_domain
+
     colours, relations, ordinals, middles = _clarifier_words()
-    labels = list(kitchen_domain().labels)
+    labels = list(load_domain(domain).labels)
     lines: list[str] = []
     for opener, colour in product(_OPENERS, colours):
         lines += [f"{opener}the {colour} one", f"{opener}{colour}", f"{opener}the {colour} one please"]

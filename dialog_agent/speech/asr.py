@@ -46,16 +46,22 @@ class Transcript:
 
 
 class Recognizer:
-    """One pocketsphinx decoder with the domain model; `add_labels` tells it the objects in
+    """One pocketsphinx decoder with the model of one domain; `add_labels` tells it the objects in
     view (their words are learnt, their names expected: scene_slot.py), `transcribe(audio)`
     decodes one utterance."""
 
-    def __init__(self, model: DomainModel | None = None, announce=None) -> None:
+    def __init__(self, model: DomainModel | None = None, announce=None, domain=None) -> None:
+        """`domain` (a Domain, a shipped name or a file; default the kitchen): whose
+        language model is loaded (built first when not cached) and whose labels' names the
+        scene slot says; `model` replaces that domain's cached model (tests)."""
         try:
             from pocketsphinx import Decoder
         except ImportError:
             raise SpeechUnavailable("pocketsphinx is not installed (pip install pocketsphinx)") from None
-        model = model or domain_model(announce=announce)
+        from dialog_agent.domains import load_domain
+
+        self._domain = load_domain(domain)
+        model = model or domain_model(announce=announce, domain=self._domain)
         acoustic, cmu_file = model_paths()
         self._decoder = Decoder(hmm=str(acoustic), lm=str(model.arpa),
                                 dict=str(model.dictionary), loglevel="FATAL")
@@ -84,7 +90,7 @@ class Recognizer:
                     self._decoder.add_word(word, phones, True)
                     self._learnt.append(f"{word} {phones}")
                     added.append(word)
-        self._expect(scene_names(labels))
+        self._expect(scene_names(labels, self._domain))
         return added
 
     def _phones(self, word: str) -> str:

@@ -1,11 +1,12 @@
-"""The domain language model: what people say to the robot, as the NLU data generator
-writes it, turned into a Kneser-Ney trigram ARPA model (ngram.py) and a dictionary cut to its
-words.
+"""The domain language model: what people say to the robot of one domain (kitchen,
+workbench, a user's own), as the NLU data generator writes it for that domain, turned into a
+Kneser-Ney trigram ARPA model (ngram.py) and a dictionary cut to its words.
 
 Why: pocketsphinx's general en-us model spreads its probability over all of English and
 gets most words of a short robot request wrong; the requests our generator writes (frames,
-verbs, EPIC nouns, COCO labels) cover what is said to the robot. Built once (a few
-seconds) and cached under the cache directory, keyed by everything it is built from.
+verbs, activity nouns, the domain's labels) cover what is said to the robot. Built once (a
+minute for the full corpus) and cached under the cache directory, keyed by everything it is
+built from (the domain's sha256 among it, so each domain's model lives beside the others).
 """
 from __future__ import annotations
 
@@ -16,10 +17,12 @@ import re
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable
+from typing import TYPE_CHECKING, Iterable
 
-from dialog_agent.domains import kitchen_domain
 from dialog_agent.speech.spelling import words_of  # noqa: F401  (callers import it from here)
+
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
 # Generated requests: the generator's full training size. On 80 requests generated from the
 # validation narrations (seed 1, en-us+klatt) 65,716 gave 12.7% WER, 20,000 15.8%.
@@ -70,13 +73,12 @@ def read_cmu(path: Path) -> dict[str, list[str]]:
     return table
 
 
-def _generator_requests(size: int, seed: int) -> tuple[list[str], set[str]]:
-    """Utterances of `size` generated training requests, and the real words behind them
-    (narrations, nouns, the language file): words a typo made are not among those."""
-    from dialog_agent.paths import epic_dir
+def _generator_requests(size: int, seed: int, domain: "Domain") -> tuple[list[str], set[str]]:
+    """Utterances of `size` training requests generated for `domain`, and the real words
+    behind them (narrations, nouns): words a typo made are not among those."""
     from nlu_data.generate import generate_split
 
-    samples = generate_split(epic_dir(), "train", size, seed)
+    samples = generate_split(None, "train", size, seed, domain=domain)
     utterances = [sample.source.split("|", 2)[2] for sample in samples]
     real: set[str] = set()
     for sample in samples:
@@ -92,12 +94,14 @@ def _language_words() -> set[str]:
     return set(words_of(str(language())))
 
 
-def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str]) -> list[str]:
+def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str],
+                 domain: "Domain | None" = None) -> list[str]:
     """One line of words per request; a request with a word that is neither in the CMU
     dictionary nor a real word (a typo of the generator's noise) is left out. Then the
-    answers to the robot's questions (answers.py) and every COCO label once, so each can
-    be recognized. Last, the scene-slot copy of every line that names an object
-    (scene_slot.py)."""
+    answers to the robot's questions (answers.py) and every label of `domain` (default the
+    kitchen) once, so each can be recognized. Last, the scene-slot copy of every line that
+    names an object (scene_slot.py)."""
+    from dialog_agent.domains import load_domain
     from dialog_agent.speech.answers import answer_lines
     from dialog_agent.speech.scene_slot import slot_lines
 
@@ -106,12 +110,13 @@ def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str]) -> 
         words = words_of(utterance)
         if words and all(w in cmu or w in real_words for w in words):
             lines.append(" ".join(words))
-    lines += [" ".join(words_of(line)) for line in answer_lines()]
-    lines += [" ".join(words_of(label)) for label in kitchen_domain().labels]
-    return lines + slot_lines(lines)
+    domain = load_domain(domain)
+    lines += [" ".join(words_of(line)) for line in answer_lines(domain)]
+    lines += [" ".join(words_of(label)) for label in domain.labels]
+    return lines + slot_lines(lines, domain)
 
 
-def _key(size: int, seed: int) -> str:
+def _key(size: int, seed: int, domain: "Domain") -> str:
     import pocketsphinx
 
     from nlu_data.generate import GENERATOR_VERSION
@@ -122,20 +127,25 @@ def _key(size: int, seed: int) -> str:
                  getattr(pocketsphinx, "__version__", "?")):
         digest.update(part.encode() + b"\0")
     digest.update(language_file.read_bytes())
+    digest.update(domain.sha256.encode())
     return digest.hexdigest()[:16]
 
 
-def build(directory: Path, size: int = CORPUS_SIZE, seed: int = CORPUS_SEED) -> DomainModel:
-    """Write the ARPA model, the dictionary and meta.json into `directory` (atomically)."""
+def build(directory: Path, size: int = CORPUS_SIZE, seed: int = CORPUS_SEED,
+          domain: "Domain | None" = None) -> DomainModel:
+    """Write the ARPA model, the dictionary and meta.json of `domain` (default the kitchen)
+    into `directory` (atomically)."""
+    from dialog_agent.domains import load_domain
     from dialog_agent.speech.ngram import KneserNey
     from dialog_agent.speech.pronounce import pronounce
     from dialog_agent.speech.scene_slot import SLOTS
 
     _, cmu_file = model_paths()
     cmu = read_cmu(cmu_file)
-    utterances, real = _generator_requests(size, seed)
+    domain = load_domain(domain)
+    utterances, real = _generator_requests(size, seed, domain)
     real |= _language_words()
-    lines = build_corpus(utterances, cmu, real)
+    lines = build_corpus(utterances, cmu, real, domain)
     lm = KneserNey(lines)
     vocabulary = sorted({w for line in lines for w in line.split()} - set(SLOTS))  # per scene
     directory.parent.mkdir(parents=True, exist_ok=True)
@@ -147,9 +157,11 @@ def build(directory: Path, size: int = CORPUS_SIZE, seed: int = CORPUS_SEED) -> 
             for n, phones in enumerate(cmu.get(word) or [pronounce(word)]):
                 if phones:
                     handle.write(f"{word}{f'({n + 1})' if n else ''} {phones}\n")
-    (work / META_FILE).write_text(json.dumps({
-        "requests": size, "seed": seed, "lines": len(lines), "words": len(vocabulary),
-        "not_in_cmu": sorted(w for w in vocabulary if w not in cmu)}, indent=1))
+    meta: dict = {"requests": size, "seed": seed, "lines": len(lines), "words": len(vocabulary),
+                  "not_in_cmu": sorted(w for w in vocabulary if w not in cmu)}
+    if domain.name != "kitchen":  # the kitchen's meta stays as it was
+        meta["domain"] = {"name": domain.name, "sha256": domain.sha256}
+    (work / META_FILE).write_text(json.dumps(meta, indent=1))
     try:
         work.rename(directory)
     except OSError:  # built meanwhile by another process: keep that one
@@ -160,13 +172,18 @@ def build(directory: Path, size: int = CORPUS_SIZE, seed: int = CORPUS_SEED) -> 
 
 
 def domain_model(size: int = CORPUS_SIZE, seed: int = CORPUS_SEED,
-                 root: Path | None = None, announce=None) -> DomainModel:
-    """The cached domain model, built first when it is not there yet (`announce()` is
-    called before that build, so a front end can say why it waits)."""
-    directory = (root or cache_root()) / "speech" / f"lm-{_key(size, seed)}"
+                 root: Path | None = None, announce=None,
+                 domain: "Domain | str | Path | None" = None) -> DomainModel:
+    """The cached model of `domain` (a Domain, a shipped name or a file; default the
+    kitchen), built first when it is not there yet (`announce()` is called before that
+    build, so a front end can say why it waits)."""
+    from dialog_agent.domains import load_domain
+
+    domain = load_domain(domain)
+    directory = (root or cache_root()) / "speech" / f"lm-{_key(size, seed, domain)}"
     model = DomainModel(directory)
     if model.arpa.is_file() and model.dictionary.is_file():
         return model
     if announce is not None:
         announce()
-    return build(directory, size, seed)
+    return build(directory, size, seed, domain)

@@ -12,21 +12,23 @@ with that probability, while every other name keeps its own. Changing the scene 
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Iterable
+from typing import TYPE_CHECKING, Iterable
 
 from dialog_agent.speech.spelling import words_of
+
+if TYPE_CHECKING:
+    from dialog_agent.domains import Domain
 
 SLOT, PLURAL_SLOT = "sceneobject", "sceneobjects"  # one name, or a name in the plural
 SLOTS = (SLOT, PLURAL_SLOT)
 
 
-def _names(label: str) -> tuple[list[str], list[str]]:
-    """The names of a label, singular and plural."""
+def _names(label: str, domain: "Domain") -> tuple[list[str], list[str]]:
+    """The names of a label of `domain` (its lexicon's synonyms), singular and plural."""
     from dialog_agent.labels import pluralize
-    from dialog_agent.lexicon import synonyms
 
     singular, plural = [], []
-    for name in (label, *synonyms().get(label, ())):
+    for name in (label, *domain.lexicon.synonyms.get(label, ())):
         if ":" in name or not words_of(name):  # the synonyms file's "control:remote"
             continue
         singular.append(" ".join(words_of(name)))
@@ -34,14 +36,19 @@ def _names(label: str) -> tuple[list[str], list[str]]:
     return list(dict.fromkeys(singular)), list(dict.fromkeys(plural))
 
 
-@lru_cache(maxsize=1)
-def _object_phrases() -> dict[tuple[str, ...], str]:
-    """Every name of a COCO object (label, synonyms, plurals), as words -> the slot it is."""
-    from dialog_agent.domains import kitchen_domain
+def _object_phrases(domain: "Domain | None") -> dict[tuple[str, ...], str]:
+    """Every name of an object of `domain` (default the kitchen: label, synonyms, plurals),
+    as words -> the slot it is."""
+    from dialog_agent.domains import load_domain
 
+    return _phrases_of(load_domain(domain))
+
+
+@lru_cache(maxsize=8)
+def _phrases_of(domain: "Domain") -> dict[tuple[str, ...], str]:
     table: dict[tuple[str, ...], str] = {}
-    for label in kitchen_domain().labels:
-        singular, plural = _names(label)
+    for label in domain.labels:
+        singular, plural = _names(label, domain)
         for name in singular:
             table.setdefault(tuple(name.split()), SLOT)
         for name in plural:
@@ -49,24 +56,30 @@ def _object_phrases() -> dict[tuple[str, ...], str]:
     return table
 
 
-def scene_names(labels: Iterable[str]) -> dict[str, list[str]]:
+def scene_names(labels: Iterable[str], domain: "Domain | None" = None) -> dict[str, list[str]]:
     """slot -> the names of the objects in view it stands for, each once (cup: SLOT -> cup,
-    mug, ...; PLURAL_SLOT -> cups, mugs, ...); a label that is no COCO object names itself."""
+    mug, ...; PLURAL_SLOT -> cups, mugs, ...); a label that is no object of `domain`
+    (default the kitchen) names itself."""
+    from dialog_agent.domains import load_domain
+
+    domain = load_domain(domain)
     names: dict[str, list[str]] = {SLOT: [], PLURAL_SLOT: []}
     for label in labels:
         label = " ".join(words_of(label))
         if not label:
             continue
-        singular, plural = _names(label) if tuple(label.split()) in _object_phrases() else ([label], [])
+        known = tuple(label.split()) in _phrases_of(domain)
+        singular, plural = _names(label, domain) if known else ([label], [])
         names[SLOT] += singular
         names[PLURAL_SLOT] += plural
     return {slot: list(dict.fromkeys(words)) for slot, words in names.items()}
 
 
-def slot_line(line: str) -> str | None:
-    """`line` with each object name (the longest first) replaced by its slot; None if none."""
+def slot_line(line: str, domain: "Domain | None" = None) -> str | None:
+    """`line` with each object name of `domain` (the longest first) replaced by its slot;
+    None if none."""
     words = line.split()
-    table = _object_phrases()
+    table = _object_phrases(domain)
     longest = max(map(len, table))
     out, i, found = [], 0, False
     while i < len(words):
@@ -81,6 +94,10 @@ def slot_line(line: str) -> str | None:
     return " ".join(out) if found else None
 
 
-def slot_lines(lines: Iterable[str]) -> list[str]:
-    """The SLOT copy of every line that names an object."""
-    return [copy for copy in map(slot_line, lines) if copy is not None]
+def slot_lines(lines: Iterable[str], domain: "Domain | None" = None) -> list[str]:
+    """The SLOT copy of every line that names an object of `domain`."""
+    from dialog_agent.domains import load_domain
+
+    domain = load_domain(domain)  # once, not per line
+    copies = (slot_line(line, domain) for line in lines)
+    return [copy for copy in copies if copy is not None]
