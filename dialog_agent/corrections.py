@@ -13,7 +13,7 @@ from typing import Any, Iterable, Sequence
 
 from dialog_agent.cache import SeenObject
 from dialog_agent.decision import decide
-from dialog_agent.lexicon import default_lexicon
+from dialog_agent.lexicon import lexicon_of
 from dialog_agent.nlu.consistency import misfit
 from dialog_agent.nlu_io import (
     ApiCall,
@@ -73,7 +73,7 @@ def find_meaning(source: str, reply: str, beam: Sequence[str] = (), domain: Any 
     when there is none. `domain`: the NLU's (None: the kitchen)."""
     parsed = parse_source(source)
     verbs = _grammar(domain)[0]
-    lexicon = domain.lexicon if domain is not None else default_lexicon()
+    lexicon = lexicon_of(domain)
     options = list(dict.fromkeys(v for m in (reply, *beam) for v in _variants(m, verbs)))
     deciding = []
     for option in options:

@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING, Callable, Sequence
 
 import prompts
 from dialog_agent.labels import counted_list, pluralize, singular_forms, with_article
-from dialog_agent.lexicon import default_lexicon
+from dialog_agent.lexicon import lexicon_of
 from dialog_agent.nlu_io import ApiCall, parse_meaning, parse_target
 from dialog_agent.spelling import corrected
 
@@ -169,7 +169,7 @@ def _decide(
             return _ground_named_argument(call, labels, resolve)
         return Decision(text=call.format(), read_as=call, call=call)
     hint = call.args[slot][1:].strip() or None
-    lexicon = domain.lexicon if domain is not None else default_lexicon()
+    lexicon = lexicon_of(domain)
     if hint is not None and lexicon.is_generic_reference(hint):
         hint = None
     if not pointing:

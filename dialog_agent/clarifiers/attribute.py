@@ -20,7 +20,7 @@ from dialog_agent.cache import SeenObject
 from dialog_agent.clarifiers.colours import COLOUR_WORDS, ImageCache, colour_profile
 from dialog_agent.clarifiers.result import ExplainedResult
 from dialog_agent.labels import with_article
-from dialog_agent.lexicon import Lexicon, default_lexicon
+from dialog_agent.lexicon import Lexicon, lexicon_of
 from dialog_agent.words import words as split_words
 
 log = logging.getLogger(__name__)
@@ -176,7 +176,7 @@ class AttributeClarifier:
         self.fallback_reason = fallback_reason
         # The labels, synonyms and group words ("the fruit", "the tool") of the domain: its
         # `group_words` (dialog_agent/domains/kitchen/domain.yaml), else its category words.
-        self.lexicon = lexicon if lexicon is not None else default_lexicon()
+        self.lexicon = lexicon if lexicon is not None else lexicon_of()
         self._labels = frozenset(self.lexicon.labels)
         self.description = "colours, positions, sizes, order and labels (no weights)"
         self.warnings: list[str] = [fallback_reason] if fallback_reason else []

@@ -14,7 +14,7 @@ from dataclasses import replace
 from dialog_agent.cache import PointingCache
 from dialog_agent.decision import Decision, decide
 from dialog_agent.dialog.utterances import dialog_sentence, only_attributes, split_words
-from dialog_agent.lexicon import default_lexicon
+from dialog_agent.lexicon import lexicon_of
 from dialog_agent.nlu_io import ApiCall
 
 
@@ -31,7 +31,7 @@ def attribute_as_noun(decision: Decision, cache: PointingCache, domain=None) -> 
         return decision
     args = list(read.args)
     args[slot] = "#" + noun
-    lexicon = domain.lexicon if domain is not None else default_lexicon()
+    lexicon = lexicon_of(domain)
     worded = decide(cache.pointing, cache.labels, ApiCall(read.verb, tuple(args)), lexicon.resolve_hint,
                     domain=domain)
     if worded.response_key != decision.response_key:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dialog_agent.cache import PointingCache
 from dialog_agent.decision import Decision, decide
-from dialog_agent.lexicon import default_lexicon
+from dialog_agent.lexicon import lexicon_of
 from dialog_agent.nlu_io import ApiCall
 
 
@@ -19,7 +19,7 @@ def generic_as_pointed(decision: Decision, cache: PointingCache, domain=None) ->
     """A call without `#` whose one generic argument ("thing", "it") names nothing is
     decided again with that argument as the pointed slot (`wash thing` -> `wash #`);
     `domain`: the NLU's (None: the kitchen)."""
-    lexicon = domain.lexicon if domain is not None else default_lexicon()
+    lexicon = lexicon_of(domain)
     read = decision.read_as
     if not decision.is_api_call or read is None or read.grounded_index is not None:
         return decision
@@ -42,5 +42,5 @@ def needs_gesture(decision: Decision, cache: PointingCache, domain=None) -> bool
     if slot is None:
         return False
     hint = read.args[slot][1:].strip()
-    lexicon = domain.lexicon if domain is not None else default_lexicon()
+    lexicon = lexicon_of(domain)
     return not hint or lexicon.is_generic_reference(hint)

@@ -22,7 +22,7 @@ from dialog_agent.clarifiers.attribute import (
     RELATION_WORDS,
 )
 from dialog_agent.decision import hint_matches
-from dialog_agent.lexicon import default_lexicon
+from dialog_agent.lexicon import lexicon_of
 from dialog_agent.nlu_io import ApiCall
 from dialog_agent.dialog.scope import has_action_word, words_of
 
@@ -94,7 +94,7 @@ def hint_fits(hint: str, entry: SeenObject, domain=None) -> bool:
     aside? "red cup" and "green" fit a cup; "red thermos" does not. `domain`: whose
     lexicon reads the noun (None: the kitchen)."""
     rest = " ".join(w for w in split_words(hint) if w not in ATTRIBUTE_WORDS)
-    lexicon = domain.lexicon if domain is not None else default_lexicon()
+    lexicon = lexicon_of(domain)
     return not rest or hint_matches(rest, entry.label.strip().lower(), lexicon.resolve_hint)
 
 

@@ -14,7 +14,7 @@ from enum import Enum
 from typing import Protocol, Sequence
 
 from dialog_agent.decision import Decision, decide
-from dialog_agent.lexicon import default_lexicon
+from dialog_agent.lexicon import lexicon_of
 from dialog_agent.nlu_io import (
     ApiCall,
     Source,
@@ -143,7 +143,7 @@ class MeaningNLU:
         except TargetGrammarError as error:
             return NluPrediction(source=text, raw=raw, malformed=str(error))
         if self.resolve_hints:
-            lexicon = self.domain.lexicon if self.domain is not None else default_lexicon()
+            lexicon = lexicon_of(self.domain)
             decision = decide(source.pointing, source.labels, meaning, lexicon.resolve_hint, domain=self.domain)
         else:
             decision = decide(source.pointing, source.labels, meaning, domain=self.domain)

@@ -37,7 +37,7 @@ phrase that was said; the runtime uses it only when it then fits.
 """
 from __future__ import annotations
 
-from dialog_agent.lexicon import Lexicon, default_lexicon
+from dialog_agent.lexicon import Lexicon, lexicon_of
 from dialog_agent.nlu_io import ApiCall
 from dialog_agent.words import ARTICLES, DEICTIC_DETERMINERS, DETERMINERS, words
 
@@ -203,7 +203,7 @@ def misfit(call: ApiCall, utterance: str, lexicon: Lexicon | None = None) -> str
     """The first rule `call` breaks for `utterance` ("content", "partial", "not a thing",
     "overlap", "room", "dropped", "order", "deixis", "reference"), or None. `lexicon`: the
     domain's rooms and generic words (default: the kitchen's)."""
-    lexicon = lexicon if lexicon is not None else default_lexicon()
+    lexicon = lexicon if lexicon is not None else lexicon_of()
     said = words(utterance, breaks=True)
     spans = [words(arg.lstrip("#")) for arg in call.args]
     for span in spans:

@@ -15,7 +15,7 @@ from dataclasses import replace
 from typing import TYPE_CHECKING, Sequence
 
 from dialog_agent.decision import Decision, decide
-from dialog_agent.lexicon import Lexicon, default_lexicon
+from dialog_agent.lexicon import Lexicon, lexicon_of
 from dialog_agent.nlu.base import Choice, HypothesisCheck, NluPrediction, Verdict
 from dialog_agent.nlu.beam import Hypothesis, ScoredText
 from dialog_agent.nlu.consistency import MENDABLE, misfit, whole_phrases
@@ -114,7 +114,7 @@ class RankedNLU:
 
     @property
     def lexicon(self) -> Lexicon:
-        return self.domain.lexicon if self.domain is not None else default_lexicon()
+        return lexicon_of(self.domain)
 
     @property
     def verbs(self) -> frozenset[str] | None:
