@@ -8,6 +8,7 @@ import argparse
 
 from dialog_agent.chat.options import ChatOptions
 from dialog_agent.flag_ranges import MAX_CAMERA, int_in
+from dialog_agent.speech.confidence_flag import add_confidence_option
 
 
 def add_picture_and_video_options(parser: argparse.ArgumentParser) -> None:
@@ -32,7 +33,8 @@ def add_picture_and_video_options(parser: argparse.ArgumentParser) -> None:
 
 
 def add_speech_options(parser: argparse.ArgumentParser) -> None:
-    """--speech, --audio, --say, --voice (issue 23); dialog_agent/chat/speech_io.py runs them."""
+    """--speech, --audio, --say, --voice, --min-confidence (issue 23);
+    dialog_agent/chat/speech_io.py runs them."""
     source = parser.add_mutually_exclusive_group()
     source.add_argument("--speech", action="store_true",
                         help="listen on the microphone (needs PortAudio and a sound card); "
@@ -44,3 +46,5 @@ def add_speech_options(parser: argparse.ArgumentParser) -> None:
                         help="speak the robot's replies with espeak-ng")
     parser.add_argument("--voice", default=ChatOptions.voice,
                         help="espeak-ng voice for --say (default: %(default)s)")
+    add_confidence_option(parser, ChatOptions.min_confidence)
+

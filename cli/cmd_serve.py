@@ -17,7 +17,8 @@ from cli.errors import CliError
 from dialog_agent.clarifiers import CLARIFIER_KINDS
 from dialog_agent.flag_ranges import int_in, threads
 from dialog_agent.paths import MODEL_HELP
-from dialog_agent.serve.settings import DEFAULT_HOST, DEFAULT_PORT, TOKEN_ENV
+from dialog_agent.serve.settings import DEFAULT_HOST, DEFAULT_PORT, TOKEN_ENV, ServeSettings
+from dialog_agent.speech.confidence_flag import add_confidence_option
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -44,6 +45,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--threads", type=threads(), default=1, metavar="N",
                         help="CPU threads of the NLU (default 1)")
     parser.add_argument("--access-log", action="store_true", help="log every request")
+    add_confidence_option(parser, ServeSettings.min_confidence)  # for POST .../audio
     parser.set_defaults(func=run)
 
 
@@ -101,7 +103,8 @@ def _app(args: argparse.Namespace, store, token: str | None):
         raise CliError(f"cannot load the NLU model ({model_label(args.model, args.domain)}): {error}") from None
     settings = ServeSettings(token=token, cors_origins=tuple(args.cors),
                              model_name=model_label(args.model, args.domain),
-                             store_name=describe_store(args.store), domain=nlu.domain)
+                             store_name=describe_store(args.store), domain=nlu.domain,
+                             min_confidence=args.min_confidence)
     try:
         clarifier = make_clarifier(kind=args.clarifier, domain=nlu.domain)
     except (OSError, ValueError, RuntimeError) as error:

@@ -1,7 +1,8 @@
 """`dialog-agent transcribe FILE.wav...`: what the recognizer hears in each recording.
 
 One line per file on stdout (the words, or an empty line when nothing was heard, with the
-"did not catch that" sentence on stderr), so the output pipes into `predict` after a
+"did not catch that" sentence on stderr; words heard but less sure than `--min-confidence`
+are printed too, with a "not sure" line on stderr), so the output pipes into `predict` after a
 `p | objects |` prefix. A file that is not a usable WAV is one line on stderr; the others
 are still transcribed, and the exit code is 1.
 """
@@ -11,6 +12,8 @@ import argparse
 import sys
 
 from cli.errors import CliError
+from dialog_agent.speech.confidence_flag import add_confidence_option
+from dialog_agent.speech.defaults import MIN_CONFIDENCE
 
 
 def register(subparsers) -> None:
@@ -26,6 +29,7 @@ def register(subparsers) -> None:
                         help="the domain whose language model and object names are heard "
                         "(a shipped name such as workbench, or a domain file; default: the kitchen)")
     parser.add_argument("--names", action="store_true", help="prefix each line with FILE: ")
+    add_confidence_option(parser, MIN_CONFIDENCE)
     parser.set_defaults(func=run)
 
 
@@ -44,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
     except DomainError as error:
         raise CliError(f"--domain: {error}") from None
     try:
-        recognizer = Recognizer(announce=announce, domain=domain)
+        recognizer = Recognizer(announce=announce, domain=domain, min_confidence=args.min_confidence)
     except SpeechUnavailable as error:
         raise CliError(str(error)) from None
     recognizer.add_labels(label for label in args.labels.split(",") if label.strip())
@@ -58,5 +62,8 @@ def run(args: argparse.Namespace) -> int:
             continue
         if not transcript.heard:
             print(f"{name}: {prompts.sentence('speech', 'not_caught')}", file=sys.stderr)
+        elif transcript.unsure:
+            print(f"{name}: " + prompts.sentence("speech", "unsure_heard", text=transcript.text,
+                                                 confidence=f"{transcript.confidence:.2f}"), file=sys.stderr)
         print(f"{name}: {transcript.text}" if args.names else transcript.text, flush=True)
     return code

@@ -50,6 +50,38 @@ def test_chat_audio_plays_a_clarification_dialog_from_wav_files(tmp_path):
     assert len(played) == 3  # the question, "Sorry, I did not catch that.", "Okay."
 
 
+class DoubtingRecognizer:
+    """The tests' recognizer, but unsure of the first utterance it hears."""
+
+    def __init__(self) -> None:
+        self.inner, self.heard = recognizer(), 0
+
+    def add_labels(self, labels):
+        return self.inner.add_labels(labels)
+
+    def transcribe(self, audio):
+        from dataclasses import replace
+
+        transcript = self.inner.transcribe(audio)
+        self.heard += 1
+        return replace(transcript, confidence=0.05, unsure=True) if self.heard == 1 else transcript
+
+
+def test_words_heard_unsure_are_shown_asked_again_and_never_reach_the_nlu(tmp_path):
+    files = tuple(str(write_spoken(tmp_path / f"{n}.wav", "bring me that")) for n in (1, 2))
+    session, console, nlu = _session()
+    played = []
+    read = speech_front(session, ChatOptions(audio=files, say=True), play=played.append,
+                        recognizer=DoubtingRecognizer())
+    assert chat_loop(session, read) == 0
+    text = console.export_text()
+    unsure = prompts.sentence("speech", "unsure")
+    assert 'heard "bring me that" (not sure: confidence 0.05)' in text and unsure in text
+    assert text.index(unsure) < text.index("you> bring me that")
+    assert len(nlu.calls) == 1 and "robot> Which cup do you mean?" in text
+    assert len(played) == 2  # "please say it again", then the question
+
+
 class MicrophoneLike(FakeStream):
     """A stream that, like the microphone, can drop what it recorded while the robot spoke."""
 

@@ -12,6 +12,8 @@ from dialog_fakes import FakeNLU, WordClarifier
 from fastapi.testclient import TestClient
 from speech_support import recognizer, spoken
 
+import prompts
+
 from dialog_agent.client import DialogClient, DialogClientError
 from dialog_agent.serve.app import create_app
 from dialog_agent.serve.batching import BatchingNLU
@@ -88,9 +90,32 @@ def test_nothing_heard_is_not_caught_and_never_reaches_the_nlu(client, nlu):
     reply = _json(client.post("/conversations/r2/audio", content=silence, headers=WAV))
     assert reply == {"kind": "not_caught", "text": "Sorry, I did not catch that.",
                      "state": "awaiting_clarification", "call": None, "candidate": None,
-                     "calls": [], "note": None, "heard": ""}
+                     "calls": [], "note": None, "heard": "", "confidence": 1.0}
     assert len(nlu.calls) == calls
     assert len(_json(client.get("/conversations/r2"))["turns"]) == turns
+
+
+class UnsureRecognizer:
+    """Hears every recording as 'bring me the cup', with a low confidence."""
+
+    def add_labels(self, labels):
+        return []
+
+    def transcribe(self, audio):
+        from dialog_agent.serve.listening import Hearing
+
+        return Hearing("bring me the cup", 0.04, True)
+
+
+def test_words_heard_unsure_are_asked_again_and_never_reach_the_nlu(store, nlu):
+    app = _audio_app(store, nlu, SharedRecognizer(UnsureRecognizer))
+    with TestClient(app) as client:
+        _json(client.post("/conversations", json={"scene": "kitchen_table", "id": "r5"}), 201)
+        reply = _json(client.post("/conversations/r5/audio", content=_wav("bring me that"), headers=WAV))
+        assert reply["kind"] == "not_sure" and reply["heard"] == "bring me the cup"
+        assert reply["confidence"] == 0.04 and reply["text"] == prompts.sentence("speech", "unsure")
+        assert reply["state"] == "idle" and not nlu.calls
+        assert _json(client.get("/conversations/r5"))["turns"] == []
 
 
 def _error(response, status, *words):

@@ -97,6 +97,24 @@ def test_spoken_requests_are_transcribed(asr, tmp_path, text):
     assert asr.transcribe(read_wav(path)).text == text
 
 
+def test_confidence_is_the_lowest_word_posterior_and_marks_unsure_words(tmp_path):
+    rec = recognizer()
+    audio = read_wav(write_spoken(tmp_path / "request.wav", "open the fridge please"))
+    heard = rec.transcribe(audio)
+    assert heard.text == "open the fridge please" and 0.0 < heard.confidence <= 1.0
+    assert not heard.unsure  # clearly spoken words are acted on at the default minimum
+    rec.min_confidence = min(1.0, heard.confidence + 1e-6)
+    if heard.confidence < 1.0:
+        again = rec.transcribe(audio)
+        assert again.text == heard.text and again.unsure and again.confidence == heard.confidence
+    rec.min_confidence = 0.0
+    assert not rec.transcribe(audio).unsure
+    silence = rec.transcribe(Audio(np.zeros(RATE, np.float32), RATE))
+    assert not silence.heard and not silence.unsure  # nothing heard is not "unsure"
+    with pytest.raises(ValueError, match="min_confidence"):
+        type(rec)(small_model(), min_confidence=1.5)
+
+
 def test_silence_and_faint_noise_are_heard_as_nothing(asr):
     quiet = np.random.default_rng(1).normal(0, 2e-4, RATE).astype(np.float32)
     for audio in (Audio(np.zeros(RATE, np.float32), RATE), Audio(quiet, RATE), Audio(np.zeros(0, np.float32), RATE)):
@@ -162,6 +180,12 @@ def test_speak_then_transcribe_on_the_command_line(tmp_path, monkeypatch, capsys
     out, err = capsys.readouterr()
     assert code == 1 and out.splitlines() == ["please bring me that apple"] * 2
     assert err.strip() == f"dialog-agent transcribe: error: {tmp_path / 'bad.wav'}: not a WAV file (no RIFF/WAVE header)"
+    assert main(["transcribe", str(wav), "--min-confidence", "1.0"]) == 0  # heard, but not sure
+    out, err = capsys.readouterr()
+    assert out.splitlines() == ["please bring me that apple"] and "not sure: confidence" in err
+    with pytest.raises(SystemExit) as exit_code:
+        main(["transcribe", str(wav), "--min-confidence", "2"])
+    assert exit_code.value.code == 2 and "--min-confidence: expected a number in 0..1" in capsys.readouterr().err
     assert main(["speak", "hello", "--out", str(wav), "--voice", "xx-nope"]) == 2
     assert capsys.readouterr().err.strip() == ("dialog-agent speak: error: no espeak-ng voice 'xx-nope' "
                                                "(try en-us, en-us+klatt, en)")

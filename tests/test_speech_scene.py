@@ -48,21 +48,22 @@ def test_scene_names_are_the_labels_synonyms_and_plurals():
     assert scene_names([]) == {SLOT: [], PLURAL_SLOT: []}
 
 
-def _segment(word, start, end):
-    return SimpleNamespace(word=word, start_frame=start, end_frame=end)
+def _segment(word, start, end, prob=0.1):
+    return SimpleNamespace(word=word, start_frame=start, end_frame=end, prob=prob)
 
 
 def test_words_in_the_padding_are_dropped_and_slot_variants_named():
     fake = Recognizer.__new__(Recognizer)
     fake._scene = {SLOT: ["cup", "mug"], PLURAL_SLOT: ["cups"]}
-    segments = [_segment("<sil>", 0, 29), _segment("if", 5, 33), _segment("give", 28, 60),
-                _segment("me", 61, 70), _segment(f"{SLOT}(2)", 71, 120), _segment("us", 118, 140),
+    segments = [_segment("<sil>", 0, 29), _segment("if", 5, 33), _segment("give", 28, 60, 0.5),
+                _segment("me", 61, 70, 0.6), _segment(f"{SLOT}(2)", 71, 120, 0.7), _segment("us", 118, 140),
                 _segment("</s>", 141, 150)]
     fake._decoder = SimpleNamespace(hyp=lambda: object(), seg=lambda: iter(segments))
     # the recording spans frames 30-125: "if" and "us" lie mostly in the padding
-    assert fake._recorded_words(30, 125) == ["give", "me", "mug"]
+    # the posteriors are those of the words kept (the padding's "if" and "us" are not counted)
+    assert fake._recorded_words(30, 125) == (["give", "me", "mug"], [0.5, 0.6, 0.7])
     fake._decoder = SimpleNamespace(hyp=lambda: None, seg=lambda: iter(()))
-    assert fake._recorded_words(30, 125) == []
+    assert fake._recorded_words(30, 125) == ([], [])
 
 
 def test_kneser_ney_gives_each_context_a_distribution():

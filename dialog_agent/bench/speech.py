@@ -10,7 +10,10 @@ word error rate (edits / reference words, words as the recognizer spells them), 
 factor (decoding seconds / audio seconds, one thread), and NLU complete match in % on the
 transcripts; "typed" is the NLU on the original sources of the same requests, measured in
 the same run, and the ratio is speech / typed. A request heard as nothing is not sent to
-the NLU (the chat says "Sorry, I did not catch that.") and counts as a miss.
+the NLU (the chat says "Sorry, I did not catch that.") and counts as a miss. The last two
+columns are what the robot does with the recognizer's confidence gate (`--min-confidence`,
+default that of chat and serve): "acts wrong" is a request heard surely enough to act on
+that the NLU then reads wrong; "asks again" one heard as nothing or not surely enough.
 The default set is testsets/human_requests.jsonl; `--data` reads any set `eval` reads.
 """
 from __future__ import annotations
@@ -25,6 +28,8 @@ import numpy as np
 from dialog_agent.flag_ranges import BEAMS, SEED, count
 from dialog_agent.bench.support import BenchError, script_main
 from dialog_agent.paths import MODEL_HELP
+from dialog_agent.speech.confidence_flag import add_confidence_option
+from dialog_agent.speech.defaults import MIN_CONFIDENCE
 
 HUMAN_REQUESTS = Path(__file__).resolve().parents[2] / "testsets" / "human_requests.jsonl"
 # The two voices heard best of ten on 100 requests generated from the validation
@@ -44,6 +49,7 @@ class Tally:
     decode_seconds: float = 0.0
     sources: list[str] = field(default_factory=list)  # the transcripts as NLU sources
     indexes: list[int] = field(default_factory=list)  # which request each one is
+    unsure: list[bool] = field(default_factory=list)  # each one below the confidence gate
     requests: list[int] = field(default_factory=list)  # every request of the row, heard or not
 
 
@@ -58,6 +64,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model", default=None, metavar="DIR|NAME", help=MODEL_HELP)
     parser.add_argument("--beams", type=BEAMS, default=4)
     parser.add_argument("--seed", type=SEED, default=0, help="seed of the noise")
+    add_confidence_option(parser, MIN_CONFIDENCE)
 
 
 def _requests(args: argparse.Namespace):
@@ -136,6 +143,7 @@ def decode_all(sources, conditions, recognizer, seed: int) -> dict[tuple, Tally]
             if transcript.heard:
                 tally.sources.append(f"{pointing} | {label_text} | {transcript.text}")
                 tally.indexes.append(index)
+                tally.unsure.append(transcript.unsure)
         if (index + 1) % 50 == 0:
             print(f"  {index + 1}/{len(sources)} requests decoded", file=sys.stderr, flush=True)
     return tallies
@@ -157,6 +165,7 @@ def _merge(tallies: list[Tally]) -> Tally:
         total.decode_seconds += t.decode_seconds
         total.sources += t.sources
         total.indexes += t.indexes
+        total.unsure += t.unsure
         total.requests += t.requests
     return total
 
@@ -165,14 +174,17 @@ def report(tallies: dict[tuple, Tally], data, nlu, beams: int) -> list[str]:
     """The markdown table: one row per noise level and voice/speed, one summary per level."""
     references = list(data.references)
     typed = _hits(nlu, list(data.sources), references, beams)
-    lines = ["| noise | voice | wpm | requests | WER % | RTF | NLU complete % speech | typed | ratio |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    lines = ["| noise | voice | wpm | requests | WER % | RTF | NLU complete % speech | typed | ratio "
+             "| acts wrong % | asks again % |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for snr in NOISE_DB:
         rows = [(key, t) for key, t in tallies.items() if key[0] == snr]
         for (_, voice, speed), tally in rows + [((snr, "all", "-"), _merge([t for _, t in rows]))]:
             hits = _hits(nlu, tally.sources, [references[i] for i in tally.indexes], beams)
             requests = len(tally.requests)
             speech = 100.0 * sum(hits) / max(requests, 1)
+            wrong = 100.0 * sum(not hit and not unsure for hit, unsure in zip(hits, tally.unsure)) / max(requests, 1)
+            again = 100.0 * (requests - len(tally.sources) + sum(tally.unsure)) / max(requests, 1)
             typed_pct = 100.0 * sum(typed[i] for i in tally.requests) / max(requests, 1)
             label = "clean" if snr is None else f"{snr:g} dB"
             bold = "**" if voice == "all" else ""
@@ -180,7 +192,8 @@ def report(tallies: dict[tuple, Tally], data, nlu, beams: int) -> list[str]:
                 f"| {bold}{label}{bold} | {voice} | {speed} | {requests} | "
                 f"{100.0 * tally.edits / max(tally.words, 1):.1f} | "
                 f"{tally.decode_seconds / max(tally.audio_seconds, 1e-9):.3f} | {speech:.1f} | "
-                f"{typed_pct:.1f} | {speech / typed_pct if typed_pct else 0:.2f} |")
+                f"{typed_pct:.1f} | {speech / typed_pct if typed_pct else 0:.2f} | "
+                f"{wrong:.1f} | {again:.1f} |")
     return lines
 
 
@@ -188,19 +201,19 @@ def run(args: argparse.Namespace) -> int:
     import os
     import time
 
-    import torch
-
     from dialog_agent.nlu.loading import load_nlu
+    from dialog_agent.nlu.threads import set_threads
     from dialog_agent.speech.asr import Recognizer
     from dialog_agent.speech.errors import SpeechUnavailable
 
     data = _requests(args)
     conditions = _conditions(args)
-    torch.set_num_threads(1)
+    set_threads(1)
     started = time.perf_counter()
     try:
         recognizer = Recognizer(announce=lambda: print("building the speech language model...",
-                                                       file=sys.stderr))
+                                                       file=sys.stderr),
+                                min_confidence=args.min_confidence)
     except SpeechUnavailable as error:
         raise BenchError(str(error)) from None
     tallies = decode_all(data.sources, conditions, recognizer, args.seed)

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 from dialog_agent.clarifiers import ClarifierKind
 from dialog_agent.dialog.state import DialogSettings
-from dialog_agent.speech.defaults import DEFAULT_VOICE
+from dialog_agent.speech.defaults import DEFAULT_VOICE, MIN_CONFIDENCE
 
 _DIALOG = DialogSettings()
 
@@ -46,3 +46,4 @@ class ChatOptions:
     audio: tuple[str, ...] = ()  # WAV files said one after the other, instead of typing
     say: bool = False  # speak the robot's replies
     voice: str = DEFAULT_VOICE  # espeak-ng voice for say
+    min_confidence: float = MIN_CONFIDENCE  # heard words less sure than this are asked again

@@ -3,7 +3,9 @@ lines from recordings or the microphone, `--say` speaks the robot's replies.
 
 Why a `read` function: `chat_loop(session, read)` already takes one, and echoes each line
 it returns, so the user sees what was heard as the line the robot answers. Nothing heard
-(silence, noise) is "Sorry, I did not catch that." and is never sent to the NLU. Without
+(silence, noise) is "Sorry, I did not catch that." and is never sent to the NLU; words the
+recognizer is not sure of (`Transcript.unsure`) are shown and asked again, not acted on: a
+robot that asks twice costs a turn, one that acts on "feel the banana" does the wrong thing. Without
 PortAudio, a sound card or an espeak-ng voice, one line says so and the chat goes on typed
 or in text.
 """
@@ -71,11 +73,15 @@ class SpeechReader:
                 continue
             self.recognizer.add_labels(self._labels())  # the words of what is in view now
             transcript = self.recognizer.transcribe(audio)
-            if transcript.heard:
+            if transcript.heard and not transcript.unsure:
                 return transcript.text
-            self.session.console.print(plain(_say("not_caught"), "bold cyan"))
+            key = "unsure" if transcript.heard else "not_caught"
+            if transcript.heard:
+                self.session.console.print(plain(_say("unsure_heard", text=transcript.text,
+                                                      confidence=f"{transcript.confidence:.2f}"), "dim"))
+            self.session.console.print(plain(_say(key), "bold cyan"))
             if self.replies is not None:
-                self.replies.say(_say("not_caught"))
+                self.replies.say(_say(key))
 
 
 def _recordings(console, files: Iterable[str]) -> Iterator:
@@ -150,7 +156,7 @@ def speech_front(session, options: ChatOptions, play=None, source=None,
             audio, before_listening = _microphone(console)
         recognizer = recognizer or Recognizer(  # hears the words of the domain served
             announce=lambda: console.print(plain(_say("building_lm"), "dim")),
-            domain=getattr(session.nlu, "domain", None))
+            domain=getattr(session.nlu, "domain", None), min_confidence=options.min_confidence)
     except SpeechUnavailable as error:
         console.print(plain(_say("no_speech_input", reason=str(error)), "yellow"))
         return None

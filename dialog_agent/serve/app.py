@@ -49,6 +49,7 @@ _ERRORS: dict[int | str, dict[str, Any]] = {
 _WAV_BODY = {"requestBody": {"required": True, "content": {
     "audio/wav": {"schema": {"type": "string", "format": "binary"}}}}}
 NOT_CAUGHT = "not_caught"  # the reply kind of a recording in which nothing was heard
+NOT_SURE = "not_sure"  # ... in which words were heard, but not surely enough to act on
 
 
 def create_app(make_manager: ManagerFactory, store: Store,
@@ -65,7 +66,8 @@ def create_app(make_manager: ManagerFactory, store: Store,
     app.state.service = service
     errors.install(app)
     _routes(app, service)
-    _audio_route(app, service, recognizer or SharedRecognizer(partial(default_recognizer, settings.domain)))
+    _audio_route(app, service, recognizer or SharedRecognizer(
+        partial(default_recognizer, settings.domain, settings.min_confidence)))
     _websocket(app, service)
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=list(settings.cors_origins),
@@ -138,13 +140,16 @@ def _audio_route(app: FastAPI, service: ConversationService,
     def hear_and_answer(cid: str, wav: bytes) -> HeardOut:
         conv, _ = service.show(cid)  # 404 before any decoding; the labels in view
         labels = [*conv.gesture.labels, *conv.cache.labels]
-        heard = recognizer.hear(wav, labels, service.settings.max_audio_seconds).text
-        if not heard:  # never an empty request to the NLU
+        hearing = recognizer.hear(wav, labels, service.settings.max_audio_seconds)
+        heard, confidence = hearing.text, round(hearing.confidence, 3)
+        if not heard or hearing.unsure:  # never an empty or unsure request to the NLU
             import prompts
 
-            return HeardOut(kind=NOT_CAUGHT, text=prompts.sentence("speech", "not_caught"),
-                            state=conv.state.value, heard="")
-        return HeardOut(**reply_out(service.say(cid, heard)).model_dump(), heard=heard)
+            kind = NOT_SURE if heard else NOT_CAUGHT
+            return HeardOut(kind=kind, text=prompts.sentence("speech", "unsure" if heard else "not_caught"),
+                            state=conv.state.value, heard=heard, confidence=confidence)
+        return HeardOut(**reply_out(service.say(cid, heard)).model_dump(), heard=heard,
+                        confidence=confidence)
 
     @app.post("/conversations/{cid}/audio", response_model=HeardOut, openapi_extra=_WAV_BODY,
               responses={415: {"model": ErrorOut}, 503: {"model": ErrorOut}})

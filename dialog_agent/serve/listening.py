@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from typing import Callable, Iterable, Protocol
 
 from dialog_agent.speech.audio import Audio, decode_wav
+from dialog_agent.speech.defaults import MIN_CONFIDENCE
 from dialog_agent.speech.errors import SpeechError, SpeechUnavailable
 
 
@@ -28,6 +29,9 @@ class Transcribing(Protocol):
 
 
 class Heard(Protocol):
+    """A transcript: its words; `confidence` and `unsure` where the recognizer tells them
+    (`asr.Transcript` does; one that does not is taken as sure)."""
+
     text: str
 
 
@@ -41,20 +45,25 @@ class NoRecognizer(RuntimeError):
 
 @dataclass(frozen=True)
 class Hearing:
-    """What one recording gave: the words ("" when nothing was heard)."""
+    """What one recording gave: the words ("" when nothing was heard), the lowest posterior
+    of a word, and whether that is below the recognizer's minimum (asked again, not acted on)."""
 
     text: str
+    confidence: float = 1.0
+    unsure: bool = False
 
 
-def default_recognizer(domain=None) -> Transcribing:
-    """pocketsphinx with the language model of `domain` (the served one; None: the kitchen)."""
+def default_recognizer(domain=None, min_confidence: float = MIN_CONFIDENCE) -> Transcribing:
+    """pocketsphinx with the language model of `domain` (the served one; None: the kitchen);
+    transcripts less sure than `min_confidence` are `unsure`."""
     import logging
 
     from dialog_agent.speech.asr import Recognizer
 
     log = logging.getLogger("dialog_agent.serve")
     return Recognizer(announce=lambda: log.warning(
-        "building the speech language model (once, about a minute)"), domain=domain)
+        "building the speech language model (once, about a minute)"), domain=domain,
+        min_confidence=min_confidence)
 
 
 class SharedRecognizer:
@@ -79,7 +88,8 @@ class SharedRecognizer:
         with self._lock:
             recognizer = self._loaded()
             recognizer.add_labels(labels)
-            return Hearing(recognizer.transcribe(audio).text)
+            heard = recognizer.transcribe(audio)
+            return Hearing(heard.text, getattr(heard, "confidence", 1.0), getattr(heard, "unsure", False))
 
     def _loaded(self) -> Transcribing:
         if self._recognizer is None:

@@ -131,11 +131,15 @@ class ReplyOut(BaseModel):
 
 
 class HeardOut(ReplyOut):
-    """The reply to a recording: what the robot heard (`heard`) and its answer to that, as
-    to a typed message. Nothing heard: `kind` "not_caught", the "Sorry, I did not catch
-    that." prompt as `text`, `heard` "", and the conversation unchanged."""
+    """The reply to a recording: what the robot heard (`heard`), how sure it is of it
+    (`confidence`: the lowest posterior probability of a heard word, 1.0 for none) and its
+    answer to that, as to a typed message. Nothing heard: `kind` "not_caught", the "Sorry, I
+    did not catch that." prompt as `text`, `heard` "", and the conversation unchanged.
+    Words heard but less sure than the server's `--min-confidence`: `kind` "not_sure", the
+    "please say it again" prompt as `text`, `heard` the words, the conversation unchanged."""
 
     heard: str
+    confidence: float = 1.0
 
 
 class PerceptionOut(BaseModel):

@@ -4,6 +4,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from dialog_agent.speech.defaults import MIN_CONFIDENCE
+
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 5005
 TOKEN_ENV = "DIALOG_AGENT_TOKEN"
@@ -33,6 +35,7 @@ class ServeSettings:
     max_body_bytes: int = MAX_BODY_BYTES
     max_audio_bytes: int = MAX_AUDIO_BYTES
     max_audio_seconds: float = MAX_AUDIO_SECONDS
+    min_confidence: float = MIN_CONFIDENCE  # heard words less sure than this are asked again
     lock_timeout_s: float = 5.0
     conflict_retries: int = 5
     token: str | None = None

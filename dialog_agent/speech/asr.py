@@ -21,6 +21,7 @@ from typing import Iterable
 import numpy as np
 
 from dialog_agent.speech.audio import RATE, Audio, to_pcm16
+from dialog_agent.speech.defaults import MIN_CONFIDENCE
 from dialog_agent.speech.domain_lm import DomainModel, domain_model, model_paths, read_cmu, words_of
 from dialog_agent.speech.errors import SpeechUnavailable
 from dialog_agent.speech.scene_slot import SLOTS, scene_names
@@ -34,11 +35,17 @@ _VARIANT = re.compile(r"\(\d+\)$")
 
 @dataclass(frozen=True)
 class Transcript:
-    """What was heard: the words ("" when nothing), the audio length and decoding time."""
+    """What was heard: the words ("" when nothing), the audio length and decoding time, and
+    how sure the recognizer is of them: `confidence` is the lowest posterior probability of
+    a word of the best path (1.0 when no word), because one misheard word ("feel" for "peel")
+    is enough to make the robot do the wrong thing; `unsure` when it is below the
+    recognizer's `min_confidence`."""
 
     text: str
     audio_seconds: float
     decode_seconds: float
+    confidence: float = 1.0
+    unsure: bool = False
 
     @property
     def heard(self) -> bool:
@@ -50,10 +57,15 @@ class Recognizer:
     view (their words are learnt, their names expected: scene_slot.py), `transcribe(audio)`
     decodes one utterance."""
 
-    def __init__(self, model: DomainModel | None = None, announce=None, domain=None) -> None:
+    def __init__(self, model: DomainModel | None = None, announce=None, domain=None,
+                 min_confidence: float = MIN_CONFIDENCE) -> None:
         """`domain` (a Domain, a shipped name or a file; default the kitchen): whose
         language model is loaded (built first when not cached) and whose labels' names the
-        scene slot says; `model` replaces that domain's cached model (tests)."""
+        scene slot says; `model` replaces that domain's cached model (tests); a transcript
+        whose confidence is below `min_confidence` is `unsure` (0: never)."""
+        if not 0.0 <= min_confidence <= 1.0:
+            raise ValueError(f"min_confidence must be between 0 and 1, not {min_confidence}")
+        self.min_confidence = min_confidence
         try:
             from pocketsphinx import Decoder
         except ImportError:
@@ -141,14 +153,17 @@ class Recognizer:
         self._decoder.start_utt()
         self._decoder.process_raw(to_pcm16(padded), False, True)
         self._decoder.end_utt()
-        words = self._recorded_words(pad // FRAME, (pad + len(samples)) // FRAME)
-        return Transcript(" ".join(words), audio.seconds, time.perf_counter() - started)
+        words, posteriors = self._recorded_words(pad // FRAME, (pad + len(samples)) // FRAME)
+        confidence = min(posteriors, default=1.0)
+        return Transcript(" ".join(words), audio.seconds, time.perf_counter() - started,
+                          confidence, bool(words) and confidence < self.min_confidence)
 
-    def _recorded_words(self, first: int, last: int) -> list[str]:
-        """The best path's words, less fillers and those mostly outside frames [first, last)."""
+    def _recorded_words(self, first: int, last: int) -> tuple[list[str], list[float]]:
+        """The best path's words, less fillers and those mostly outside frames [first, last),
+        and the posterior probability of each word kept."""
         if self._decoder.hyp() is None:
-            return []
-        words = []
+            return [], []
+        words, posteriors = [], []
         for segment in self._decoder.seg():
             word = _VARIANT.sub("", segment.word)
             if word.startswith(("<", "[", "+")):
@@ -160,7 +175,8 @@ class Recognizer:
             inside = min(segment.end_frame + 1, last) - max(segment.start_frame, first)
             if 2 * inside >= length:
                 words.append(word)
-        return words_of(" ".join(words))
+                posteriors.append(float(segment.prob))
+        return words_of(" ".join(words)), posteriors
 
 
 def _quietest_frames(samples: np.ndarray, frame: int = 160) -> np.ndarray:

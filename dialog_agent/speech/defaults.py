@@ -6,3 +6,7 @@ from __future__ import annotations
 # requests (docs/speech.md) that the en-us acoustic model understands best.
 DEFAULT_VOICE = "en-us+klatt"
 DEFAULT_WPM = 160  # espeak's default is 175; a robot that speaks a little slower is clearer
+# A transcript with a word whose posterior is below this is asked again, not acted on
+# (docs/speech.md: chosen on generated validation requests, where at least half of the
+# transcripts it flags lead the NLU to a wrong reading).
+MIN_CONFIDENCE = 0.1
