@@ -168,6 +168,24 @@ def test_noise_is_added_at_the_asked_snr():
     assert abs(snr - 10.0) < 0.5
 
 
+def test_bench_speech_hears_and_reads_with_the_domain_asked_for(monkeypatch, capsys):
+    from cli.main import main
+    from dialog_agent.speech import asr as asr_module
+
+    monkeypatch.setattr(asr_module, "domain_model", lambda announce=None, domain=None: small_model(domain))
+    code = main(["bench", "speech", "--domain", "workbench", "--limit", "2",
+                 "--voices", "en-us+klatt3", "--speeds", "180"])
+    out, _ = capsys.readouterr()
+    assert code == 0 and "speech benchmark (workbench): 2 requests of" in out
+    assert "workbench_requests.jsonl" in out  # the workbench's own hand-written set
+    header, _, *rows = [line for line in out.splitlines() if line.startswith("|")]
+    assert header.split("|")[-3:-1] == [" acts wrong % ", " asks again % "]
+    clean = rows[1].split("|")  # the "all" row of the clean speech
+    assert clean[1].strip() == "**clean**" and float(clean[8]) == 100.0  # typed: the workbench model
+    assert main(["bench", "speech", "--domain", "nope"]) == 2
+    assert "--domain nope" in capsys.readouterr().err
+
+
 def test_speak_then_transcribe_on_the_command_line(tmp_path, monkeypatch, capsys):
     from cli.main import main
     from dialog_agent.speech import asr as asr_module

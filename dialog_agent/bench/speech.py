@@ -2,7 +2,8 @@
 speeds), noise is added at a few SNRs, the recognizer decodes them, and the NLU runs on the
 transcripts next to the same requests typed.
 
-    dialog-agent bench speech [--data FILE|PREFIX] [--limit N] [--voices A,B] [--speeds S,T]
+    dialog-agent bench speech [--data FILE|PREFIX] [--domain NAME|FILE] [--limit N]
+                              [--voices A,B] [--speeds S,T] [--min-confidence P]
 
 Each request is spoken once per noise level, by one voice/speed pair (the pairs take turns
 over the requests, so every pair hears a quarter of the set and the run stays short). Rows:
@@ -14,7 +15,10 @@ the NLU (the chat says "Sorry, I did not catch that.") and counts as a miss. The
 columns are what the robot does with the recognizer's confidence gate (`--min-confidence`,
 default that of chat and serve): "acts wrong" is a request heard surely enough to act on
 that the NLU then reads wrong; "asks again" one heard as nothing or not surely enough.
-The default set is testsets/human_requests.jsonl; `--data` reads any set `eval` reads.
+The default set is the domain's hand-written one (the kitchen: testsets/human_requests.jsonl,
+the workbench: testsets/workbench_requests.jsonl); `--data` reads any set `eval` reads. The
+recognizer hears the words of the NLU's domain: `--domain` (its model, or `--model`), else
+the model's own.
 """
 from __future__ import annotations
 
@@ -31,7 +35,10 @@ from dialog_agent.paths import MODEL_HELP
 from dialog_agent.speech.confidence_flag import add_confidence_option
 from dialog_agent.speech.defaults import MIN_CONFIDENCE
 
-HUMAN_REQUESTS = Path(__file__).resolve().parents[2] / "testsets" / "human_requests.jsonl"
+TESTSETS = Path(__file__).resolve().parents[2] / "testsets"
+HUMAN_REQUESTS = TESTSETS / "human_requests.jsonl"
+# The hand-written requests of each shipped domain (written apart from its generator).
+DOMAIN_SETS = {"kitchen": HUMAN_REQUESTS, "workbench": TESTSETS / "workbench_requests.jsonl"}
 # The two voices heard best of ten on 100 requests generated from the validation
 # narrations at 140 and 180 words/min (docs/speech.md): 13.2% and 13.5% WER, clean.
 VOICES = ("en-us+klatt3", "en-us+klatt4")
@@ -56,7 +63,11 @@ class Tally:
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--data", metavar="FILE|PREFIX", default=None,
                         help="requests to speak: a JSONL set or a parallel PREFIX "
-                        "(.source/.target), as `eval --data` reads (default: the human-style set)")
+                        "(.source/.target), as `eval --data` reads (default: the domain's "
+                        "hand-written set, for the kitchen the human-style one)")
+    parser.add_argument("--domain", default=None, metavar="NAME|FILE",
+                        help="the domain whose words are heard and whose model reads them: a "
+                        "shipped one (kitchen, workbench) or a domain file (default: the kitchen)")
     parser.add_argument("--limit", type=count(1), default=None, metavar="N", help="first N requests only")
     parser.add_argument("--voices", default=",".join(VOICES), help="espeak-ng voices (default: %(default)s)")
     parser.add_argument("--speeds", default=",".join(map(str, SPEEDS)),
@@ -67,13 +78,24 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_confidence_option(parser, MIN_CONFIDENCE)
 
 
-def _requests(args: argparse.Namespace):
+def _domain(args: argparse.Namespace):
+    from dialog_agent.domains import DomainError, load_domain
+
+    try:
+        return load_domain(args.domain)
+    except DomainError as error:
+        raise BenchError(f"--domain {error}") from None
+
+
+def _requests(args: argparse.Namespace, domain):
     from training.data import DataError
     from training.eval_data import load_eval_set
 
-    data = args.data or HUMAN_REQUESTS
-    if args.data is None and not HUMAN_REQUESTS.is_file():
-        raise BenchError(f"{HUMAN_REQUESTS} is missing (a source checkout has it); give --data")
+    data = args.data or DOMAIN_SETS.get(domain.name)
+    if data is None:
+        raise BenchError(f"the domain {domain.name} has no hand-written set here; give --data")
+    if args.data is None and not Path(data).is_file():
+        raise BenchError(f"{data} is missing (a source checkout has it); give --data")
     if args.limit is not None and args.limit < 1:
         raise BenchError("--limit must be at least 1")
     try:
@@ -206,21 +228,26 @@ def run(args: argparse.Namespace) -> int:
     from dialog_agent.speech.asr import Recognizer
     from dialog_agent.speech.errors import SpeechUnavailable
 
-    data = _requests(args)
+    chosen = _domain(args) if args.domain is not None else None
     conditions = _conditions(args)
     set_threads(1)
     started = time.perf_counter()
+    try:  # before decoding: a model that does not fit the domain fails at once
+        nlu = load_nlu(args.model, domain=chosen)
+    except (OSError, ValueError) as error:
+        raise BenchError(f"cannot load the NLU model: {error}") from None
+    domain = nlu.domain  # --domain, else the model's own (the kitchen for the default model)
+    data = _requests(args, domain)
     try:
         recognizer = Recognizer(announce=lambda: print("building the speech language model...",
                                                        file=sys.stderr),
-                                min_confidence=args.min_confidence)
+                                min_confidence=args.min_confidence, domain=domain)
     except SpeechUnavailable as error:
         raise BenchError(str(error)) from None
     tallies = decode_all(data.sources, conditions, recognizer, args.seed)
-    nlu = load_nlu(args.model)
     lines = report(tallies, data, nlu, args.beams)
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
-    print(f"speech benchmark: {len(data.sources)} requests of {data.origin}, "
+    print(f"speech benchmark ({domain.name}): {len(data.sources)} requests of {data.origin}, "
           f"voices {', '.join(sorted({v for v, _ in conditions}))}, "
           f"speeds {', '.join(sorted({str(s) for _, s in conditions}))} wpm, beams {args.beams}")
     print("\n".join(lines))
