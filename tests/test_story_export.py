@@ -143,3 +143,38 @@ def test_a_conversation_with_the_embedded_model_replays_green_with_it(tmp_path, 
     monkeypatch.setattr(cmd_test, "load_nlu_for", lambda model, threads, domain=None: nlu)
     assert main(["test", str(tmp_path / "conversation-m1.yaml")]) == 0
     assert "1 passed" in capsys.readouterr().out
+
+
+def test_a_workbench_conversation_exports_with_its_domain_and_replays_green(tmp_path, capsys):
+    """A chat on the workbench (its model, its scene) becomes a story that says `domain:
+    workbench` and names the scene as the workbench's own, so it replays on any machine."""
+    from dialog_agent.nlu.errors import CheckpointError
+
+    try:
+        nlu = load_one_thread_nlu(domain="workbench")
+    except CheckpointError as error:
+        pytest.skip(f"workbench NLU model not usable: {error}")
+    console = Console(record=True, width=140, color_system=None)
+    clock = Clock()
+    session = ChatSession(console, demo_scene_path("drill_and_screwdrivers", nlu.domain), nlu,
+                          make_clarifier("attribute", domain=nlu.domain), clock=clock,
+                          store=ConversationStore(tmp_path / "chats.db"), conversation_id="w1")
+    for wait, line in [(0.0, "/point 1 2"), (1.0, "hand me that screwdriver"), (1.5, "the red one")]:
+        clock.now += wait
+        session.handle(line)
+    assert "carry #screwdriver" in console.export_text()
+    assert main(["conversations", "export", "--store", str(tmp_path / "chats.db"),
+                 "--stories", "w1", "--out", str(tmp_path)]) == 0
+    story = yaml.safe_load((tmp_path / "conversation-w1.yaml").read_text(encoding="utf-8"))
+    assert story["domain"] == "workbench" and story["scene"]["name"] == "drill_and_screwdrivers"
+    capsys.readouterr()
+    assert main(["test", str(tmp_path / "conversation-w1.yaml")]) == 0
+    assert "1 passed" in capsys.readouterr().out
+
+
+def test_a_kitchen_conversation_exports_without_a_domain(tmp_path):
+    store_path = held_conversation(tmp_path)
+    assert main(["conversations", "export", "--store", str(store_path), "--stories", "c1",
+                 "--out", str(tmp_path / "out")]) == 0
+    story = yaml.safe_load((tmp_path / "out" / "conversation-c1.yaml").read_text(encoding="utf-8"))
+    assert "domain" not in story and story["scene"]["name"] == "kitchen_table"

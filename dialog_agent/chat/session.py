@@ -150,13 +150,15 @@ class ChatSession:
         stored conversation held in another scene is resumed with a warning, since its
         gestures and object ids belong to that scene."""
         from dialog_agent.dialog.held_in import held_in, scene_reference
+        from dialog_agent.domains import domain_reference
 
-        here = scene_reference(scene_path)
+        domain = getattr(self.nlu, "domain", None)
+        here = scene_reference(scene_path, domain)
         records = held_in(self.manager.state(self.cid))
         if records and records[-1].scene != here:
             self.tell("resumed_other_scene", "yellow", cid=self.cid, then=records[-1].scene,
                       now=here)
-        self.manager.record_held_in(self.cid, here)
+        self.manager.record_held_in(self.cid, here, domain_reference(domain))
 
     def tell(self, key: str, style: str | None = None, **fields: Any) -> None:
         """Print a chat sentence; the fields (user, scene or file text) shown literally."""

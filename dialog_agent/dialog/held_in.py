@@ -16,33 +16,42 @@ from dialog_agent.dialog.state import ConversationState, EventKind
 
 @dataclass(frozen=True)
 class HeldIn:
-    """A scene (a demo scene name, or a scene file's absolute path) and the settings."""
+    """A scene (a demo scene name, or a scene file's absolute path), the settings, and the
+    domain (`domains.domain_reference`: None for the default one, so a kitchen conversation's
+    record is what it was before domains)."""
 
     scene: str
     max_rounds: int
     confirm: bool
     pointing_window_s: float
     clarifier: str | None = None  # "attribute" or "clip" (a ClarifierKind value)
+    domain: str | None = None  # a shipped domain's name or a domain file's path; None: the default
 
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        data = asdict(self)
+        if data["domain"] is None:
+            del data["domain"]
+        return data
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> "HeldIn":
-        clarifier = data.get("clarifier")
+        clarifier, domain = data.get("clarifier"), data.get("domain")
         return cls(scene=str(data["scene"]), max_rounds=int(data["max_rounds"]),
                    confirm=bool(data["confirm"]),
                    pointing_window_s=float(data["pointing_window_s"]),
-                   clarifier=str(clarifier) if clarifier is not None else None)
+                   clarifier=str(clarifier) if clarifier is not None else None,
+                   domain=str(domain) if domain is not None else None)
 
 
-def scene_reference(path: str | Path) -> str:
-    """How a record names a scene file: a shipped demo scene by its name (the same on every
-    machine), any other file by its absolute path."""
-    from dialog_agent.scenes import SCENES_DIR
+def scene_reference(path: str | Path, domain: Any = None) -> str:
+    """How a record names a scene file: a shipped demo scene of `domain` (None: the
+    kitchen) by its name (the same on every machine), any other file by its absolute path."""
+    from dialog_agent.scenes import SCENES_DIR, domain_scene_path
 
     resolved = Path(path).expanduser().resolve()
-    if resolved.parent == SCENES_DIR and resolved.suffix == ".json":
+    own = domain_scene_path(domain, resolved.stem) if domain is not None else None
+    if resolved.suffix == ".json" and (resolved.parent == SCENES_DIR if own is None
+                                       else own.resolve() == resolved):
         return resolved.stem
     return str(resolved)
 

@@ -164,14 +164,16 @@ class DialogManager:
             self._log(conv, EventKind.RESET)
             self._save(conv)
 
-    def record_held_in(self, conversation_id: str, scene: str) -> HeldIn:
-        """Log the scene (`held_in.scene_reference`) and this manager's settings in the
-        conversation, so it can be replayed as a story and a resume elsewhere noticed."""
+    def record_held_in(self, conversation_id: str, scene: str, domain: str | None = None) -> HeldIn:
+        """Log the scene (`held_in.scene_reference`), this manager's settings and the domain
+        (`domains.domain_reference`) in the conversation, so it can be replayed as a story
+        and a resume elsewhere noticed."""
         with self._lock:
             conv = self._get(conversation_id)
             settings = self.settings
             record = HeldIn(scene, settings.max_rounds, settings.confirm,
-                            settings.pointing_window_s, getattr(self.steps.clarifier, "name", None))
+                            settings.pointing_window_s, getattr(self.steps.clarifier, "name", None),
+                            domain)
             self._log(conv, EventKind.SESSION, **record.to_dict())
             self._save(conv)
             return record

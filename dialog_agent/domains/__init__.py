@@ -5,12 +5,13 @@
 from __future__ import annotations
 
 from dialog_agent.domains.loader import (
-    DEFAULT_DOMAIN, DomainError, domain_path, load_domain, read_domain, shipped_domains,
+    DEFAULT_DOMAIN, DomainError, domain_path, domain_reference, load_domain, read_domain,
+    shipped_domains,
 )
 from dialog_agent.domains.model import Activities, Domain, DomainObject, Skill
 
 __all__ = ["Activities", "DEFAULT_DOMAIN", "Domain", "DomainError", "DomainObject", "Skill",
-           "domain_path", "kitchen_domain", "load_domain", "read_domain", "shipped_domains"]
+           "domain_path", "domain_reference", "kitchen_domain", "load_domain", "read_domain", "shipped_domains"]
 
 
 def kitchen_domain() -> Domain:

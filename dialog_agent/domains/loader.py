@@ -60,6 +60,17 @@ def domain_path(value: str | Path | None) -> Path:
     return path
 
 
+def domain_reference(domain: "Domain | None") -> str | None:
+    """How a record or an exported story names a domain: None for the default one (a story
+    without `domain:` plays there), a shipped domain by its name (the same on every
+    machine), any other by its file's absolute path."""
+    if domain is None:
+        return None
+    if domain.path is not None and domain.path.resolve() == (SHIPPED_DIR / domain.name / DOMAIN_FILE).resolve():
+        return None if domain.name == DEFAULT_DOMAIN else domain.name
+    return str(domain.path.resolve()) if domain.path is not None else domain.name
+
+
 def load_domain(value: "str | Path | Domain | None" = None) -> Domain:
     """The Domain of a file or shipped name (see `domain_path`); a Domain is handed back as
     it is. Loads of an unchanged file are cached, so every reader gets the same value."""

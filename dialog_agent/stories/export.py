@@ -4,7 +4,8 @@ Why: a conversation that went wrong (or right) in a chat becomes a regression te
 command (`conversations export --stories ID`). Each utterance becomes a `user:` turn, each
 gesture a `point:` turn, the clock times between them `after:` (so a gesture keeps its place
 in or out of the pointing window), and each reply the turn's expectations. The scene and the
-settings come from the conversation's `session` records (`dialog.held_in`).
+settings, and the domain when it is not the default one, come from the conversation's
+`session` records (`dialog.held_in`).
 """
 from __future__ import annotations
 
@@ -56,8 +57,10 @@ def story_of(conv: ConversationState, scene: str | None = None) -> dict[str, Any
     story: dict[str, Any] = {
         "name": f"conversation {conv.id}",
         "description": prompts.sentence("stories", "exported_description", cid=conv.id),
-        "scene": scene_doc,
     }
+    if record is not None and record.domain is not None:  # none: the default domain
+        story["domain"] = record.domain
+    story["scene"] = scene_doc
     if record is not None:
         story["config"] = _config(record)
     if not turns:
