@@ -50,6 +50,7 @@ def run(args) -> int:
         raise CliError("--paper-recipe is an option of --kind t5 only")
     if options.kind == "minilm":
         return _train_minilm(options)
+    _check_t5_domain(options)
     from rich.console import Console
 
     from dialog_agent.nlu.errors import CheckpointError
@@ -75,6 +76,22 @@ def run(args) -> int:
         f"{metrics.get('validation_subset_complete')}% at step {card.get('step')}, checkpoint in {args.out}"
     )
     return 0
+
+
+def _check_t5_domain(options) -> None:
+    """--kind t5 writes the kitchen's API (its constrained decoding spells the kitchen's verb
+    classes, and its card names no domain), so a run for another domain, asked for or named
+    by the dataset, is refused before training rather than read as the kitchen's later."""
+    from dialog_agent.domains import domain_reference
+    from training.train_minilm import training_domain
+
+    try:
+        domain = training_domain(options)
+    except TrainError as error:
+        raise CliError(str(error)) from None
+    if domain_reference(domain) is not None:
+        raise CliError(f"--kind t5 trains for the kitchen domain only (its constrained decoding "
+                       f"knows the kitchen's verbs), not {domain.name}: train --kind minilm for it")
 
 
 def _train_minilm(options) -> int:

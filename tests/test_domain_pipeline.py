@@ -87,3 +87,18 @@ def test_a_tiny_domain_goes_from_its_file_to_a_passing_story(tmp_path, monkeypat
     capsys.readouterr()
     assert main(["predict", "--model", str(model)]) == 0
     assert capsys.readouterr().out.splitlines()[:2] == ["charge #lamp", "recycle crate"]
+
+
+def test_t5_training_for_another_domain_is_refused_in_one_line(tmp_path, capsys):
+    """--kind t5 decodes the kitchen's verbs only: a workbench run must fail before training,
+    not write a model that is later read with the kitchen's API."""
+    from cli.main import main
+
+    data = tmp_path / "data"
+    assert main(["data", "generate", "--domain", "workbench", "--out", str(data), "--size", "40",
+                 "--val-size", "4", "--seed", "0", "--no-hf"]) == 0
+    capsys.readouterr()  # the dataset's meta.json names the workbench
+    assert main(["train", "--kind", "t5", "--data", str(data), "--out", str(tmp_path / "out")]) == 2
+    error = capsys.readouterr().err.strip()
+    assert "--kind t5 trains for the kitchen domain only" in error and "not workbench" in error
+    assert "\n" not in error and not (tmp_path / "out").exists()
