@@ -29,6 +29,10 @@ def register(subparsers) -> None:
                         help="the domain whose language model and object names are heard "
                         "(a shipped name such as workbench, or a domain file; default: the kitchen)")
     parser.add_argument("--names", action="store_true", help="prefix each line with FILE: ")
+    parser.add_argument("--answer", action="store_true",
+                        help="hear the recordings as answers to a question of the robot "
+                        "(\"yes\", \"the green one\"): the answer language model, as the chat "
+                        "and the service do while a question is open")
     add_confidence_option(parser, MIN_CONFIDENCE)
     parser.set_defaults(func=run)
 
@@ -55,7 +59,7 @@ def run(args: argparse.Namespace) -> int:
     code = 0
     for name in args.files:
         try:
-            transcript = recognizer.transcribe(read_wav(name))
+            transcript = recognizer.transcribe(read_wav(name), answering=args.answer)
         except SpeechError as error:
             print(f"dialog-agent transcribe: error: {error}", file=sys.stderr)
             code = 1

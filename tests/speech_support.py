@@ -45,23 +45,27 @@ class FakeStream:
 _MODELS: dict = {}
 
 
-def small_model(domain=None):
-    """The tests' model of `domain` (default the kitchen): built once per test process
-    into a temporary folder."""
+def small_model(domain=None, answers: bool = False):
+    """The tests' model of `domain` (default the kitchen; `answers`: its answer model):
+    built once per test process into a temporary folder."""
     from dialog_agent.domains import load_domain
 
     domain = load_domain(domain)
-    if domain.sha256 not in _MODELS:
+    key = (domain.sha256, answers)
+    if key not in _MODELS:
         import tempfile
 
         from dialog_agent.speech.domain_lm import domain_model
 
-        _MODELS[domain.sha256] = domain_model(size=TEST_LM_REQUESTS, domain=domain,
-                                              root=Path(tempfile.mkdtemp(prefix="speech-lm-")))
-    return _MODELS[domain.sha256]
+        _MODELS[key] = domain_model(size=TEST_LM_REQUESTS, domain=domain, answers=answers,
+                                    root=Path(tempfile.mkdtemp(prefix="speech-lm-")))
+    return _MODELS[key]
 
 
-def recognizer(domain=None):
+def recognizer(domain=None, answers: bool = False):
+    """The tests' recognizer: the small request model, and the small answer model too
+    when `answers`."""
     from dialog_agent.speech.asr import Recognizer
 
-    return Recognizer(small_model(domain), domain=domain)
+    return Recognizer(small_model(domain), domain=domain,
+                      answers=small_model(domain, answers=True) if answers else None)

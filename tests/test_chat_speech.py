@@ -59,10 +59,10 @@ class DoubtingRecognizer:
     def add_labels(self, labels):
         return self.inner.add_labels(labels)
 
-    def transcribe(self, audio):
+    def transcribe(self, audio, answering=False):
         from dataclasses import replace
 
-        transcript = self.inner.transcribe(audio)
+        transcript = self.inner.transcribe(audio, answering)
         self.heard += 1
         return replace(transcript, confidence=0.05, unsure=True) if self.heard == 1 else transcript
 
@@ -80,6 +80,31 @@ def test_words_heard_unsure_are_shown_asked_again_and_never_reach_the_nlu(tmp_pa
     assert text.index(unsure) < text.index("you> bring me that")
     assert len(nlu.calls) == 1 and "robot> Which cup do you mean?" in text
     assert len(played) == 2  # "please say it again", then the question
+
+
+class RecordingRecognizer:
+    """The tests' recognizer; records whether each utterance was heard as an answer."""
+
+    def __init__(self) -> None:
+        self.inner, self.answering = recognizer(), []
+
+    def add_labels(self, labels):
+        return self.inner.add_labels(labels)
+
+    def transcribe(self, audio, answering=False):
+        self.answering.append(answering)
+        return self.inner.transcribe(audio, answering)
+
+
+def test_an_utterance_after_a_question_is_heard_as_an_answer(tmp_path):
+    files = (str(write_spoken(tmp_path / "1.wav", "bring me that")),
+             str(write_spoken(tmp_path / "2.wav", "the green one")))
+    session, console, _ = _session()
+    hearing = RecordingRecognizer()
+    read = speech_front(session, ChatOptions(audio=files), recognizer=hearing)
+    assert chat_loop(session, read) == 0
+    assert "robot> Which cup do you mean?" in console.export_text()
+    assert hearing.answering == [False, True]  # the request, then the answer to the question
 
 
 class MicrophoneLike(FakeStream):

@@ -95,13 +95,40 @@ def test_nothing_heard_is_not_caught_and_never_reaches_the_nlu(client, nlu):
     assert len(_json(client.get("/conversations/r2"))["turns"]) == turns
 
 
+class AnsweringRecognizer:
+    """Hears 'the green one'; records whether it was asked to hear an answer."""
+
+    calls: list = []
+
+    def add_labels(self, labels):
+        return []
+
+    def transcribe(self, audio, answering=False):
+        from dialog_agent.serve.listening import Hearing
+
+        type(self).calls.append(answering)
+        return Hearing("the green one")
+
+
+def test_a_recording_is_heard_as_an_answer_while_a_question_is_open(store, nlu):
+    AnsweringRecognizer.calls = []
+    app = _audio_app(store, nlu, SharedRecognizer(AnsweringRecognizer))
+    with TestClient(app) as client:
+        for cid in ("q1", "q2"):
+            _json(client.post("/conversations", json={"scene": "kitchen_table", "id": cid}), 201)
+        _json(client.post("/conversations/q1/messages", json={"text": "bring me that"}))  # asks
+        _json(client.post("/conversations/q1/audio", content=_wav("the green one"), headers=WAV))
+        _json(client.post("/conversations/q2/audio", content=_wav("the green one"), headers=WAV))
+    assert AnsweringRecognizer.calls == [True, False]
+
+
 class UnsureRecognizer:
     """Hears every recording as 'bring me the cup', with a low confidence."""
 
     def add_labels(self, labels):
         return []
 
-    def transcribe(self, audio):
+    def transcribe(self, audio, answering=False):
         from dialog_agent.serve.listening import Hearing
 
         return Hearing("bring me the cup", 0.04, True)
@@ -162,7 +189,7 @@ class _CountingRecognizer:
         self.labels += list(labels)
         return []
 
-    def transcribe(self, audio):
+    def transcribe(self, audio, answering=False):
         self.inside += 1
         assert self.inside == 1, "two decodes at once"
         time.sleep(0.05)

@@ -115,6 +115,18 @@ def test_confidence_is_the_lowest_word_posterior_and_marks_unsure_words(tmp_path
         type(rec)(small_model(), min_confidence=1.5)
 
 
+def test_answers_are_heard_with_the_answer_model_while_a_question_is_open():
+    rec = recognizer(answers=True)
+    rec.add_labels(["cup", "cup", "bowl"])
+    for answer in ("no", "cancel"):  # as a request: "bowl", "that's old"
+        audio = spoken(answer)
+        assert rec.transcribe(audio).text != answer
+        assert rec.transcribe(audio, answering=True).text == answer
+    request = spoken("bring me that cup")  # a new request while a question is open
+    assert rec.transcribe(request, answering=True).text == "bring me that cup"
+    assert rec.transcribe(request).text == "bring me that cup"  # and back to the request model
+
+
 def test_silence_and_faint_noise_are_heard_as_nothing(asr):
     quiet = np.random.default_rng(1).normal(0, 2e-4, RATE).astype(np.float32)
     for audio in (Audio(np.zeros(RATE, np.float32), RATE), Audio(quiet, RATE), Audio(np.zeros(0, np.float32), RATE)):
@@ -172,7 +184,7 @@ def test_bench_speech_hears_and_reads_with_the_domain_asked_for(monkeypatch, cap
     from cli.main import main
     from dialog_agent.speech import asr as asr_module
 
-    monkeypatch.setattr(asr_module, "domain_model", lambda announce=None, domain=None: small_model(domain))
+    monkeypatch.setattr(asr_module, "domain_model", lambda announce=None, domain=None, answers=False: small_model(domain, answers))
     code = main(["bench", "speech", "--domain", "workbench", "--limit", "2",
                  "--voices", "en-us+klatt3", "--speeds", "180"])
     out, _ = capsys.readouterr()
@@ -182,6 +194,10 @@ def test_bench_speech_hears_and_reads_with_the_domain_asked_for(monkeypatch, cap
     assert header.split("|")[-3:-1] == [" acts wrong % ", " asks again % "]
     clean = rows[1].split("|")  # the "all" row of the clean speech
     assert clean[1].strip() == "**clean**" and float(clean[8]) == 100.0  # typed: the workbench model
+    assert main(["bench", "speech", "--answers", "--limit", "3", "--voices", "en-us+klatt"]) == 0
+    rows = [line.split("|") for line in capsys.readouterr().out.splitlines() if line.startswith("| ")]
+    assert [row[1].strip() for row in rows[2:]] == ["request model", "answer model"]
+    assert all(row[2].strip() == "3" for row in rows[2:])  # yes, yeah, yep
     assert main(["bench", "speech", "--domain", "nope"]) == 2
     assert "--domain nope" in capsys.readouterr().err
 
@@ -190,7 +206,7 @@ def test_speak_then_transcribe_on_the_command_line(tmp_path, monkeypatch, capsys
     from cli.main import main
     from dialog_agent.speech import asr as asr_module
 
-    monkeypatch.setattr(asr_module, "domain_model", lambda announce=None, domain=None: small_model(domain))
+    monkeypatch.setattr(asr_module, "domain_model", lambda announce=None, domain=None, answers=False: small_model(domain, answers))
     wav = tmp_path / "request.wav"
     assert main(["speak", "please bring me that apple", "--out", str(wav)]) == 0
     (tmp_path / "bad.wav").write_text("hello")
@@ -198,6 +214,11 @@ def test_speak_then_transcribe_on_the_command_line(tmp_path, monkeypatch, capsys
     out, err = capsys.readouterr()
     assert code == 1 and out.splitlines() == ["please bring me that apple"] * 2
     assert err.strip() == f"dialog-agent transcribe: error: {tmp_path / 'bad.wav'}: not a WAV file (no RIFF/WAVE header)"
+    answer = tmp_path / "cancel.wav"
+    assert main(["speak", "cancel", "--out", str(answer)]) == 0
+    capsys.readouterr()
+    assert main(["transcribe", str(answer), "--answer"]) == 0  # as the answer to a question
+    assert capsys.readouterr().out.splitlines() == ["cancel"]
     assert main(["transcribe", str(wav), "--min-confidence", "1.0"]) == 0  # heard, but not sure
     out, err = capsys.readouterr()
     assert out.splitlines() == ["please bring me that apple"] and "not sure: confidence" in err

@@ -20,13 +20,18 @@ REQUEST = "put the pliers in the toolbox"  # "pliers" and "toolbox": workbench w
 
 @pytest.fixture
 def small_models(monkeypatch):
-    """Recognizers made without a model get the tests' small model of their domain; the
-    list holds the names of the domains asked for."""
+    """Recognizers made without a model get the tests' small models of their domain; the
+    list holds the names of the domains whose request model was asked for (each recognizer
+    then asks for the answer model of the same domain)."""
     asked: list[str] = []
 
-    def model(announce=None, domain=None):
-        asked.append(load_domain(domain).name)
-        return small_model(domain)
+    def model(announce=None, domain=None, answers=False):
+        name = load_domain(domain).name
+        if answers:
+            assert asked and asked[-1] == name  # the answer model of the same domain
+        else:
+            asked.append(name)
+        return small_model(domain, answers)
 
     monkeypatch.setattr(asr_module, "domain_model", model)
     return asked

@@ -15,6 +15,7 @@ the NLU (the chat says "Sorry, I did not catch that.") and counts as a miss. The
 columns are what the robot does with the recognizer's confidence gate (`--min-confidence`,
 default that of chat and serve): "acts wrong" is a request heard surely enough to act on
 that the NLU then reads wrong; "asks again" one heard as nothing or not surely enough.
+`--answers` measures the answers to the robot's questions instead (bench/speech_answers.py).
 The default set is the domain's hand-written one (the kitchen: testsets/human_requests.jsonl,
 the workbench: testsets/workbench_requests.jsonl); `--data` reads any set `eval` reads. The
 recognizer hears the words of the NLU's domain: `--domain` (its model, or `--model`), else
@@ -76,6 +77,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--beams", type=BEAMS, default=4)
     parser.add_argument("--seed", type=SEED, default=0, help="seed of the noise")
     add_confidence_option(parser, MIN_CONFIDENCE)
+    parser.add_argument("--question-open", action="store_true",
+                        help="hear the requests with the answer model, as a new request is heard "
+                        "while the robot's question is open")
+    parser.add_argument("--answers", action="store_true",
+                        help="speak the answers to the robot's questions instead (yes/no/cancel and "
+                        "clarifier answers): heard by the request model and by the answer model")
 
 
 def _domain(args: argparse.Namespace):
@@ -138,8 +145,9 @@ def _utterance(source: str) -> tuple[str, str, list[str]]:
     return pointing.strip(), labels.strip(), [l.strip() for l in labels.split(",") if l.strip()]
 
 
-def decode_all(sources, conditions, recognizer, seed: int) -> dict[tuple, Tally]:
-    """Speak, add noise, decode: tallies by (noise, voice, speed)."""
+def decode_all(sources, conditions, recognizer, seed: int, answering: bool = False) -> dict[tuple, Tally]:
+    """Speak, add noise, decode (`answering`: with the answer model): tallies by (noise,
+    voice, speed)."""
     from dialog_agent.speech.audio import RATE, Audio
     from dialog_agent.speech.domain_lm import words_of
     from dialog_agent.speech.tts import synthesize
@@ -155,7 +163,7 @@ def decode_all(sources, conditions, recognizer, seed: int) -> dict[tuple, Tally]
         clean = synthesize(utterance, voice, speed, rate=RATE).samples
         reference = words_of(utterance)
         for snr in NOISE_DB:
-            transcript = recognizer.transcribe(Audio(add_noise(clean, snr, rng), RATE))
+            transcript = recognizer.transcribe(Audio(add_noise(clean, snr, rng), RATE), answering=answering)
             tally = tallies.setdefault((snr, voice, speed), Tally())
             tally.edits += edit_distance(reference, transcript.text.split())
             tally.words += len(reference)
@@ -237,19 +245,29 @@ def run(args: argparse.Namespace) -> int:
     except (OSError, ValueError) as error:
         raise BenchError(f"cannot load the NLU model: {error}") from None
     domain = nlu.domain  # --domain, else the model's own (the kitchen for the default model)
-    data = _requests(args, domain)
+    data = None if args.answers else _requests(args, domain)
     try:
         recognizer = Recognizer(announce=lambda: print("building the speech language model...",
                                                        file=sys.stderr),
                                 min_confidence=args.min_confidence, domain=domain)
     except SpeechUnavailable as error:
         raise BenchError(str(error)) from None
-    tallies = decode_all(data.sources, conditions, recognizer, args.seed)
+    if args.answers:
+        from dialog_agent.bench.speech_answers import answer_table
+
+        print(f"speech benchmark ({domain.name}): the answers to the robot's questions, clean, voices "
+              f"{', '.join(sorted({v for v, _ in conditions}))}, speeds "
+              f"{', '.join(sorted({str(s) for _, s in conditions}))} wpm")
+        print("\n".join(answer_table(recognizer, domain, conditions, args.seed, args.limit)))
+        print(f"{time.perf_counter() - started:.0f} s in all")
+        return 0
+    tallies = decode_all(data.sources, conditions, recognizer, args.seed, args.question_open)
     lines = report(tallies, data, nlu, args.beams)
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     print(f"speech benchmark ({domain.name}): {len(data.sources)} requests of {data.origin}, "
           f"voices {', '.join(sorted({v for v, _ in conditions}))}, "
-          f"speeds {', '.join(sorted({str(s) for _, s in conditions}))} wpm, beams {args.beams}")
+          f"speeds {', '.join(sorted({str(s) for _, s in conditions}))} wpm, beams {args.beams}"
+          + (", heard as while a question is open (the answer model)" if args.question_open else ""))
     print("\n".join(lines))
     print(f"{time.perf_counter() - started:.0f} s in all; load average (1 min) {load:.2f} "
           f"on {os.cpu_count()} CPUs")

@@ -59,6 +59,10 @@ class SpeechReader:
     def _labels(self) -> list[str]:
         return [entry.label for entry in self.session.scene.objects]
 
+    def _question_open(self) -> bool:
+        """Has the robot asked something the next utterance answers ("the green one", "yes")?"""
+        return self.session.manager.state(self.session.cid).state.awaiting
+
     def __call__(self, prompt: str = "") -> str:
         from dialog_agent.speech.errors import SpeechError
 
@@ -72,7 +76,7 @@ class SpeechReader:
                 self.session.console.print(plain(_say("audio_error", reason=str(audio)), "bold red"))
                 continue
             self.recognizer.add_labels(self._labels())  # the words of what is in view now
-            transcript = self.recognizer.transcribe(audio)
+            transcript = self.recognizer.transcribe(audio, answering=self._question_open())
             if transcript.heard and not transcript.unsure:
                 return transcript.text
             key = "unsure" if transcript.heard else "not_caught"

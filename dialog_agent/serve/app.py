@@ -140,7 +140,8 @@ def _audio_route(app: FastAPI, service: ConversationService,
     def hear_and_answer(cid: str, wav: bytes) -> HeardOut:
         conv, _ = service.show(cid)  # 404 before any decoding; the labels in view
         labels = [*conv.gesture.labels, *conv.cache.labels]
-        hearing = recognizer.hear(wav, labels, service.settings.max_audio_seconds)
+        hearing = recognizer.hear(wav, labels, service.settings.max_audio_seconds,
+                                  answering=conv.state.awaiting)
         heard, confidence = hearing.text, round(hearing.confidence, 3)
         if not heard or hearing.unsure:  # never an empty or unsure request to the NLU
             import prompts

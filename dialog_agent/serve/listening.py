@@ -25,7 +25,7 @@ class Transcribing(Protocol):
     """What the service needs of a recognizer (`dialog_agent.speech.asr.Recognizer`)."""
 
     def add_labels(self, labels: Iterable[str]) -> list[str]: ...
-    def transcribe(self, audio: Audio) -> "Heard": ...
+    def transcribe(self, audio: Audio, answering: bool = False) -> "Heard": ...
 
 
 class Heard(Protocol):
@@ -74,8 +74,10 @@ class SharedRecognizer:
         self._recognizer: Transcribing | None = None
         self._lock = threading.Lock()
 
-    def hear(self, wav: bytes, labels: Iterable[str], max_seconds: float) -> Hearing:
-        """The words of the WAV in `wav`, the words of `labels` added first.
+    def hear(self, wav: bytes, labels: Iterable[str], max_seconds: float,
+             answering: bool = False) -> Hearing:
+        """The words of the WAV in `wav`, the words of `labels` added first; `answering`:
+        the conversation has a question open (the answer model hears it).
         BadRecording (one line) for a body that is not a WAV or is too long;
         NoRecognizer when recognition is not installed."""
         try:
@@ -88,7 +90,7 @@ class SharedRecognizer:
         with self._lock:
             recognizer = self._loaded()
             recognizer.add_labels(labels)
-            heard = recognizer.transcribe(audio)
+            heard = recognizer.transcribe(audio, answering=answering)
             return Hearing(heard.text, getattr(heard, "confidence", 1.0), getattr(heard, "unsure", False))
 
     def _loaded(self) -> Transcribing:

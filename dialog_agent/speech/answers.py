@@ -35,9 +35,9 @@ def _dialog_words() -> list[str]:
     return [*table["yes_words"], *table["no_words"], *table["cancel_words"]]
 
 
-def answer_lines(domain: "Domain | None" = None) -> list[str]:
-    """Answer phrases naming the labels of `domain` (default the kitchen), each once: for
-    the kitchen about 2,700 lines (an eighth of the request corpus)."""
+def answer_lines(domain: "Domain | None" = None, dialog_weight: int = 1) -> list[str]:
+    """Answer phrases naming the labels of `domain` (default the kitchen), each once (for
+    the kitchen about 2,700 lines), the yes/no/cancel words `dialog_weight` times each."""
     from dialog_agent.domains import load_domain
 
     colours, relations, ordinals, middles = _clarifier_words()
@@ -57,5 +57,6 @@ def answer_lines(domain: "Domain | None" = None) -> list[str]:
         lines += [f"the one in the {middle}", f"the {middle} one"]
     for colour in colours:
         lines += [f"not the {colour} one", f"not that one the {colour} one"]
-    lines += [" ".join(word.split()) for word in _dialog_words()]
-    return list(dict.fromkeys(line for line in lines if line))
+    lines = list(dict.fromkeys(line for line in lines if line))
+    dialog = [line for line in dict.fromkeys(" ".join(word.split()) for word in _dialog_words()) if line]
+    return [line for line in lines if line not in dialog] + dialog * dialog_weight

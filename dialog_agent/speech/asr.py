@@ -29,6 +29,7 @@ from dialog_agent.speech.scene_slot import SLOTS, scene_names
 PAD_SECONDS = 0.3
 PAD_NOISE = 1e-4  # the padding's (and dither's) level: about -80 dBFS
 MIN_SPEECH_RMS = 1e-3  # quieter than this (-60 dBFS) is silence: nothing to decode
+ANSWER_SEARCH = "answers"  # the decoder's search of the answer model
 FRAME = RATE // 100  # pocketsphinx's frames are 10 ms
 _VARIANT = re.compile(r"\(\d+\)$")
 
@@ -58,11 +59,13 @@ class Recognizer:
     decodes one utterance."""
 
     def __init__(self, model: DomainModel | None = None, announce=None, domain=None,
-                 min_confidence: float = MIN_CONFIDENCE) -> None:
+                 min_confidence: float = MIN_CONFIDENCE, answers: DomainModel | None = None) -> None:
         """`domain` (a Domain, a shipped name or a file; default the kitchen): whose
-        language model is loaded (built first when not cached) and whose labels' names the
-        scene slot says; `model` replaces that domain's cached model (tests); a transcript
-        whose confidence is below `min_confidence` is `unsure` (0: never)."""
+        language models are loaded (built first when not cached) and whose labels' names the
+        scene slot says: the request model, and the answer model heard while a question is
+        open (`transcribe(..., answering=True)`); `model` and `answers` replace that domain's
+        cached ones (tests: `model` alone has no answer model, answers are heard with it); a
+        transcript whose confidence is below `min_confidence` is `unsure` (0: never)."""
         if not 0.0 <= min_confidence <= 1.0:
             raise ValueError(f"min_confidence must be between 0 and 1, not {min_confidence}")
         self.min_confidence = min_confidence
@@ -73,10 +76,23 @@ class Recognizer:
         from dialog_agent.domains import load_domain
 
         self._domain = load_domain(domain)
-        model = model or domain_model(announce=announce, domain=self._domain)
+        said: list[bool] = []  # one announcement for both builds
+
+        def announce_once() -> None:
+            if announce is not None and not said:
+                said.append(True)
+                announce()
+
+        if model is None:
+            model = domain_model(announce=announce_once, domain=self._domain)
+            answers = answers or domain_model(announce=announce_once, domain=self._domain, answers=True)
         acoustic, cmu_file = model_paths()
         self._decoder = Decoder(hmm=str(acoustic), lm=str(model.arpa),
                                 dict=str(model.dictionary), loglevel="FATAL")
+        self._answer_search: str | None = None
+        if answers is not None:  # the same words (the same corpus lines), weighted for answers
+            self._decoder.add_lm_file(ANSWER_SEARCH, str(answers.arpa))
+            self._answer_search = ANSWER_SEARCH
         self._initial_mean = self._decoder.get_cmn(False)
         self._cmu_file = cmu_file
         self._cmu: dict[str, list[str]] | None = None
@@ -135,8 +151,10 @@ class Recognizer:
             self._decoder.load_dict(str(path))
         self._scene = scene
 
-    def transcribe(self, audio: Audio) -> Transcript:
-        """The words in `audio` (16 kHz mono); "" for silence or noise without words."""
+    def transcribe(self, audio: Audio, answering: bool = False) -> Transcript:
+        """The words in `audio` (16 kHz mono); "" for silence or noise without words.
+        `answering`: a question of the robot is open, so the answer model hears it (people
+        answer "yes", "the green one"; a new request is still heard, a little less well)."""
         if audio.rate != RATE:
             raise ValueError(f"the recognizer takes {RATE} Hz audio, not {audio.rate} Hz")
         started = time.perf_counter()
@@ -148,6 +166,7 @@ class Recognizer:
         padded = np.concatenate([room_tone(rng, samples, pad, level), samples,
                                  room_tone(rng, samples, pad, level)]).astype(np.float32)
         padded += rng.normal(0.0, PAD_NOISE, len(padded)).astype(np.float32)
+        self._decoder.activate_search(self._answer_search if answering else None)
         self._decoder.reinit_feat()  # no carry-over from the last utterance (noise estimate)
         self._decoder.set_cmn(self._initial_mean)  # (nor cepstral mean)
         self._decoder.start_utt()

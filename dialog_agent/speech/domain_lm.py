@@ -29,6 +29,16 @@ if TYPE_CHECKING:
 CORPUS_SIZE = 65_716
 CORPUS_SEED = 0
 FORMAT_VERSION = "5"  # bump when the corpus or the files change (3: Kneser-Ney, 4: scene slot)
+# The answer model (heard while a question is open): the same corpus with every answer line
+# this many times, so the answers are about half of it instead of 3%. On 90 answers (the
+# dialog's yes/no/cancel words and 60 clarifier answers; the bench's voices) heard exactly and
+# surely: x1 50.0%, x10 63.3%, x25 67.8%, x60 67.8% (before the dialog words were weighted);
+# with DIALOG_WORD_WEIGHT, `bench speech --answers`: 78.9% against the request model's 57.8%,
+# at a cost of 1.3 points of WER on requests heard with it (docs/speech.md, fifth round).
+ANSWER_WEIGHT = 25
+# ... and in it each yes/no/cancel word of the dialog this many times: together about a third
+# of the answers (2,300 clarifier answers, 30 words), as a confirmation question asks for them.
+DIALOG_WORD_WEIGHT = 40
 ARPA_FILE, DICT_FILE, META_FILE = "domain.arpa", "domain.dict", "meta.json"
 
 
@@ -95,12 +105,12 @@ def _language_words() -> set[str]:
 
 
 def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str],
-                 domain: "Domain | None" = None) -> list[str]:
+                 domain: "Domain | None" = None, answer_weight: int = 1) -> list[str]:
     """One line of words per request; a request with a word that is neither in the CMU
     dictionary nor a real word (a typo of the generator's noise) is left out. Then the
-    answers to the robot's questions (answers.py) and every label of `domain` (default the
-    kitchen) once, so each can be recognized. Last, the scene-slot copy of every line that
-    names an object (scene_slot.py)."""
+    answers to the robot's questions (answers.py), `answer_weight` times, and every label of
+    `domain` (default the kitchen) once, so each can be recognized. Last, the scene-slot copy
+    of every line that names an object (scene_slot.py)."""
     from dialog_agent.domains import load_domain
     from dialog_agent.speech.answers import answer_lines
     from dialog_agent.speech.scene_slot import slot_lines
@@ -111,12 +121,13 @@ def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str],
         if words and all(w in cmu or w in real_words for w in words):
             lines.append(" ".join(words))
     domain = load_domain(domain)
-    lines += [" ".join(words_of(line)) for line in answer_lines(domain)]
+    dialog_weight = DIALOG_WORD_WEIGHT if answer_weight > 1 else 1
+    lines += [" ".join(words_of(line)) for line in answer_lines(domain, dialog_weight)] * answer_weight
     lines += [" ".join(words_of(label)) for label in domain.labels]
     return lines + slot_lines(lines, domain)
 
 
-def _key(size: int, seed: int, domain: "Domain") -> str:
+def _key(size: int, seed: int, domain: "Domain", answer_weight: int = 1) -> str:
     import pocketsphinx
 
     from nlu_data.generate import GENERATOR_VERSION
@@ -128,13 +139,15 @@ def _key(size: int, seed: int, domain: "Domain") -> str:
         digest.update(part.encode() + b"\0")
     digest.update(language_file.read_bytes())
     digest.update(domain.sha256.encode())
+    if answer_weight != 1:  # the request model's key stays what it was
+        digest.update(f"answers x{answer_weight}, dialog words x{DIALOG_WORD_WEIGHT}".encode())
     return digest.hexdigest()[:16]
 
 
 def build(directory: Path, size: int = CORPUS_SIZE, seed: int = CORPUS_SEED,
-          domain: "Domain | None" = None) -> DomainModel:
+          domain: "Domain | None" = None, answer_weight: int = 1) -> DomainModel:
     """Write the ARPA model, the dictionary and meta.json of `domain` (default the kitchen)
-    into `directory` (atomically)."""
+    into `directory` (atomically); `answer_weight` > 1 makes the answer model."""
     from dialog_agent.domains import load_domain
     from dialog_agent.speech.ngram import KneserNey
     from dialog_agent.speech.pronounce import pronounce
@@ -145,7 +158,7 @@ def build(directory: Path, size: int = CORPUS_SIZE, seed: int = CORPUS_SEED,
     domain = load_domain(domain)
     utterances, real = _generator_requests(size, seed, domain)
     real |= _language_words()
-    lines = build_corpus(utterances, cmu, real, domain)
+    lines = build_corpus(utterances, cmu, real, domain, answer_weight)
     lm = KneserNey(lines)
     vocabulary = sorted({w for line in lines for w in line.split()} - set(SLOTS))  # per scene
     directory.parent.mkdir(parents=True, exist_ok=True)
@@ -161,6 +174,8 @@ def build(directory: Path, size: int = CORPUS_SIZE, seed: int = CORPUS_SEED,
                   "not_in_cmu": sorted(w for w in vocabulary if w not in cmu)}
     if domain.name != "kitchen":  # the kitchen's meta stays as it was
         meta["domain"] = {"name": domain.name, "sha256": domain.sha256}
+    if answer_weight != 1:
+        meta["answer_weight"] = answer_weight
     (work / META_FILE).write_text(json.dumps(meta, indent=1))
     try:
         work.rename(directory)
@@ -173,17 +188,18 @@ def build(directory: Path, size: int = CORPUS_SIZE, seed: int = CORPUS_SEED,
 
 def domain_model(size: int = CORPUS_SIZE, seed: int = CORPUS_SEED,
                  root: Path | None = None, announce=None,
-                 domain: "Domain | str | Path | None" = None) -> DomainModel:
+                 domain: "Domain | str | Path | None" = None, answers: bool = False) -> DomainModel:
     """The cached model of `domain` (a Domain, a shipped name or a file; default the
     kitchen), built first when it is not there yet (`announce()` is called before that
-    build, so a front end can say why it waits)."""
+    build, so a front end can say why it waits); `answers`: the answer model."""
     from dialog_agent.domains import load_domain
 
     domain = load_domain(domain)
-    directory = (root or cache_root()) / "speech" / f"lm-{_key(size, seed, domain)}"
+    weight = ANSWER_WEIGHT if answers else 1
+    directory = (root or cache_root()) / "speech" / f"lm-{_key(size, seed, domain, weight)}"
     model = DomainModel(directory)
     if model.arpa.is_file() and model.dictionary.is_file():
         return model
     if announce is not None:
         announce()
-    return build(directory, size, seed, domain)
+    return build(directory, size, seed, domain, weight)
