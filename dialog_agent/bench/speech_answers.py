@@ -18,9 +18,9 @@ ANSWER_SAMPLE = 60  # clarifier answers besides the dialog's yes/no/cancel words
 
 def spoken_answers(domain, seed: int) -> list[str]:
     """The dialog's yes/no/cancel words, then ANSWER_SAMPLE of the clarifier's answers."""
-    from dialog_agent.speech.answers import _dialog_words, answer_lines
+    from dialog_agent.speech.answers import answer_lines, dialog_words
 
-    dialog = list(dict.fromkeys(" ".join(word.split()) for word in _dialog_words()))
+    dialog = dialog_words()
     others = [line for line in answer_lines(domain) if line not in dialog]
     return dialog + random.Random(seed).sample(others, min(ANSWER_SAMPLE, len(others)))
 

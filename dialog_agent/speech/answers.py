@@ -28,11 +28,14 @@ def _clarifier_words() -> tuple[list[str], list[str], list[str], list[str]]:
     return sorted(COLOUR_WORDS), sorted(RELATION_WORDS), ordinals, sorted(MIDDLE_WORDS)
 
 
-def _dialog_words() -> list[str]:
+def dialog_words() -> list[str]:
+    """The yes/no/cancel words the dialog acts on (prompts/dialog.yaml), each once, as the
+    recognizer spells them."""
     import prompts
 
     table = prompts.load("dialog")
-    return [*table["yes_words"], *table["no_words"], *table["cancel_words"]]
+    words = (" ".join(word.split()) for word in (*table["yes_words"], *table["no_words"], *table["cancel_words"]))
+    return [word for word in dict.fromkeys(words) if word]
 
 
 def answer_lines(domain: "Domain | None" = None, dialog_weight: int = 1) -> list[str]:
@@ -58,5 +61,5 @@ def answer_lines(domain: "Domain | None" = None, dialog_weight: int = 1) -> list
     for colour in colours:
         lines += [f"not the {colour} one", f"not that one the {colour} one"]
     lines = list(dict.fromkeys(line for line in lines if line))
-    dialog = [line for line in dict.fromkeys(" ".join(word.split()) for word in _dialog_words()) if line]
+    dialog = dialog_words()
     return [line for line in lines if line not in dialog] + dialog * dialog_weight
