@@ -64,7 +64,8 @@ class DialogClient:
 
     def say_audio(self, conversation_id: str, wav_bytes: bytes) -> dict[str, Any]:
         """One utterance as a WAV recording; the reply to what was heard, with `heard` (the
-        words; "" and `kind` "not_caught" when nothing was heard)."""
+        words; "" and `kind` "not_caught" when nothing was heard) and `confidence` (`kind`
+        "not_sure", nothing acted on, when it is below the server's --min-confidence)."""
         return self._call("POST", f"/conversations/{conversation_id}/audio",
                           content=wav_bytes, headers={"Content-Type": "audio/wav"})
 
