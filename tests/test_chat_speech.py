@@ -23,10 +23,11 @@ from speech_support import FakeStream, recognizer, spoken, write_silence, write_
 NOT_CAUGHT = prompts.sentence("speech", "not_caught")
 
 
-def _session():
+def _session(**options):
     console = Console(record=True, width=120, color_system=None)
     nlu = FakeNLU()
-    session = ChatSession(console, demo_scene_path("kitchen_table"), nlu, make_clarifier("attribute"))
+    session = ChatSession(console, demo_scene_path("kitchen_table"), nlu, make_clarifier("attribute"),
+                          **options)
     return session, console, nlu
 
 
@@ -105,6 +106,18 @@ def test_an_utterance_after_a_question_is_heard_as_an_answer(tmp_path):
     assert chat_loop(session, read) == 0
     assert "robot> Which cup do you mean?" in console.export_text()
     assert hearing.answering == [False, True]  # the request, then the answer to the question
+
+
+def test_a_spoken_confirmation_is_answered_yes_by_voice(tmp_path):
+    """The answer model hears the short "yes" of a confirmation (the request model does not)."""
+    files = tuple(str(write_spoken(tmp_path / f"{n}.wav", text))
+                  for n, text in enumerate(("bring me that", "the green one", "yes")))
+    session, console, _ = _session(confirm=True)
+    read = speech_front(session, ChatOptions(audio=files), recognizer=recognizer(answers=True))
+    assert chat_loop(session, read) == 0
+    text = console.export_text()
+    assert "robot> Do you mean the green cup?" in text and "you> yes" in text
+    assert "grounded object: #4 cup (green)" in text
 
 
 class MicrophoneLike(FakeStream):
