@@ -180,20 +180,29 @@ def test_noise_is_added_at_the_asked_snr():
     assert abs(snr - 10.0) < 0.5
 
 
-def test_bench_speech_hears_and_reads_with_the_domain_asked_for(monkeypatch, capsys):
+def test_bench_speech_hears_and_reads_with_the_domain_asked_for(tmp_path, monkeypatch, capsys):
+    import json
+
     from cli.main import main
     from dialog_agent.speech import asr as asr_module
 
     monkeypatch.setattr(asr_module, "domain_model", lambda announce=None, domain=None, answers=False: small_model(domain, answers))
-    code = main(["bench", "speech", "--domain", "workbench", "--limit", "2",
+    code = main(["bench", "speech", "--domain", "workbench", "--limit", "1",
                  "--voices", "en-us+klatt3", "--speeds", "180"])
     out, _ = capsys.readouterr()
-    assert code == 0 and "speech benchmark (workbench): 2 requests of" in out
+    assert code == 0 and "speech benchmark (workbench): 1 requests of" in out
     assert "workbench_requests.jsonl" in out  # the workbench's own hand-written set
-    header, _, *rows = [line for line in out.splitlines() if line.startswith("|")]
+    requests = tmp_path / "charge.jsonl"  # a verb only the workbench has
+    requests.write_text("".join(json.dumps({"source": source, "target": target}) + "\n" for source, target in
+                                [("yes | drill | charge this drill", "charge #drill"),
+                                 ("no |  | charge the battery", "charge battery")]), encoding="utf-8")
+    assert main(["bench", "speech", "--domain", "workbench", "--data", str(requests),
+                 "--voices", "en-us+klatt3", "--speeds", "180"]) == 0
+    header, _, *rows = [line for line in capsys.readouterr().out.splitlines() if line.startswith("|")]
     assert header.split("|")[-3:-1] == [" acts wrong % ", " asks again % "]
     clean = rows[1].split("|")  # the "all" row of the clean speech
     assert clean[1].strip() == "**clean**" and float(clean[8]) == 100.0  # typed: the workbench model
+    assert float(clean[7]) > 0  # heard, and compared in the workbench's verbs, not the kitchen's
     assert main(["bench", "speech", "--answers", "--limit", "3", "--voices", "en-us+klatt"]) == 0
     rows = [line.split("|") for line in capsys.readouterr().out.splitlines() if line.startswith("| ")]
     assert [row[1].strip() for row in rows[2:]] == ["request model", "answer model"]

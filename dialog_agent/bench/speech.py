@@ -180,10 +180,13 @@ def decode_all(sources, conditions, recognizer, seed: int, answering: bool = Fal
 
 
 def _hits(nlu, sources: list[str], references: list[str], beams: int) -> list[bool]:
+    """Per source: is the NLU's reading the reference (compared in the NLU's domain: its
+    verbs and replies, not the kitchen's)?"""
     from training.metrics import complete_match
 
     predictions = [p.text or "" for p in nlu.predict_detailed(sources, num_beams=beams)] if sources else []
-    return [complete_match([r], [p]) == 100.0 for r, p in zip(references, predictions)]
+    domain = getattr(nlu, "domain", None)
+    return [complete_match([r], [p], domain) == 100.0 for r, p in zip(references, predictions)]
 
 
 def _merge(tallies: list[Tally]) -> Tally:
