@@ -207,6 +207,8 @@ def test_bench_speech_hears_and_reads_with_the_domain_asked_for(tmp_path, monkey
     rows = [line.split("|") for line in capsys.readouterr().out.splitlines() if line.startswith("| ")]
     assert [row[1].strip() for row in rows[2:]] == ["request model", "answer model"]
     assert all(row[2].strip() == "3" for row in rows[2:])  # yes, yeah, yep
+    assert main(["bench", "speech", "--answers", "--question-open"]) == 2
+    assert "--answers speaks the answers" in capsys.readouterr().err
     assert main(["bench", "speech", "--domain", "nope"]) == 2
     assert "--domain nope" in capsys.readouterr().err
 

@@ -239,6 +239,9 @@ def run(args: argparse.Namespace) -> int:
     from dialog_agent.speech.asr import Recognizer
     from dialog_agent.speech.errors import SpeechUnavailable
 
+    if args.answers and (args.data is not None or args.question_open):
+        raise BenchError("--answers speaks the answers to the robot's questions: it takes no "
+                         "--data or --question-open")
     chosen = _domain(args) if args.domain is not None else None
     conditions = _conditions(args)
     set_threads(1)
