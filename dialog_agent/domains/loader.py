@@ -60,13 +60,19 @@ def domain_path(value: str | Path | None) -> Path:
     return path
 
 
+def is_shipped(domain: Domain) -> bool:
+    """Is `domain` one of the domains that ship inside the package (`--domain NAME`)?"""
+    return domain.path is not None and domain.path.parent.parent == SHIPPED_DIR \
+        and domain.path.parent.name in shipped_domains()
+
+
 def domain_reference(domain: "Domain | None") -> str | None:
     """How a record or an exported story names a domain: None for the default one (a story
     without `domain:` plays there), a shipped domain by its name (the same on every
     machine), any other by its file's absolute path."""
     if domain is None:
         return None
-    if domain.path is not None and domain.path.resolve() == (SHIPPED_DIR / domain.name / DOMAIN_FILE).resolve():
+    if is_shipped(domain):
         return None if domain.name == DEFAULT_DOMAIN else domain.name
     return str(domain.path.resolve()) if domain.path is not None else domain.name
 

@@ -10,7 +10,7 @@ import shutil
 from pathlib import Path
 from typing import Any
 
-from dialog_agent.domains.loader import SHIPPED_DIR, DomainError, load_domain, shipped_domains
+from dialog_agent.domains.loader import SHIPPED_DIR, DomainError, is_shipped, load_domain, shipped_domains
 from dialog_agent.domains.model import Domain
 
 DOMAIN_SUBDIR = "domain"
@@ -18,11 +18,6 @@ CARD_KEY = "domain"
 MODEL_SUBDIR = "model"  # a shipped domain's trained model: dialog_agent/domains/<name>/model/
 SCENES_SUBDIR = "scenes"  # a domain's demo scenes, beside its domain file (dialog_agent.scenes)
 SCENE_SUFFIXES = (".json", ".png", ".jpg", ".jpeg")
-
-
-def is_shipped(domain: Domain) -> bool:
-    return domain.path is not None and domain.path.parent.parent == SHIPPED_DIR \
-        and domain.path.parent.name in shipped_domains()
 
 
 def card_entry(domain: Domain) -> dict[str, Any]:

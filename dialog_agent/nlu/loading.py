@@ -75,7 +75,8 @@ def domain_model(domain: "Domain") -> str | Path:
     """The model a domain runs with when no `--model` is given: the default embedded model
     for the kitchen, the model a shipped domain ships in its folder. CheckpointError else."""
     from dialog_agent.domains import DEFAULT_DOMAIN
-    from dialog_agent.domains.model_dir import is_shipped, shipped_model_dir
+    from dialog_agent.domains.loader import is_shipped
+    from dialog_agent.domains.model_dir import shipped_model_dir
 
     if is_shipped(domain) and domain.name == DEFAULT_DOMAIN:
         return nlu_model_dir(None)
