@@ -62,6 +62,12 @@ def small_model(domain=None, answers: bool = False):
     return _MODELS[key]
 
 
+def small_models(announce=None, domain=None):
+    """The tests' request and answer models of `domain`, as `domain_lm.domain_models` gives
+    the cached ones (a stand-in for it)."""
+    return small_model(domain), small_model(domain, answers=True)
+
+
 def recognizer(domain=None, answers: bool = False):
     """The tests' recognizer: the small request model, and the small answer model too
     when `answers`."""

@@ -12,7 +12,7 @@ from dialog_agent.speech.domain_lm import build_corpus, read_cmu, words_of
 from dialog_agent.speech.errors import SpeechError, SpeechUnavailable
 from dialog_agent.speech.pronounce import ESPEAK_TO_CMU, pronounce
 from dialog_agent.speech.wer import WordErrors, edit_distance
-from speech_support import FakeStream, recognizer, small_model, spoken, write_spoken
+from speech_support import FakeStream, recognizer, small_model, small_models, spoken, write_spoken
 
 CMU_PHONES = {p for phones in ESPEAK_TO_CMU.values() for p in phones.split()}
 
@@ -186,7 +186,7 @@ def test_bench_speech_hears_and_reads_with_the_domain_asked_for(tmp_path, monkey
     from cli.main import main
     from dialog_agent.speech import asr as asr_module
 
-    monkeypatch.setattr(asr_module, "domain_model", lambda announce=None, domain=None, answers=False: small_model(domain, answers))
+    monkeypatch.setattr(asr_module, "domain_models", small_models)
     code = main(["bench", "speech", "--domain", "workbench", "--limit", "1",
                  "--voices", "en-us+klatt3", "--speeds", "180"])
     out, _ = capsys.readouterr()
@@ -217,7 +217,7 @@ def test_speak_then_transcribe_on_the_command_line(tmp_path, monkeypatch, capsys
     from cli.main import main
     from dialog_agent.speech import asr as asr_module
 
-    monkeypatch.setattr(asr_module, "domain_model", lambda announce=None, domain=None, answers=False: small_model(domain, answers))
+    monkeypatch.setattr(asr_module, "domain_models", small_models)
     wav = tmp_path / "request.wav"
     assert main(["speak", "please bring me that apple", "--out", str(wav)]) == 0
     (tmp_path / "bad.wav").write_text("hello")

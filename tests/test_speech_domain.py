@@ -7,7 +7,7 @@ import pytest
 from dialog_fakes import FakeNLU
 from fastapi.testclient import TestClient
 from rich.console import Console
-from speech_support import recognizer, small_model, spoken, write_spoken
+from speech_support import recognizer, small_model, small_models, spoken, write_spoken
 
 from dialog_agent.domains import load_domain
 from dialog_agent.speech import asr as asr_module
@@ -21,19 +21,14 @@ REQUEST = "put the pliers in the toolbox"  # "pliers" and "toolbox": workbench w
 @pytest.fixture
 def small_models(monkeypatch):
     """Recognizers made without a model get the tests' small models of their domain; the
-    list holds the names of the domains whose request model was asked for (each recognizer
-    then asks for the answer model of the same domain)."""
+    list holds the names of the domains whose models were asked for."""
     asked: list[str] = []
 
-    def model(announce=None, domain=None, answers=False):
-        name = load_domain(domain).name
-        if answers:
-            assert asked and asked[-1] == name  # the answer model of the same domain
-        else:
-            asked.append(name)
-        return small_model(domain, answers)
+    def models(announce=None, domain=None):
+        asked.append(load_domain(domain).name)
+        return small_models(announce, domain)
 
-    monkeypatch.setattr(asr_module, "domain_model", model)
+    monkeypatch.setattr(asr_module, "domain_models", models)
     return asked
 
 

@@ -22,7 +22,7 @@ import numpy as np
 
 from dialog_agent.speech.audio import RATE, Audio, to_pcm16
 from dialog_agent.speech.defaults import MIN_CONFIDENCE
-from dialog_agent.speech.domain_lm import DomainModel, domain_model, model_paths, read_cmu, words_of
+from dialog_agent.speech.domain_lm import DomainModel, domain_models, model_paths, read_cmu, words_of
 from dialog_agent.speech.errors import SpeechUnavailable
 from dialog_agent.speech.scene_slot import SLOTS, scene_names
 
@@ -76,16 +76,9 @@ class Recognizer:
         from dialog_agent.domains import load_domain
 
         self._domain = load_domain(domain)
-        said: list[bool] = []  # one announcement for both builds
-
-        def announce_once() -> None:
-            if announce is not None and not said:
-                said.append(True)
-                announce()
-
         if model is None:
-            model = domain_model(announce=announce_once, domain=self._domain)
-            answers = answers or domain_model(announce=announce_once, domain=self._domain, answers=True)
+            model, cached_answers = domain_models(announce=announce, domain=self._domain)
+            answers = answers or cached_answers
         acoustic, cmu_file = model_paths()
         self._decoder = Decoder(hmm=str(acoustic), lm=str(model.arpa),
                                 dict=str(model.dictionary), loglevel="FATAL")

@@ -145,9 +145,11 @@ def _key(size: int, seed: int, domain: "Domain", answer_weight: int = 1) -> str:
 
 
 def build(directory: Path, size: int = CORPUS_SIZE, seed: int = CORPUS_SEED,
-          domain: "Domain | None" = None, answer_weight: int = 1) -> DomainModel:
+          domain: "Domain | None" = None, answer_weight: int = 1,
+          generated: tuple[list[str], set[str]] | None = None) -> DomainModel:
     """Write the ARPA model, the dictionary and meta.json of `domain` (default the kitchen)
-    into `directory` (atomically); `answer_weight` > 1 makes the answer model."""
+    into `directory` (atomically); `answer_weight` > 1 makes the answer model. `generated`:
+    the generator's requests for (size, seed, domain) when the caller has them already."""
     from dialog_agent.domains import load_domain
     from dialog_agent.speech.ngram import KneserNey
     from dialog_agent.speech.pronounce import pronounce
@@ -156,8 +158,8 @@ def build(directory: Path, size: int = CORPUS_SIZE, seed: int = CORPUS_SEED,
     _, cmu_file = model_paths()
     cmu = read_cmu(cmu_file)
     domain = load_domain(domain)
-    utterances, real = _generator_requests(size, seed, domain)
-    real |= _language_words()
+    utterances, real = generated or _generator_requests(size, seed, domain)
+    real = real | _language_words()
     lines = build_corpus(utterances, cmu, real, domain, answer_weight)
     lm = KneserNey(lines)
     vocabulary = sorted({w for line in lines for w in line.split()} - set(SLOTS))  # per scene
@@ -192,14 +194,29 @@ def domain_model(size: int = CORPUS_SIZE, seed: int = CORPUS_SEED,
     """The cached model of `domain` (a Domain, a shipped name or a file; default the
     kitchen), built first when it is not there yet (`announce()` is called before that
     build, so a front end can say why it waits); `answers`: the answer model."""
+    return _cached(size, seed, root, announce, domain, (ANSWER_WEIGHT if answers else 1,))[0]
+
+
+def domain_models(size: int = CORPUS_SIZE, seed: int = CORPUS_SEED, root: Path | None = None,
+                  announce=None, domain: "Domain | str | Path | None" = None) -> tuple[DomainModel, DomainModel]:
+    """The request model and the answer model of `domain`, as `domain_model` gives each;
+    those not cached are built from one run of the generator (`announce()` once before)."""
+    requests, answers = _cached(size, seed, root, announce, domain, (1, ANSWER_WEIGHT))
+    return requests, answers
+
+
+def _cached(size: int, seed: int, root: Path | None, announce, domain, weights: tuple[int, ...]) -> list[DomainModel]:
     from dialog_agent.domains import load_domain
 
     domain = load_domain(domain)
-    weight = ANSWER_WEIGHT if answers else 1
-    directory = (root or cache_root()) / "speech" / f"lm-{_key(size, seed, domain, weight)}"
-    model = DomainModel(directory)
-    if model.arpa.is_file() and model.dictionary.is_file():
-        return model
-    if announce is not None:
-        announce()
-    return build(directory, size, seed, domain, weight)
+    models = [DomainModel((root or cache_root()) / "speech" / f"lm-{_key(size, seed, domain, weight)}")
+              for weight in weights]
+    missing = [(model, weight) for model, weight in zip(models, weights)
+               if not (model.arpa.is_file() and model.dictionary.is_file())]
+    if missing:
+        if announce is not None:
+            announce()
+        generated = _generator_requests(size, seed, domain)
+        for model, weight in missing:
+            build(model.directory, size, seed, domain, weight, generated)
+    return models
