@@ -7,7 +7,7 @@ import pytest
 from dialog_fakes import FakeNLU
 from fastapi.testclient import TestClient
 from rich.console import Console
-from speech_support import recognizer, small_model, small_models, spoken, write_spoken
+from speech_support import recognizer, small_model, spoken, write_spoken
 
 from dialog_agent.domains import load_domain
 from dialog_agent.speech import asr as asr_module
@@ -26,7 +26,7 @@ def small_models(monkeypatch):
 
     def models(announce=None, domain=None):
         asked.append(load_domain(domain).name)
-        return small_models(announce, domain)
+        return small_model(domain), small_model(domain, answers=True)
 
     monkeypatch.setattr(asr_module, "domain_models", models)
     return asked
