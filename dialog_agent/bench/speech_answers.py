@@ -16,13 +16,13 @@ import random
 ANSWER_SAMPLE = 60  # clarifier answers besides the dialog's yes/no/cancel words
 
 
-def spoken_answers(domain, seed: int) -> list[str]:
-    """The dialog's yes/no/cancel words, then ANSWER_SAMPLE of the clarifier's answers."""
+def spoken_answers(domain, seed: int) -> tuple[list[str], list[str]]:
+    """The dialog's yes/no/cancel words, and ANSWER_SAMPLE of the clarifier's answers."""
     from dialog_agent.speech.answers import answer_lines, dialog_words
 
     dialog = dialog_words()
     others = [line for line in answer_lines(domain) if line not in dialog]
-    return dialog + random.Random(seed).sample(others, min(ANSWER_SAMPLE, len(others)))
+    return dialog, random.Random(seed).sample(others, min(ANSWER_SAMPLE, len(others)))
 
 
 def answer_table(recognizer, domain, conditions, seed: int, limit: int | None = None) -> list[str]:
@@ -33,10 +33,9 @@ def answer_table(recognizer, domain, conditions, seed: int, limit: int | None = 
     from dialog_agent.speech.tts import synthesize
     from dialog_agent.speech.wer import edit_distance
 
-    answers = spoken_answers(domain, seed)
-    dialog_count = len(answers) - min(ANSWER_SAMPLE, len(answers))
-    answers = answers[:limit]
-    dialog_count = min(dialog_count, len(answers))
+    dialog, clarifier = spoken_answers(domain, seed)
+    answers = (dialog + clarifier)[:limit]
+    dialog_count = min(len(dialog), len(answers))
     lines = ["| heard with | answers | exact % | acted on (exact and sure) % | yes/no/cancel exact % | WER % |",
              "| --- | --- | --- | --- | --- | --- |"]
     audio = [synthesize(text, *conditions[n % len(conditions)], rate=RATE) for n, text in enumerate(answers)]
