@@ -13,8 +13,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from dialog_agent.scenes.catalog import DemoScene
-from dialog_agent.scenes.draw import SceneObject
+from dialog_agent.scenes.catalog import DemoScene, scene_object
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from make_demo_scenes import write_scene  # noqa: E402
@@ -22,31 +21,27 @@ from make_demo_scenes import write_scene  # noqa: E402
 DEFAULT_OUT = Path(__file__).resolve().parents[1] / "dialog_agent" / "domains" / "workbench" / "scenes"
 
 
-def _obj(id_: int, label: str, colour: str, bbox: tuple[int, int, int, int]) -> SceneObject:
-    return SceneObject(id=id_, label=label, bbox=bbox, colour=colour)
-
-
 WORKBENCH_SCENES: tuple[DemoScene, ...] = (
     # The done-when scene: two screwdrivers of different colours and a drill.
     DemoScene("drill_and_screwdrivers", (
-        _obj(1, "screwdriver", "red", (90, 320, 280, 350)),
-        _obj(2, "screwdriver", "yellow", (320, 320, 510, 350)),
-        _obj(3, "drill", "blue", (230, 130, 410, 270)),
+        scene_object(1, "screwdriver", "red", (90, 320, 280, 350)),
+        scene_object(2, "screwdriver", "yellow", (320, 320, 510, 350)),
+        scene_object(3, "drill", "blue", (230, 130, 410, 270)),
     ), pointed=(1, 2)),
     # A bench with a toolbox, pliers, a wrench, a battery and a parts box.
     DemoScene("toolbox_bench", (
-        _obj(1, "toolbox", "red", (30, 140, 250, 290)),
-        _obj(2, "pliers", "blue", (290, 320, 400, 360)),
-        _obj(3, "wrench", "grey", (430, 325, 600, 350)),
-        _obj(4, "battery", "black", (300, 200, 370, 260)),
-        _obj(5, "box", "white", (420, 150, 600, 280)),
+        scene_object(1, "toolbox", "red", (30, 140, 250, 290)),
+        scene_object(2, "pliers", "blue", (290, 320, 400, 360)),
+        scene_object(3, "wrench", "grey", (430, 325, 600, 350)),
+        scene_object(4, "battery", "black", (300, 200, 370, 260)),
+        scene_object(5, "box", "white", (420, 150, 600, 280)),
     ), pointed=(2, 3)),
     # Two batteries, a cable and a drill: which battery, charge what.
     DemoScene("two_batteries", (
-        _obj(1, "battery", "black", (80, 300, 160, 370)),
-        _obj(2, "battery", "green", (200, 300, 280, 370)),
-        _obj(3, "cable", "orange", (400, 320, 520, 380)),
-        _obj(4, "drill", "yellow", (360, 140, 540, 290)),
+        scene_object(1, "battery", "black", (80, 300, 160, 370)),
+        scene_object(2, "battery", "green", (200, 300, 280, 370)),
+        scene_object(3, "cable", "orange", (400, 320, 520, 380)),
+        scene_object(4, "drill", "yellow", (360, 140, 540, 290)),
     ), pointed=(1, 2)),
 )
 

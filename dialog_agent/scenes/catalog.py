@@ -20,7 +20,8 @@ class DemoScene:
     pointed: tuple[int, ...]  # the default gesture; stories override it
 
 
-def _obj(id_: int, label: str, colour: str, bbox: tuple[int, int, int, int]) -> SceneObject:
+def scene_object(id_: int, label: str, colour: str, bbox: tuple[int, int, int, int]) -> SceneObject:
+    """One block of the catalogue: an object id, its label, its one colour and its box."""
     return SceneObject(id=id_, label=label, bbox=bbox, colour=colour)
 
 
@@ -29,47 +30,47 @@ DEMO_SCENES: dict[str, DemoScene] = {
     for scene in (
         # Everything at once: two cups in different colours, two bowls, fruit, cutlery.
         DemoScene("kitchen_table", (
-            _obj(1, "apple", "red", (60, 300, 130, 370)),
-            _obj(2, "banana", "yellow", (150, 320, 290, 370)),
-            _obj(3, "cup", "red", (310, 270, 390, 370)),
-            _obj(4, "cup", "green", (410, 270, 490, 370)),
-            _obj(5, "bowl", "white", (40, 170, 200, 250)),
-            _obj(6, "bowl", "blue", (230, 160, 420, 250)),
-            _obj(7, "knife", "grey", (450, 190, 610, 220)),
-            _obj(8, "bottle", "green", (530, 240, 590, 400)),
+            scene_object(1, "apple", "red", (60, 300, 130, 370)),
+            scene_object(2, "banana", "yellow", (150, 320, 290, 370)),
+            scene_object(3, "cup", "red", (310, 270, 390, 370)),
+            scene_object(4, "cup", "green", (410, 270, 490, 370)),
+            scene_object(5, "bowl", "white", (40, 170, 200, 250)),
+            scene_object(6, "bowl", "blue", (230, 160, 420, 250)),
+            scene_object(7, "knife", "grey", (450, 190, 610, 220)),
+            scene_object(8, "bottle", "green", (530, 240, 590, 400)),
         ), pointed=(3, 4)),
         # The minimal colour ambiguity: "that cup" -> "the red or the green one?"
         DemoScene("two_cups", (
-            _obj(1, "cup", "red", (170, 220, 290, 370)),
-            _obj(2, "cup", "green", (350, 220, 470, 370)),
+            scene_object(1, "cup", "red", (170, 220, 290, 370)),
+            scene_object(2, "cup", "green", (350, 220, 470, 370)),
         ), pointed=(1, 2)),
         # Label ambiguity between different fruit: "that fruit" / "the orange".
         DemoScene("fruit_bowl", (
-            _obj(1, "apple", "red", (120, 300, 200, 380)),
-            _obj(2, "orange", "orange", (230, 305, 305, 380)),
-            _obj(3, "banana", "yellow", (330, 330, 500, 385)),
-            _obj(4, "bowl", "white", (200, 150, 440, 260)),
+            scene_object(1, "apple", "red", (120, 300, 200, 380)),
+            scene_object(2, "orange", "orange", (230, 305, 305, 380)),
+            scene_object(3, "banana", "yellow", (330, 330, 500, 385)),
+            scene_object(4, "bowl", "white", (200, 150, 440, 260)),
         ), pointed=(1, 2)),
         # Same label, told apart by position and size: left small, middle big, right medium.
         DemoScene("three_bowls", (
-            _obj(1, "bowl", "white", (60, 300, 170, 350)),
-            _obj(2, "bowl", "blue", (230, 230, 430, 350)),
-            _obj(3, "bowl", "white", (480, 275, 620, 350)),
+            scene_object(1, "bowl", "white", (60, 300, 170, 350)),
+            scene_object(2, "bowl", "blue", (230, 230, 430, 350)),
+            scene_object(3, "bowl", "white", (480, 275, 620, 350)),
         ), pointed=(1, 2, 3)),
         # An office desk: COCO labels outside the kitchen.
         DemoScene("office_desk", (
-            _obj(1, "laptop", "grey", (50, 150, 290, 330)),
-            _obj(2, "cell phone", "black", (330, 300, 380, 390)),
-            _obj(3, "book", "blue", (420, 170, 570, 270)),
-            _obj(4, "scissors", "red", (420, 320, 540, 380)),
-            _obj(5, "mouse", "white", (320, 200, 370, 260)),
+            scene_object(1, "laptop", "grey", (50, 150, 290, 330)),
+            scene_object(2, "cell phone", "black", (330, 300, 380, 390)),
+            scene_object(3, "book", "blue", (420, 170, 570, 270)),
+            scene_object(4, "scissors", "red", (420, 320, 540, 380)),
+            scene_object(5, "mouse", "white", (320, 200, 370, 260)),
         ), pointed=(2, 5)),
         # Three grey pieces of cutlery: only the label or the position tells them apart.
         DemoScene("cutlery", (
-            _obj(1, "fork", "grey", (70, 300, 230, 332)),
-            _obj(2, "knife", "grey", (260, 300, 420, 330)),
-            _obj(3, "spoon", "grey", (450, 296, 610, 336)),
-            _obj(4, "bottle", "blue", (280, 110, 345, 270)),
+            scene_object(1, "fork", "grey", (70, 300, 230, 332)),
+            scene_object(2, "knife", "grey", (260, 300, 420, 330)),
+            scene_object(3, "spoon", "grey", (450, 296, 610, 336)),
+            scene_object(4, "bottle", "blue", (280, 110, 345, 270)),
         ), pointed=(1, 2, 3)),
     )
 }
