@@ -1,17 +1,9 @@
-"""`--domain NAME|FILE`: the one option every command that reads a domain shares."""
+"""`--domain NAME|FILE` on the command line: the option (dialog_agent/domains/flag.py), its
+one-line error, and how messages name the model it picks."""
 from __future__ import annotations
 
 from cli.errors import CliError
-
-DOMAIN_HELP = ("the robot's domain: a shipped one ({names}) or a domain file / folder "
-               "(docs/domains.md); default: {default}")
-
-
-def add_domain_option(parser, *, default_help: str | None = None) -> None:
-    from dialog_agent.domains import DEFAULT_DOMAIN, shipped_domains
-
-    parser.add_argument("--domain", default=None, metavar="NAME|FILE", help=DOMAIN_HELP.format(
-        names=", ".join(shipped_domains()), default=default_help or DEFAULT_DOMAIN))
+from dialog_agent.domains.flag import add_domain_option  # noqa: F401  (the commands import it from here)
 
 
 def load_domain_option(value):

@@ -32,6 +32,7 @@ import numpy as np
 
 from dialog_agent.flag_ranges import BEAMS, SEED, count
 from dialog_agent.bench.support import BenchError, script_main
+from dialog_agent.domains.flag import add_domain_option
 from dialog_agent.paths import MODEL_HELP
 from dialog_agent.speech.confidence_flag import add_confidence_option
 from dialog_agent.speech.defaults import MIN_CONFIDENCE
@@ -66,9 +67,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="requests to speak: a JSONL set or a parallel PREFIX "
                         "(.source/.target), as `eval --data` reads (default: the domain's "
                         "hand-written set, for the kitchen the human-style one)")
-    parser.add_argument("--domain", default=None, metavar="NAME|FILE",
-                        help="the domain whose words are heard and whose model reads them: a "
-                        "shipped one (kitchen, workbench) or a domain file (default: the kitchen)")
+    add_domain_option(parser, default_help="the model's own: its words are heard, its model reads them")
     parser.add_argument("--limit", type=count(1), default=None, metavar="N", help="first N requests only")
     parser.add_argument("--voices", default=",".join(VOICES), help="espeak-ng voices (default: %(default)s)")
     parser.add_argument("--speeds", default=",".join(map(str, SPEEDS)),
