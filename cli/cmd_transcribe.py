@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from cli.domain_option import add_domain_option, load_domain_option
 from cli.errors import CliError
 from dialog_agent.speech.confidence_flag import add_confidence_option
 from dialog_agent.speech.defaults import MIN_CONFIDENCE
@@ -25,9 +26,7 @@ def register(subparsers) -> None:
     parser.add_argument("--labels", default="", metavar="A, B",
                         help="object labels in view (comma-separated): words the recognizer "
                         "must know, as the perception would report them")
-    parser.add_argument("--domain", default=None, metavar="NAME|FILE",
-                        help="the domain whose language model and object names are heard "
-                        "(a shipped name such as workbench, or a domain file; default: the kitchen)")
+    add_domain_option(parser)  # whose language model and object names are heard
     parser.add_argument("--names", action="store_true", help="prefix each line with FILE: ")
     parser.add_argument("--answer", action="store_true",
                         help="hear the recordings as answers to a question of the robot "
@@ -39,18 +38,15 @@ def register(subparsers) -> None:
 
 def run(args: argparse.Namespace) -> int:
     import prompts
-    from dialog_agent.domains import DomainError, load_domain
     from dialog_agent.speech.asr import Recognizer
     from dialog_agent.speech.audio import read_wav
     from dialog_agent.speech.errors import SpeechError, SpeechUnavailable
+    from dialog_agent.speech.heard_line import unsure_heard
 
     def announce() -> None:
         print(prompts.sentence("speech", "building_lm"), file=sys.stderr)
 
-    try:
-        domain = load_domain(args.domain)
-    except DomainError as error:
-        raise CliError(f"--domain: {error}") from None
+    domain = load_domain_option(args.domain)
     try:
         recognizer = Recognizer(announce=announce, domain=domain, min_confidence=args.min_confidence)
     except SpeechUnavailable as error:
@@ -67,7 +63,6 @@ def run(args: argparse.Namespace) -> int:
         if not transcript.heard:
             print(f"{name}: {prompts.sentence('speech', 'not_caught')}", file=sys.stderr)
         elif transcript.unsure:
-            print(f"{name}: " + prompts.sentence("speech", "unsure_heard", text=transcript.text,
-                                                 confidence=f"{transcript.confidence:.2f}"), file=sys.stderr)
+            print(f"{name}: " + unsure_heard(transcript.text, transcript.confidence), file=sys.stderr)
         print(f"{name}: {transcript.text}" if args.names else transcript.text, flush=True)
     return code

@@ -3,17 +3,12 @@ one-line error, and how messages name the model it picks."""
 from __future__ import annotations
 
 from cli.errors import CliError
-from dialog_agent.domains.flag import add_domain_option  # noqa: F401  (the commands import it from here)
+from dialog_agent.domains.flag import add_domain_option, domain_of_flag  # noqa: F401  (the commands import add_domain_option from here)
 
 
 def load_domain_option(value):
     """The Domain `--domain VALUE` names (None: the default), or a CliError of one line."""
-    from dialog_agent.domains import DomainError, load_domain
-
-    try:
-        return load_domain(value)
-    except DomainError as error:
-        raise CliError(f"--domain {error}") from None
+    return domain_of_flag(value, CliError)
 
 
 def model_label(model: str | None, domain: str | None) -> str:

@@ -32,7 +32,7 @@ import numpy as np
 
 from dialog_agent.flag_ranges import BEAMS, SEED, count
 from dialog_agent.bench.support import BenchError, script_main
-from dialog_agent.domains.flag import add_domain_option
+from dialog_agent.domains.flag import add_domain_option, domain_of_flag
 from dialog_agent.paths import MODEL_HELP
 from dialog_agent.speech.confidence_flag import add_confidence_option
 from dialog_agent.speech.defaults import MIN_CONFIDENCE
@@ -82,15 +82,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--answers", action="store_true",
                         help="speak the answers to the robot's questions instead (yes/no/cancel and "
                         "clarifier answers): heard by the request model and by the answer model")
-
-
-def _domain(args: argparse.Namespace):
-    from dialog_agent.domains import DomainError, load_domain
-
-    try:
-        return load_domain(args.domain)
-    except DomainError as error:
-        raise BenchError(f"--domain {error}") from None
 
 
 def _requests(args: argparse.Namespace, domain):
@@ -241,7 +232,7 @@ def run(args: argparse.Namespace) -> int:
     if args.answers and (args.data is not None or args.question_open):
         raise BenchError("--answers speaks the answers to the robot's questions: it takes no "
                          "--data or --question-open")
-    chosen = _domain(args) if args.domain is not None else None
+    chosen = domain_of_flag(args.domain, BenchError) if args.domain is not None else None
     conditions = _conditions(args)
     set_threads(1)
     started = time.perf_counter()

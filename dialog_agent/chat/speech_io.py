@@ -65,6 +65,7 @@ class SpeechReader:
 
     def __call__(self, prompt: str = "") -> str:
         from dialog_agent.speech.errors import SpeechError
+        from dialog_agent.speech.heard_line import unsure_heard
 
         while True:
             if self.before_listening is not None:
@@ -81,8 +82,7 @@ class SpeechReader:
                 return transcript.text
             key = "unsure" if transcript.heard else "not_caught"
             if transcript.heard:
-                self.session.console.print(plain(_say("unsure_heard", text=transcript.text,
-                                                      confidence=f"{transcript.confidence:.2f}"), "dim"))
+                self.session.console.print(plain(unsure_heard(transcript.text, transcript.confidence), "dim"))
             self.session.console.print(plain(_say(key), "bold cyan"))
             if self.replies is not None:
                 self.replies.say(_say(key))

@@ -11,3 +11,14 @@ def add_domain_option(parser, *, default_help: str | None = None) -> None:
 
     parser.add_argument("--domain", default=None, metavar="NAME|FILE", help=DOMAIN_HELP.format(
         names=", ".join(shipped_domains()), default=default_help or DEFAULT_DOMAIN))
+
+
+def domain_of_flag(value, error: type[Exception]):
+    """The Domain `--domain VALUE` names (None: the default), or `error` of one line
+    ("--domain ...: why") when it cannot be loaded: each front end raises its own kind."""
+    from dialog_agent.domains import DomainError, load_domain
+
+    try:
+        return load_domain(value)
+    except DomainError as problem:
+        raise error(f"--domain {problem}") from None
