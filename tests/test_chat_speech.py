@@ -120,6 +120,20 @@ def test_a_spoken_confirmation_is_answered_yes_by_voice(tmp_path):
     assert "grounded object: #4 cup (green)" in text
 
 
+def test_thanks_and_a_correction_after_the_call_are_heard_and_answered(tmp_path):
+    """After the call the user says "thank you" and then that it was the wrong cup: both are
+    heard (no question is open: the request model) and the dialog takes them."""
+    files = tuple(str(write_spoken(tmp_path / f"{n}.wav", text)) for n, text in
+                  enumerate(("bring me that", "the green one", "thank you", "no the other one")))
+    session, console, _ = _session()
+    read = speech_front(session, ChatOptions(audio=files), recognizer=recognizer(answers=True))
+    assert chat_loop(session, read) == 0
+    text = console.export_text()
+    assert "you> thank you" in text and "robot> " + prompts.load("dialog")["social"]["thanks"] in text
+    assert "you> no the other one" in text
+    assert text.index("grounded object: #4 cup (green)") < text.index("grounded object: #3 cup (red)")
+
+
 class MicrophoneLike(FakeStream):
     """A stream that, like the microphone, can drop what it recorded while the robot spoke."""
 

@@ -6,9 +6,12 @@ import struct
 import numpy as np
 import pytest
 
+from dialog_agent.dialog.utterance_parts import social_kind
+from dialog_agent.dialog.utterances import is_correction
 from dialog_agent.speech import mic
+from dialog_agent.speech.answers import correction_lines, small_talk_lines
 from dialog_agent.speech.audio import RATE, Audio, decode_wav, encode_wav, read_wav, resample
-from dialog_agent.speech.domain_lm import build_corpus, read_cmu, words_of
+from dialog_agent.speech.domain_lm import TURN_WEIGHT, build_corpus, model_paths, read_cmu, words_of
 from dialog_agent.speech.errors import SpeechError, SpeechUnavailable
 from dialog_agent.speech.pronounce import ESPEAK_TO_CMU, pronounce
 from dialog_agent.speech.wer import WordErrors, edit_distance
@@ -78,6 +81,17 @@ def test_corpus_keeps_real_words_and_drops_typos():
     assert "the green one" in lines and "teddy bear" in lines  # answers and every COCO label
 
 
+def test_corpus_has_the_small_talk_and_corrections_the_dialog_acts_on():
+    lines = build_corpus([], read_cmu(model_paths()[1]), set())
+    assert lines.count("thank you") == TURN_WEIGHT and "thank you robot" in lines
+    assert lines.count("no the other one") == TURN_WEIGHT and "the other cup" in lines
+    assert "the other sceneobject" in lines  # "the other" + any object in view
+    assert "thx" not in lines  # written, not said
+    # each line is one the dialog reads as small talk, or as a correction after a call
+    assert all(social_kind(line) is not None for line in small_talk_lines())
+    assert all(is_correction(line) for line in correction_lines())
+
+
 def test_domain_model_covers_requests_answers_and_labels():
     model = small_model()
     dictionary = read_cmu(model.dictionary)
@@ -95,6 +109,12 @@ def asr():
 def test_spoken_requests_are_transcribed(asr, tmp_path, text):
     path = write_spoken(tmp_path / "request.wav", text)
     assert asr.transcribe(read_wav(path)).text == text
+
+
+@pytest.mark.parametrize("text", ["thank you", "good job", "no the other one", "the other cup"])
+def test_small_talk_and_corrections_are_heard_with_no_question_open(asr, text):
+    asr.add_labels(["cup", "cup", "bowl"])
+    assert asr.transcribe(spoken(text)).text == text
 
 
 def test_confidence_is_the_lowest_word_posterior_and_marks_unsure_words(tmp_path):
@@ -118,10 +138,12 @@ def test_confidence_is_the_lowest_word_posterior_and_marks_unsure_words(tmp_path
 def test_answers_are_heard_with_the_answer_model_while_a_question_is_open():
     rec = recognizer(answers=True)
     rec.add_labels(["cup", "cup", "bowl"])
-    for answer in ("no", "cancel"):  # as a request: "bowl", "that's old"
+    for answer in ("no", "nope"):  # as a request: "bowl", "no the"
         audio = spoken(answer)
         assert rec.transcribe(audio).text != answer
         assert rec.transcribe(audio, answering=True).text == answer
+    cancel = spoken("cancel")  # said with nothing open too ("nothing to cancel"): both hear it
+    assert rec.transcribe(cancel).text == rec.transcribe(cancel, answering=True).text == "cancel"
     request = spoken("bring me that cup")  # a new request while a question is open
     assert rec.transcribe(request, answering=True).text == "bring me that cup"
     assert rec.transcribe(request).text == "bring me that cup"  # and back to the request model
@@ -205,8 +227,10 @@ def test_bench_speech_hears_and_reads_with_the_domain_asked_for(tmp_path, monkey
     assert float(clean[7]) > 0  # heard, and compared in the workbench's verbs, not the kitchen's
     assert main(["bench", "speech", "--answers", "--limit", "3", "--voices", "en-us+klatt"]) == 0
     rows = [line.split("|") for line in capsys.readouterr().out.splitlines() if line.startswith("| ")]
-    assert [row[1].strip() for row in rows[2:]] == ["request model", "answer model"]
-    assert all(row[2].strip() == "3" for row in rows[2:])  # yes, yeah, yep
+    answers, turns = rows[2:4], rows[6:8]  # each table: a header, its rule, one row per model
+    assert "answers" in rows[0][2] and "turns without a request" in rows[4][2]
+    assert [row[1].strip() for row in answers + turns] == ["request model", "answer model"] * 2
+    assert all(row[2].strip() == "3" for row in answers + turns)  # yes, yeah, yep; 3 small talk
     assert main(["bench", "speech", "--answers", "--question-open"]) == 2
     assert "--answers speaks the answers" in capsys.readouterr().err
     assert main(["bench", "speech", "--domain", "nope"]) == 2

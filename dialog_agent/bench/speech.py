@@ -15,7 +15,8 @@ the NLU (the chat says "Sorry, I did not catch that.") and counts as a miss. The
 columns are what the robot does with the recognizer's confidence gate (`--min-confidence`,
 default that of chat and serve): "acts wrong" is a request heard surely enough to act on
 that the NLU then reads wrong; "asks again" one heard as nothing or not surely enough.
-`--answers` measures the answers to the robot's questions instead (bench/speech_answers.py).
+`--answers` measures the answers to the robot's questions and the dialog's other turns (small
+talk, corrections) instead (bench/speech_answers.py).
 The default set is the domain's hand-written one (the kitchen: testsets/human_requests.jsonl,
 the workbench: testsets/workbench_requests.jsonl); `--data` reads any set `eval` reads. The
 recognizer hears the words of the NLU's domain: `--domain` (its model, or `--model`), else
@@ -80,8 +81,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="hear the requests with the answer model, as a new request is heard "
                         "while the robot's question is open")
     parser.add_argument("--answers", action="store_true",
-                        help="speak the answers to the robot's questions instead (yes/no/cancel and "
-                        "clarifier answers): heard by the request model and by the answer model")
+                        help="speak the answers to the robot's questions (yes/no/cancel and clarifier "
+                        "answers) and the turns the dialog takes without a request (small talk, "
+                        "corrections) instead: heard by the request model and by the answer model")
 
 
 def _requests(args: argparse.Namespace, domain):

@@ -84,6 +84,12 @@ def social_kind(utterance: str) -> str | None:
     return kinds[0] if kinds else None
 
 
+def social_phrases() -> dict[str, list[str]]:
+    """Each kind of small talk and its phrases, as words joined by spaces (the speech
+    language model learns them: speech/answers.py)."""
+    return {kind: [" ".join(phrase) for phrase in phrases] for kind, phrases in _words().social.items()}
+
+
 def _social_at(words: list[str], at: int) -> tuple[str, int] | None:
     best: tuple[str, int] | None = None
     for kind, phrases in _words().social.items():

@@ -1,10 +1,13 @@
-"""What people answer to the robot's questions ("the green one", "the one on the left",
-"yes"), as lines for the domain language model.
+"""What people say to the robot besides requests, as lines for the domain language model:
+the answers to its questions ("the green one", "the one on the left", "yes"), and the turns
+the dialog takes without a request: small talk ("thank you", "good job"), "never mind",
+and corrections after a call ("no, the other one").
 
-Why: the generator writes requests, not answers, so without these lines the recognizer
-hears "the green one" as some request ("battery once"). The words are the ones the
-attribute clarifier understands and the yes/no/cancel words of prompts/dialog.yaml, so the
-recognizer learns exactly what the dialog can act on.
+Why: the generator writes requests, not these, so without them the recognizer hears "the
+green one" as some request ("battery once") and "thank you" as "sag to". The words are the
+ones the dialog acts on: the attribute clarifier's, the yes/no/cancel and correction words
+of prompts/dialog.yaml and the small talk of data/utterance_parts.yaml, so the recognizer
+learns exactly what the dialog can act on.
 """
 from __future__ import annotations
 
@@ -63,3 +66,53 @@ def answer_lines(domain: "Domain | None" = None, dialog_weight: int = 1) -> list
     lines = list(dict.fromkeys(line for line in lines if line))
     dialog = dialog_words()
     return [line for line in lines if line not in dialog] + dialog * dialog_weight
+
+
+def small_talk_lines() -> list[str]:
+    """The small talk the dialog answers (data/utterance_parts.yaml `social`): each phrase
+    alone and said to the robot ("thank you robot"); thanks also "... very much"."""
+    from dialog_agent.dialog.utterance_parts import social_phrases
+
+    lines: list[str] = []
+    for kind, phrases in social_phrases().items():
+        for phrase in phrases:
+            lines += [phrase, f"{phrase} robot"]
+            if kind == "thanks" and phrase.endswith(("you", "thanks")):
+                lines += [f"{phrase} very much", f"{phrase} so much"]
+    return list(dict.fromkeys(lines))
+
+
+def correction_lines(domain: "Domain | None" = None) -> list[str]:
+    """What a user says after a call on the wrong object, as the dialog reads it
+    (prompts/dialog.yaml `correction_words`): "the other one", "no the other cup", "a
+    different one", for every label of `domain` (default the kitchen)."""
+    import prompts
+    from dialog_agent.domains import load_domain
+
+    determiners = {"other": "the", "wrong": "the", "different": "a", "another": ""}
+    labels = list(load_domain(domain).labels)
+    lines: list[str] = []
+    for word in prompts.load("dialog")["correction_words"]:
+        phrase = " ".join(f"{determiners.get(word, 'the')} {word}".split())
+        for opener in ("", "no "):
+            lines.append(f"{opener}{phrase} one")
+            lines += [f"{opener}{phrase} {label}" for label in labels]
+    return list(dict.fromkeys(lines))
+
+
+def cancel_lines() -> list[str]:
+    """The cancel words of the dialog (prompts/dialog.yaml): said with no question open
+    too ("never mind": nothing to cancel then)."""
+    import prompts
+
+    return [" ".join(word.split()) for word in prompts.load("dialog")["cancel_words"]]
+
+
+def turn_lines(domain: "Domain | None" = None, weight: int = 1) -> list[str]:
+    """The small talk, the cancel words and the corrections as corpus lines: each small-talk
+    line, cancel word and correction of "one" ("no the other one") `weight` times, each
+    correction naming a label once: their scene-slot copies ("the other sceneobject", once
+    per label) already make "the other" + an object in view as likely as the weighted lines."""
+    corrections = correction_lines(domain)
+    weighted = small_talk_lines() + cancel_lines() + [line for line in corrections if line.endswith(" one")]
+    return weighted * weight + [line for line in corrections if not line.endswith(" one")]

@@ -28,7 +28,7 @@ if TYPE_CHECKING:
 # validation narrations (seed 1, en-us+klatt) 65,716 gave 12.7% WER, 20,000 15.8%.
 CORPUS_SIZE = 65_716
 CORPUS_SEED = 0
-FORMAT_VERSION = "5"  # bump when the corpus or the files change (3: Kneser-Ney, 4: scene slot)
+FORMAT_VERSION = "6"  # bump when the corpus or the files change (3: Kneser-Ney, 4: scene slot, 6: turns)
 # The answer model (heard while a question is open): the same corpus with every answer line
 # this many times, so the answers are about half of it instead of 3%. On 90 answers (the
 # dialog's yes/no/cancel words and 60 clarifier answers; the bench's voices) heard exactly and
@@ -39,6 +39,12 @@ ANSWER_WEIGHT = 25
 # ... and in it each yes/no/cancel word of the dialog this many times: together about a third
 # of the answers (2,300 clarifier answers, 30 words), as a confirmation question asks for them.
 DIALOG_WORD_WEIGHT = 40
+# The turns the dialog takes without a request (small talk, cancel words, corrections:
+# answers.py), each this many times in both models: "thank you" once among 94,000 lines of
+# requests was heard as "sag to". On 80 of them (`bench speech --answers`, seed 1) heard
+# exactly by the request model: x3 81.2%, x10 85.0%, x30 86.2% (acted on 58.8 / 66.2 /
+# 73.8%), the human-style requests' words the same at each (docs/speech.md, sixth round).
+TURN_WEIGHT = 30
 ARPA_FILE, DICT_FILE, META_FILE = "domain.arpa", "domain.dict", "meta.json"
 
 
@@ -108,21 +114,23 @@ def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str],
                  domain: "Domain | None" = None, answer_weight: int = 1) -> list[str]:
     """One line of words per request; a request with a word that is neither in the CMU
     dictionary nor a real word (a typo of the generator's noise) is left out. Then the
-    answers to the robot's questions (answers.py), `answer_weight` times, and every label of
-    `domain` (default the kitchen) once, so each can be recognized. Last, the scene-slot copy
-    of every line that names an object (scene_slot.py)."""
+    answers to the robot's questions (answers.py), `answer_weight` times, the small talk and
+    corrections (TURN_WEIGHT; written forms such as "thx" left out the same way), and every
+    label of `domain` (default the kitchen) once, so each can be recognized. Last, the
+    scene-slot copy of every line that names an object (scene_slot.py)."""
     from dialog_agent.domains import load_domain
-    from dialog_agent.speech.answers import answer_lines
+    from dialog_agent.speech.answers import answer_lines, turn_lines
     from dialog_agent.speech.scene_slot import slot_lines
 
-    lines = []
-    for utterance in utterances:
-        words = words_of(utterance)
-        if words and all(w in cmu or w in real_words for w in words):
-            lines.append(" ".join(words))
+    def spoken(texts: Iterable[str]) -> list[str]:
+        kept = (words_of(text) for text in texts)
+        return [" ".join(words) for words in kept if words and all(w in cmu or w in real_words for w in words)]
+
+    lines = spoken(utterances)
     domain = load_domain(domain)
     dialog_weight = DIALOG_WORD_WEIGHT if answer_weight > 1 else 1
     lines += [" ".join(words_of(line)) for line in answer_lines(domain, dialog_weight)] * answer_weight
+    lines += spoken(turn_lines(domain, TURN_WEIGHT))
     lines += [" ".join(words_of(label)) for label in domain.labels]
     return lines + slot_lines(lines, domain)
 
@@ -130,7 +138,9 @@ def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str],
 def _key(size: int, seed: int, domain: "Domain", answer_weight: int = 1) -> str:
     import pocketsphinx
 
+    from dialog_agent.dialog.utterance_parts import WORDS_FILE as UTTERANCE_PARTS_FILE
     from nlu_data.generate import GENERATOR_VERSION
+    from prompts import PROMPTS_DIR
 
     language_file = Path(__import__("nlu_data").__file__).parent / "language.yaml"
     digest = hashlib.sha256()
@@ -138,8 +148,11 @@ def _key(size: int, seed: int, domain: "Domain", answer_weight: int = 1) -> str:
                  getattr(pocketsphinx, "__version__", "?")):
         digest.update(part.encode() + b"\0")
     digest.update(language_file.read_bytes())
+    for words_file in (PROMPTS_DIR / "dialog.yaml", UTTERANCE_PARTS_FILE):  # answers, turns
+        digest.update(words_file.read_bytes())
+    digest.update(f"turns x{TURN_WEIGHT}".encode())
     digest.update(domain.sha256.encode())
-    if answer_weight != 1:  # the request model's key stays what it was
+    if answer_weight != 1:  # the answer model: its own key
         digest.update(f"answers x{answer_weight}, dialog words x{DIALOG_WORD_WEIGHT}".encode())
     return digest.hexdigest()[:16]
 
