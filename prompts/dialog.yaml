@@ -17,7 +17,7 @@ dialog:
   confirm_exhausted: "Then I do not know which object you mean. Please point exactly to it and tell me again."
   # While a question is open, an answer that is only one of these drops the request.
   cancelled: "OK, I forget that request. What should I do?"
-  cancel_words: ["cancel", "never mind", "nevermind", "forget it", "forget about it", "stop", "abort"]
+  cancel_words: ["cancel", "cancel that", "never mind", "nevermind", "never mind that", "forget it", "forget that", "forget about it", "stop", "abort"]
   # The words (first word of the answer, or the whole answer) that mean yes or no.
   yes_words: ["yes", "yeah", "yep", "yup", "y", "correct", "right", "exactly", "sure", "ok", "okay", "affirmative", "that one", "yes please"]
   no_words: ["no", "nope", "nah", "n", "wrong", "not that one", "no way", "negative", "incorrect"]

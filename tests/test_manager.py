@@ -352,7 +352,7 @@ def test_a_pointing_update_counts_as_a_round():
     assert nlu.calls[-1] == "yes | cup, cup, bowl | bring me that cup"
 
 
-@pytest.mark.parametrize("answer", ["never mind", "Cancel!", "forget it"])
+@pytest.mark.parametrize("answer", ["never mind", "Cancel!", "forget it", "cancel that", "Never mind that."])
 def test_cancel_drops_the_open_request(answer):
     manager, nlu, _, _ = make()
     cid = manager.start()

@@ -12,7 +12,7 @@ learns exactly what the dialog can act on.
 from __future__ import annotations
 
 from itertools import product
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Iterable
 
 from dialog_agent.clarifiers.colours import BASIC_COLOURS
 
@@ -38,7 +38,7 @@ def dialog_words() -> list[str]:
 
     table = prompts.load("dialog")
     words = (" ".join(word.split()) for word in (*table["yes_words"], *table["no_words"], *table["cancel_words"]))
-    return [word for word in dict.fromkeys(words) if word]
+    return said_forms(word for word in words if word)
 
 
 def answer_lines(domain: "Domain | None" = None, dialog_weight: int = 1) -> list[str]:
@@ -75,11 +75,20 @@ def small_talk_lines() -> list[str]:
 
     lines: list[str] = []
     for kind, phrases in social_phrases().items():
-        for phrase in phrases:
+        for phrase in said_forms(phrases):
             lines += [phrase, f"{phrase} robot"]
             if kind == "thanks" and phrase.endswith(("you", "thanks")):
                 lines += [f"{phrase} very much", f"{phrase} so much"]
     return list(dict.fromkeys(lines))
+
+
+def said_forms(phrases: Iterable[str]) -> list[str]:
+    """`phrases` less the written run-together forms of another ("thankyou" beside "thank
+    you", "nevermind" beside "never mind"): the recognizer should write the words said, and
+    the dialog reads both."""
+    phrases = list(dict.fromkeys(phrases))
+    spaced = {phrase.replace(" ", "") for phrase in phrases if " " in phrase}
+    return [phrase for phrase in phrases if " " in phrase or phrase not in spaced]
 
 
 def correction_lines(domain: "Domain | None" = None) -> list[str]:
@@ -105,7 +114,7 @@ def cancel_lines() -> list[str]:
     too ("never mind": nothing to cancel then)."""
     import prompts
 
-    return [" ".join(word.split()) for word in prompts.load("dialog")["cancel_words"]]
+    return said_forms(" ".join(word.split()) for word in prompts.load("dialog")["cancel_words"])
 
 
 def turn_lines(domain: "Domain | None" = None, weight: int = 1) -> list[str]:
