@@ -83,6 +83,17 @@ def test_words_heard_unsure_are_shown_asked_again_and_never_reach_the_nlu(tmp_pa
     assert len(played) == 2  # "please say it again", then the question
 
 
+def test_small_talk_heard_unsure_is_answered_not_asked_again(tmp_path):
+    """The gate stops unsure words from being acted on; small talk only gets a reply."""
+    files = (str(write_spoken(tmp_path / "1.wav", "good job")),)
+    session, console, nlu = _session()
+    read = speech_front(session, ChatOptions(audio=files), recognizer=DoubtingRecognizer())
+    assert chat_loop(session, read) == 0
+    text = console.export_text()
+    assert "you> good job" in text and "robot> " + prompts.load("dialog")["social"]["praise"] in text
+    assert prompts.sentence("speech", "unsure") not in text and not nlu.calls
+
+
 class RecordingRecognizer:
     """The tests' recognizer; records whether each utterance was heard as an answer."""
 

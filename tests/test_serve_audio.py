@@ -145,6 +145,29 @@ def test_words_heard_unsure_are_asked_again_and_never_reach_the_nlu(store, nlu):
         assert _json(client.get("/conversations/r5"))["turns"] == []
 
 
+class UnsureOfThanks:
+    """Hears every recording as 'thank you', with a low confidence."""
+
+    def add_labels(self, labels):
+        return []
+
+    def transcribe(self, audio, answering=False):
+        from dialog_agent.serve.listening import Hearing
+
+        return Hearing("thank you", 0.03, True)
+
+
+def test_small_talk_heard_unsure_is_answered_not_asked_again(store, nlu):
+    """Small talk changes nothing, so the gate lets it through (speech/gate.py)."""
+    app = _audio_app(store, nlu, SharedRecognizer(UnsureOfThanks))
+    with TestClient(app) as client:
+        _json(client.post("/conversations", json={"scene": "kitchen_table", "id": "r6"}), 201)
+        reply = _json(client.post("/conversations/r6/audio", content=_wav("thank you"), headers=WAV))
+        assert reply["kind"] != "not_sure" and reply["heard"] == "thank you"
+        assert reply["text"] == prompts.load("dialog")["social"]["thanks"] and reply["confidence"] == 0.03
+        assert not nlu.calls
+
+
 def _error(response, status, *words):
     assert "Traceback" not in response.text and 'File "' not in response.text
     assert response.status_code == status, response.text

@@ -37,6 +37,7 @@ from dialog_agent.domains.flag import add_domain_option, domain_of_flag
 from dialog_agent.paths import MODEL_HELP
 from dialog_agent.speech.confidence_flag import add_confidence_option
 from dialog_agent.speech.defaults import MIN_CONFIDENCE
+from dialog_agent.speech.gate import acted_on
 
 TESTSETS = Path(__file__).resolve().parents[2] / "testsets"
 HUMAN_REQUESTS = TESTSETS / "human_requests.jsonl"
@@ -165,7 +166,7 @@ def decode_all(sources, conditions, recognizer, seed: int, answering: bool = Fal
             if transcript.heard:
                 tally.sources.append(f"{pointing} | {label_text} | {transcript.text}")
                 tally.indexes.append(index)
-                tally.unsure.append(transcript.unsure)
+                tally.unsure.append(not acted_on(transcript.text, transcript.unsure))
         if (index + 1) % 50 == 0:
             print(f"  {index + 1}/{len(sources)} requests decoded", file=sys.stderr, flush=True)
     return tallies

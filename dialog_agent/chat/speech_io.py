@@ -5,7 +5,8 @@ Why a `read` function: `chat_loop(session, read)` already takes one, and echoes 
 it returns, so the user sees what was heard as the line the robot answers. Nothing heard
 (silence, noise) is "Sorry, I did not catch that." and is never sent to the NLU; words the
 recognizer is not sure of (`Transcript.unsure`) are shown and asked again, not acted on: a
-robot that asks twice costs a turn, one that acts on "feel the banana" does the wrong thing. Without
+robot that asks twice costs a turn, one that acts on "feel the banana" does the wrong thing
+(small talk is let through: speech/gate.py). Without
 PortAudio, a sound card or an espeak-ng voice, one line says so and the chat goes on typed
 or in text.
 """
@@ -65,6 +66,7 @@ class SpeechReader:
 
     def __call__(self, prompt: str = "") -> str:
         from dialog_agent.speech.errors import SpeechError
+        from dialog_agent.speech.gate import acted_on
         from dialog_agent.speech.heard_line import unsure_heard
 
         while True:
@@ -78,7 +80,7 @@ class SpeechReader:
                 continue
             self.recognizer.add_labels(self._labels())  # the words of what is in view now
             transcript = self.recognizer.transcribe(audio, answering=self._question_open())
-            if transcript.heard and not transcript.unsure:
+            if acted_on(transcript.text, transcript.unsure):
                 return transcript.text
             key = "unsure" if transcript.heard else "not_caught"
             if transcript.heard:

@@ -41,6 +41,7 @@ from dialog_agent.serve.schemas import (
 )
 from dialog_agent.serve.security import BodyLimitMiddleware, TokenMiddleware
 from dialog_agent.serve.settings import AUDIO_TYPES, CONVERSATION_ID_PATTERN, ServeSettings
+from dialog_agent.speech.gate import acted_on
 from dialog_agent.dialog.transcript import transcript
 
 Cid = Annotated[str, Path(pattern=CONVERSATION_ID_PATTERN, description="conversation id")]
@@ -143,7 +144,7 @@ def _audio_route(app: FastAPI, service: ConversationService,
         hearing = recognizer.hear(wav, labels, service.settings.max_audio_seconds,
                                   answering=conv.state.awaiting)
         heard, confidence = hearing.text, round(hearing.confidence, 3)
-        if not heard or hearing.unsure:  # never an empty or unsure request to the NLU
+        if not acted_on(heard, hearing.unsure):  # never an empty or unsure request to the NLU
             import prompts
 
             kind = NOT_SURE if heard else NOT_CAUGHT
