@@ -111,6 +111,13 @@ def test_spoken_requests_are_transcribed(asr, tmp_path, text):
     assert asr.transcribe(read_wav(path)).text == text
 
 
+def test_requests_of_two_parts_are_heard_with_their_join(asr):
+    asr.add_labels(["apple", "banana", "cup"])
+    assert asr.transcribe(spoken("give me the apple and the banana")).text == "give me the apple and the banana"
+    assert asr.transcribe(spoken("bring me the cup and then open the fridge")).text.endswith(
+        " cup and then open the fridge")
+
+
 @pytest.mark.parametrize("text", ["thank you", "good job", "no the other one", "the other cup"])
 def test_small_talk_and_corrections_are_heard_with_no_question_open(asr, text):
     asr.add_labels(["cup", "cup", "bowl"])

@@ -2,11 +2,15 @@
 decoder places in its own padding are not words of the speaker, and the Kneser-Ney model
 it is built on is a proper distribution."""
 import math
+import random
 from types import SimpleNamespace
 
 import pytest
 
+from dialog_agent.dialog.utterance_parts import coordinator_phrases
 from dialog_agent.speech.asr import Recognizer
+from dialog_agent.speech.compounds import compound_lines, two_action_lines, two_object_lines
+from dialog_agent.speech.domain_lm import build_corpus, model_paths, read_cmu
 from dialog_agent.speech.ngram import KneserNey
 from dialog_agent.speech.scene_slot import PLURAL_SLOT, SLOT, scene_names, slot_line
 from speech_support import recognizer, spoken
@@ -106,3 +110,27 @@ def test_the_same_audio_gives_the_same_words_after_a_noisy_one(asr):
     noise = np.random.default_rng(0).normal(0, 0.1, len(clean.samples)).astype(np.float32)
     asr.transcribe(Audio(clean.samples + noise, clean.rate))
     assert asr.transcribe(clean).text == first
+
+
+def test_requests_of_two_parts_are_made_from_the_corpus_requests():
+    requests = ["wash the knife", "put it in the sink", "give me the apple", "open the drawer"]
+    actions = two_action_lines(requests, 20, random.Random(0))
+    joins = [phrase for phrase in coordinator_phrases() if phrase.startswith(("and", "then"))]
+    assert len(actions) == 20 and len(set(actions)) > 1
+    for line in actions:  # two different requests of the corpus, joined by a coordinator
+        assert any(line == f"{a} {j} {b}" for a in requests for b in requests if a != b for j in joins), line
+    objects = two_object_lines(requests, 5, random.Random(0))
+    named = ("wash the knife", "put it in the sink", "give me the apple")  # one object name each
+    assert len(objects) == 3
+    for line in objects:  # a second object after the one named: "give me the apple and the cup"
+        assert any(line.startswith(f"{r} and the ") for r in named), line
+    assert two_object_lines(["open the drawer"], 5, random.Random(0)) == []  # names no object
+    assert compound_lines(requests * 100, 0) == compound_lines(requests * 100, 0)  # seeded
+
+
+def test_the_corpus_has_requests_of_two_parts():
+    requests = ["wash the knife", "put it in the sink", "give me the apple", "open the drawer"] * 100
+    lines = build_corpus(requests, read_cmu(model_paths()[1]), set())
+    joins = [f" {phrase} " for phrase in coordinator_phrases()]
+    assert any(line.startswith("open the drawer") and any(j in line for j in joins) for line in lines)
+    assert any(line.startswith("give me the apple and the ") for line in lines)

@@ -84,6 +84,12 @@ def social_kind(utterance: str) -> str | None:
     return kinds[0] if kinds else None
 
 
+def coordinator_phrases() -> list[str]:
+    """The words that join two requests or two objects ("and then", "and"), as words
+    joined by spaces (the speech language model learns them: speech/compounds.py)."""
+    return [" ".join(phrase) for phrase in _words().coordinators]
+
+
 def social_phrases() -> dict[str, list[str]]:
     """Each kind of small talk and its phrases, as words joined by spaces (the speech
     language model learns them: speech/answers.py)."""

@@ -28,7 +28,7 @@ if TYPE_CHECKING:
 # validation narrations (seed 1, en-us+klatt) 65,716 gave 12.7% WER, 20,000 15.8%.
 CORPUS_SIZE = 65_716
 CORPUS_SEED = 0
-FORMAT_VERSION = "6"  # bump when the corpus or the files change (3: Kneser-Ney, 4: scene slot, 6: turns)
+FORMAT_VERSION = "7"  # bump when the corpus or the files change (3: Kneser-Ney, 4: scene slot, 6: turns, 7: compounds)
 # The answer model (heard while a question is open): the same corpus with every answer line
 # this many times, so the answers are about half of it instead of 3%. On 90 answers (the
 # dialog's yes/no/cancel words and 60 clarifier answers; the bench's voices) heard exactly and
@@ -113,21 +113,24 @@ def _language_words() -> set[str]:
 def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str],
                  domain: "Domain | None" = None, answer_weight: int = 1) -> list[str]:
     """One line of words per request; a request with a word that is neither in the CMU
-    dictionary nor a real word (a typo of the generator's noise) is left out. Then the
+    dictionary nor a real word (a typo of the generator's noise) is left out; requests of two
+    parts made from them (compounds.py). Then the
     answers to the robot's questions (answers.py), `answer_weight` times, the small talk and
     corrections (TURN_WEIGHT; written forms such as "thx" left out the same way), and every
     label of `domain` (default the kitchen) once, so each can be recognized. Last, the
     scene-slot copy of every line that names an object (scene_slot.py)."""
     from dialog_agent.domains import load_domain
     from dialog_agent.speech.answers import answer_lines, turn_lines
+    from dialog_agent.speech.compounds import compound_lines
     from dialog_agent.speech.scene_slot import slot_lines
 
     def spoken(texts: Iterable[str]) -> list[str]:
         kept = (words_of(text) for text in texts)
         return [" ".join(words) for words in kept if words and all(w in cmu or w in real_words for w in words)]
 
-    lines = spoken(utterances)
     domain = load_domain(domain)
+    lines = spoken(utterances)
+    lines += compound_lines(lines, CORPUS_SEED, domain)
     dialog_weight = DIALOG_WORD_WEIGHT if answer_weight > 1 else 1
     lines += [" ".join(words_of(line)) for line in answer_lines(domain, dialog_weight)] * answer_weight
     lines += spoken(turn_lines(domain, TURN_WEIGHT))
@@ -139,6 +142,7 @@ def _key(size: int, seed: int, domain: "Domain", answer_weight: int = 1) -> str:
     import pocketsphinx
 
     from dialog_agent.dialog.utterance_parts import WORDS_FILE as UTTERANCE_PARTS_FILE
+    from dialog_agent.speech import compounds
     from nlu_data.generate import GENERATOR_VERSION
     from prompts import PROMPTS_DIR
 
@@ -150,7 +154,7 @@ def _key(size: int, seed: int, domain: "Domain", answer_weight: int = 1) -> str:
     digest.update(language_file.read_bytes())
     for words_file in (PROMPTS_DIR / "dialog.yaml", UTTERANCE_PARTS_FILE):  # answers, turns
         digest.update(words_file.read_bytes())
-    digest.update(f"turns x{TURN_WEIGHT}".encode())
+    digest.update(f"turns x{TURN_WEIGHT}, compounds {compounds.COMPOUND_SHARE}".encode())
     digest.update(domain.sha256.encode())
     if answer_weight != 1:  # the answer model: its own key
         digest.update(f"answers x{answer_weight}, dialog words x{DIALOG_WORD_WEIGHT}".encode())

@@ -75,23 +75,34 @@ def scene_names(labels: Iterable[str], domain: "Domain | None" = None) -> dict[s
     return {slot: list(dict.fromkeys(words)) for slot, words in names.items()}
 
 
+def name_spans(words: list[str], domain: "Domain | None" = None) -> list[tuple[int, int, str]]:
+    """(start, end, slot) of each object name of `domain` in `words`, the longest first."""
+    table = _object_phrases(domain)
+    longest = max(map(len, table))
+    spans, i = [], 0
+    while i < len(words):
+        for n in range(min(longest, len(words) - i), 0, -1):
+            if tuple(words[i:i + n]) in table:
+                spans.append((i, i + n, table[tuple(words[i:i + n])]))
+                i += n
+                break
+        else:
+            i += 1
+    return spans
+
+
 def slot_line(line: str, domain: "Domain | None" = None) -> str | None:
     """`line` with each object name of `domain` (the longest first) replaced by its slot;
     None if none."""
     words = line.split()
-    table = _object_phrases(domain)
-    longest = max(map(len, table))
-    out, i, found = [], 0, False
-    while i < len(words):
-        for n in range(min(longest, len(words) - i), 0, -1):
-            if tuple(words[i:i + n]) in table:
-                out.append(table[tuple(words[i:i + n])])
-                i, found = i + n, True
-                break
-        else:
-            out.append(words[i])
-            i += 1
-    return " ".join(out) if found else None
+    spans = name_spans(words, domain)
+    if not spans:
+        return None
+    out, at = [], 0
+    for start, end, slot in spans:
+        out += words[at:start] + [slot]
+        at = end
+    return " ".join(out + words[at:])
 
 
 def slot_lines(lines: Iterable[str], domain: "Domain | None" = None) -> list[str]:
