@@ -9,8 +9,8 @@ Two sets, each spoken by one voice/speed pair per utterance (they take turns), c
 - the turns without a request: a seeded sample of the small talk ("thank you", "good job")
   and of the corrections after a call ("no the other one") the dialog acts on.
 An object an utterance names is in view (the scene slot hears its names), as it would be
-when the robot asks about it. "exact" is the words heard exactly; "acted on" exact and above
-the confidence gate, as the chat would act on it.
+when the robot asks about it. "exact" is the words heard exactly; "acted on" exact and let
+through by the confidence gate (speech/gate.py), as the chat would act on it.
 """
 from __future__ import annotations
 
@@ -51,6 +51,7 @@ class _Heard:
 
 
 def _hear(recognizer, domain, texts: list[str], audio: list, answering: bool) -> _Heard:
+    from dialog_agent.speech.gate import acted_on
     from dialog_agent.speech.spelling import words_of
     from dialog_agent.speech.wer import edit_distance
 
@@ -61,7 +62,7 @@ def _hear(recognizer, domain, texts: list[str], audio: list, answering: bool) ->
         transcript = recognizer.transcribe(spoken, answering=answering)
         wrong = edit_distance(reference, transcript.text.split())
         heard.exact.append(not wrong)
-        heard.acted.append(not wrong and not transcript.unsure)
+        heard.acted.append(not wrong and acted_on(transcript.text, transcript.unsure))
         heard.edits += wrong
         heard.words += len(reference)
     return heard
