@@ -130,7 +130,7 @@ statement_ends: [".", ".", "!", ""]
 colours: [red, green, blue, yellow, white, black, small, big, large, little, empty, clean,
   dirty, full, old, new, plastic, metal, wooden, glass]
 
-fillers_pre: ["um, ", "uh, ", "okay, ", "ok ", "so, ", "alright, ", "well, ", "erm ", "oh, "]
+fillers_pre: ["um, ", "uh, ", "okay, ", "ok ", "so, ", "alright, ", "well, ", "erm ", "oh, ", "actually, ", "wait, "]
 fillers_post: [", thanks", ", thank you", " thanks", ", thank you very much", " now",
   ", would you"]
 
