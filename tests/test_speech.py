@@ -153,6 +153,8 @@ def test_answers_are_heard_with_the_answer_model_while_a_question_is_open():
     assert rec.transcribe(cancel).text == rec.transcribe(cancel, answering=True).text == "cancel"
     request = spoken("bring me that cup")  # a new request while a question is open
     assert rec.transcribe(request, answering=True).text == "bring me that cup"
+    switch = spoken("actually open the fridge")  # how a new request often starts then
+    assert rec.transcribe(switch, answering=True).text == "actually open the fridge"
     assert rec.transcribe(request).text == "bring me that cup"  # and back to the request model
 
 

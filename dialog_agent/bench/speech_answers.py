@@ -87,7 +87,7 @@ def answer_table(recognizer, domain, conditions, seed: int, limit: int | None = 
     turns = (talk + corrections)[:limit]
     answer_audio, turn_audio = spoken(answers), spoken(turns)
     first, second = min(len(dialog), len(answers)), min(len(talk), len(turns))
-    lines = ["| heard with | answers | exact % | acted on (exact and sure) % | yes/no/cancel exact % | WER % |",
+    lines = ["| heard with | answers | exact % | acted on (exact, through the gate) % | yes/no/cancel exact % | WER % |",
              "| --- | --- | --- | --- | --- | --- |"]
     models = (("request model", False), ("answer model", True))
     for model, answering in models:

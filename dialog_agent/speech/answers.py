@@ -98,6 +98,7 @@ def correction_lines(domain: "Domain | None" = None) -> list[str]:
     import prompts
     from dialog_agent.domains import load_domain
 
+    # how each correction word is said before "one" (a word added to the list takes "the")
     determiners = {"other": "the", "wrong": "the", "different": "a", "another": ""}
     labels = list(load_domain(domain).labels)
     lines: list[str] = []

@@ -114,11 +114,11 @@ def build_corpus(utterances: Iterable[str], cmu: dict, real_words: set[str],
                  domain: "Domain | None" = None, answer_weight: int = 1) -> list[str]:
     """One line of words per request; a request with a word that is neither in the CMU
     dictionary nor a real word (a typo of the generator's noise) is left out; requests of two
-    parts made from them (compounds.py). Then the
-    answers to the robot's questions (answers.py), `answer_weight` times, the small talk and
-    corrections (TURN_WEIGHT; written forms such as "thx" left out the same way), and every
-    label of `domain` (default the kitchen) once, so each can be recognized. Last, the
-    scene-slot copy of every line that names an object (scene_slot.py)."""
+    parts made from them (compounds.py). Then the answers to the robot's questions
+    (answers.py), `answer_weight` times, the small talk, cancel words and corrections
+    (TURN_WEIGHT; written forms such as "thx" left out the same way), and every label of
+    `domain` (default the kitchen) once, so each can be recognized. Last, the scene-slot copy
+    of every line that names an object (scene_slot.py)."""
     from dialog_agent.domains import load_domain
     from dialog_agent.speech.answers import answer_lines, turn_lines
     from dialog_agent.speech.compounds import compound_lines
