@@ -122,8 +122,11 @@ def test_a_recording_is_heard_as_an_answer_while_a_question_is_open(store, nlu):
     assert AnsweringRecognizer.calls == [True, False]
 
 
-class UnsureRecognizer:
-    """Hears every recording as 'bring me the cup', with a low confidence."""
+class FixedHearing:
+    """Hears every recording as the same words, with the same confidence."""
+
+    def __init__(self, text: str, confidence: float, unsure: bool) -> None:
+        self.text, self.confidence, self.unsure = text, confidence, unsure
 
     def add_labels(self, labels):
         return []
@@ -131,11 +134,11 @@ class UnsureRecognizer:
     def transcribe(self, audio, answering=False):
         from dialog_agent.serve.listening import Hearing
 
-        return Hearing("bring me the cup", 0.04, True)
+        return Hearing(self.text, self.confidence, self.unsure)
 
 
 def test_words_heard_unsure_are_asked_again_and_never_reach_the_nlu(store, nlu):
-    app = _audio_app(store, nlu, SharedRecognizer(UnsureRecognizer))
+    app = _audio_app(store, nlu, SharedRecognizer(lambda: FixedHearing("bring me the cup", 0.04, True)))
     with TestClient(app) as client:
         _json(client.post("/conversations", json={"scene": "kitchen_table", "id": "r5"}), 201)
         reply = _json(client.post("/conversations/r5/audio", content=_wav("bring me that"), headers=WAV))
@@ -145,21 +148,9 @@ def test_words_heard_unsure_are_asked_again_and_never_reach_the_nlu(store, nlu):
         assert _json(client.get("/conversations/r5"))["turns"] == []
 
 
-class UnsureOfThanks:
-    """Hears every recording as 'thank you', with a low confidence."""
-
-    def add_labels(self, labels):
-        return []
-
-    def transcribe(self, audio, answering=False):
-        from dialog_agent.serve.listening import Hearing
-
-        return Hearing("thank you", 0.03, True)
-
-
 def test_small_talk_heard_unsure_is_answered_not_asked_again(store, nlu):
     """Small talk changes nothing, so the gate lets it through (speech/gate.py)."""
-    app = _audio_app(store, nlu, SharedRecognizer(UnsureOfThanks))
+    app = _audio_app(store, nlu, SharedRecognizer(lambda: FixedHearing("thank you", 0.03, True)))
     with TestClient(app) as client:
         _json(client.post("/conversations", json={"scene": "kitchen_table", "id": "r6"}), 201)
         reply = _json(client.post("/conversations/r6/audio", content=_wav("thank you"), headers=WAV))
