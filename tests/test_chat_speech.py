@@ -52,10 +52,10 @@ def test_chat_audio_plays_a_clarification_dialog_from_wav_files(tmp_path):
 
 
 class DoubtingRecognizer:
-    """The tests' recognizer, but unsure of the first utterance it hears."""
+    """The tests' recognizer, but unsure of the first `doubts` utterances it hears."""
 
-    def __init__(self) -> None:
-        self.inner, self.heard = recognizer(), 0
+    def __init__(self, doubts: int = 1) -> None:
+        self.inner, self.heard, self.doubts = recognizer(answers=True), 0, doubts
 
     def add_labels(self, labels):
         return self.inner.add_labels(labels)
@@ -65,7 +65,7 @@ class DoubtingRecognizer:
 
         transcript = self.inner.transcribe(audio, answering)
         self.heard += 1
-        return replace(transcript, confidence=0.05, unsure=True) if self.heard == 1 else transcript
+        return replace(transcript, confidence=0.05, unsure=True) if self.heard <= self.doubts else transcript
 
 
 def test_words_heard_unsure_are_shown_asked_again_and_never_reach_the_nlu(tmp_path):
@@ -92,6 +92,32 @@ def test_small_talk_heard_unsure_is_answered_not_asked_again(tmp_path):
     text = console.export_text()
     assert "you> good job" in text and "robot> " + prompts.load("dialog")["social"]["praise"] in text
     assert prompts.sentence("speech", "unsure") not in text and not nlu.calls
+
+
+def test_after_two_unsure_readings_the_robot_asks_did_you_say_and_yes_acts_on_them(tmp_path):
+    files = tuple(str(write_spoken(tmp_path / f"{n}.wav", text))
+                  for n, text in enumerate(("bring me that", "bring me that", "yes")))
+    session, console, nlu = _session()
+    read = speech_front(session, ChatOptions(audio=files), recognizer=DoubtingRecognizer(doubts=2))
+    assert chat_loop(session, read) == 0
+    text = console.export_text()
+    asked = prompts.sentence("speech", "confirm_heard", text="bring me that")
+    assert text.count(prompts.sentence("speech", "unsure")) == 1 and asked in text
+    assert text.index(asked) < text.index("you> bring me that") < text.index("robot> Which cup do you mean?")
+    assert [source.split("|")[2].strip() for source in nlu.calls] == ["bring me that"]  # once, confirmed
+
+
+def test_no_to_did_you_say_asks_again_and_the_next_request_is_heard_as_itself(tmp_path):
+    files = tuple(str(write_spoken(tmp_path / f"{n}.wav", text))
+                  for n, text in enumerate(("bring me that", "bring me that", "no", "the green one")))
+    session, console, nlu = _session()
+    read = speech_front(session, ChatOptions(audio=files), recognizer=DoubtingRecognizer(doubts=2))
+    assert chat_loop(session, read) == 0
+    text = console.export_text()
+    assert prompts.sentence("speech", "confirm_heard", text="bring me that") in text
+    assert text.count(prompts.sentence("speech", "unsure")) == 2  # the first reading, then the "no"
+    assert "you> no" not in text and "you> the green one" in text
+    assert "bring me that" not in [source.split("|")[2].strip() for source in nlu.calls]
 
 
 class RecordingRecognizer:

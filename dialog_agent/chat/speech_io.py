@@ -6,7 +6,9 @@ it returns, so the user sees what was heard as the line the robot answers. Nothi
 (silence, noise) is "Sorry, I did not catch that." and is never sent to the NLU; words the
 recognizer is not sure of (`Transcript.unsure`) are shown and asked again, not acted on: a
 robot that asks twice costs a turn, one that acts on "feel the banana" does the wrong thing
-(small talk is let through: speech/gate.py). Without
+(small talk is let through: speech/gate.py). After CONFIRM_AFTER_UNSURE such readings in a
+row the robot asks "Did you say ...?" of the last one instead: "yes" acts on those words,
+"no" asks again, anything else is heard as itself. Without
 PortAudio, a sound card or an espeak-ng voice, one line says so and the chat goes on typed
 or in text.
 """
@@ -56,6 +58,8 @@ class SpeechReader:
                  before_listening: Callable[[], None] | None = None) -> None:
         self.session, self.recognizer, self.audio, self.replies = session, recognizer, audio, replies
         self.before_listening = before_listening  # the microphone drops the robot's own voice
+        self.unsure_in_a_row = 0
+        self.doubted: str | None = None  # words asked "Did you say ...?" of, until answered
 
     def _labels(self) -> list[str]:
         return [entry.label for entry in self.session.scene.objects]
@@ -65,6 +69,8 @@ class SpeechReader:
         return self.session.manager.state(self.session.cid).state.awaiting
 
     def __call__(self, prompt: str = "") -> str:
+        from dialog_agent.dialog.utterances import match_answer
+        from dialog_agent.speech.defaults import CONFIRM_AFTER_UNSURE
         from dialog_agent.speech.errors import SpeechError
         from dialog_agent.speech.gate import acted_on
         from dialog_agent.speech.heard_line import unsure_heard
@@ -79,15 +85,37 @@ class SpeechReader:
                 self.session.console.print(plain(_say("audio_error", reason=str(audio)), "bold red"))
                 continue
             self.recognizer.add_labels(self._labels())  # the words of what is in view now
-            transcript = self.recognizer.transcribe(audio, answering=self._question_open())
+            doubted, self.doubted = self.doubted, None
+            transcript = self.recognizer.transcribe(
+                audio, answering=doubted is not None or self._question_open())
+            if doubted is not None:  # the answer to "Did you say ...?"
+                answer, rest = match_answer(transcript.text)
+                if answer == "yes" and not rest:
+                    self.unsure_in_a_row = 0
+                    return doubted
+                if answer == "no" and not rest:
+                    self._tell(_say("unsure"))
+                    continue
             if acted_on(transcript.text, transcript.unsure):
+                self.unsure_in_a_row = 0
                 return transcript.text
-            key = "unsure" if transcript.heard else "not_caught"
-            if transcript.heard:
-                self.session.console.print(plain(unsure_heard(transcript.text, transcript.confidence), "dim"))
-            self.session.console.print(plain(_say(key), "bold cyan"))
-            if self.replies is not None:
-                self.replies.say(_say(key))
+            if not transcript.heard:
+                self.doubted = doubted  # "Did you say ...?" stays open
+                self._tell(_say("not_caught"))
+                continue
+            self.session.console.print(plain(unsure_heard(transcript.text, transcript.confidence), "dim"))
+            self.unsure_in_a_row += 1
+            if self.unsure_in_a_row >= CONFIRM_AFTER_UNSURE:
+                self.doubted = transcript.text
+                self._tell(_say("confirm_heard", text=transcript.text))
+            else:
+                self._tell(_say("unsure"))
+
+    def _tell(self, text: str) -> None:
+        """What the speech front end says itself, shown (and spoken with --say)."""
+        self.session.console.print(plain(text, "bold cyan"))
+        if self.replies is not None:
+            self.replies.say(text)
 
 
 def _recordings(console, files: Iterable[str]) -> Iterator:

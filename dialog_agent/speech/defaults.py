@@ -10,3 +10,7 @@ DEFAULT_WPM = 160  # espeak's default is 175; a robot that speaks a little slowe
 # (docs/speech.md: chosen on generated validation requests, where at least half of the
 # transcripts it flags lead the NLU to a wrong reading).
 MIN_CONFIDENCE = 0.1
+# After this many unsure readings in a row the chat asks "Did you say ...?" of the last one
+# instead of asking for it again: a "yes" acts on it (a right reading stopped by the gate is
+# not lost), a "no" asks again.
+CONFIRM_AFTER_UNSURE = 2
