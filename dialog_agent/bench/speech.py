@@ -60,7 +60,7 @@ class Tally:
     decode_seconds: float = 0.0
     sources: list[str] = field(default_factory=list)  # the transcripts as NLU sources
     indexes: list[int] = field(default_factory=list)  # which request each one is
-    unsure: list[bool] = field(default_factory=list)  # each one below the confidence gate
+    stopped: list[bool] = field(default_factory=list)  # each one the confidence gate stops (speech/gate.py)
     requests: list[int] = field(default_factory=list)  # every request of the row, heard or not
 
 
@@ -166,7 +166,7 @@ def decode_all(sources, conditions, recognizer, seed: int, answering: bool = Fal
             if transcript.heard:
                 tally.sources.append(f"{pointing} | {label_text} | {transcript.text}")
                 tally.indexes.append(index)
-                tally.unsure.append(not acted_on(transcript.text, transcript.unsure))
+                tally.stopped.append(not acted_on(transcript.text, transcript.unsure))
         if (index + 1) % 50 == 0:
             print(f"  {index + 1}/{len(sources)} requests decoded", file=sys.stderr, flush=True)
     return tallies
@@ -191,7 +191,7 @@ def _merge(tallies: list[Tally]) -> Tally:
         total.decode_seconds += t.decode_seconds
         total.sources += t.sources
         total.indexes += t.indexes
-        total.unsure += t.unsure
+        total.stopped += t.stopped
         total.requests += t.requests
     return total
 
@@ -209,8 +209,8 @@ def report(tallies: dict[tuple, Tally], data, nlu, beams: int) -> list[str]:
             hits = _hits(nlu, tally.sources, [references[i] for i in tally.indexes], beams)
             requests = len(tally.requests)
             speech = 100.0 * sum(hits) / max(requests, 1)
-            wrong = 100.0 * sum(not hit and not unsure for hit, unsure in zip(hits, tally.unsure)) / max(requests, 1)
-            again = 100.0 * (requests - len(tally.sources) + sum(tally.unsure)) / max(requests, 1)
+            wrong = 100.0 * sum(not hit and not stopped for hit, stopped in zip(hits, tally.stopped)) / max(requests, 1)
+            again = 100.0 * (requests - len(tally.sources) + sum(tally.stopped)) / max(requests, 1)
             typed_pct = 100.0 * sum(typed[i] for i in tally.requests) / max(requests, 1)
             label = "clean" if snr is None else f"{snr:g} dB"
             bold = "**" if voice == "all" else ""

@@ -31,14 +31,20 @@ def _clarifier_words() -> tuple[list[str], list[str], list[str], list[str]]:
     return sorted(COLOUR_WORDS), sorted(RELATION_WORDS), ordinals, sorted(MIDDLE_WORDS)
 
 
-def dialog_words() -> list[str]:
-    """The yes/no/cancel words the dialog acts on (prompts/dialog.yaml), each once, as the
-    recognizer spells them."""
+def _dialog_list(*keys: str) -> list[str]:
+    """The phrases of these lists of prompts/dialog.yaml, each once, as said and spelt by
+    the recognizer (single spaces, no run-together forms)."""
     import prompts
 
     table = prompts.load("dialog")
-    words = (" ".join(word.split()) for word in (*table["yes_words"], *table["no_words"], *table["cancel_words"]))
+    words = (" ".join(str(word).split()) for key in keys for word in table[key])
     return said_forms(word for word in words if word)
+
+
+def dialog_words() -> list[str]:
+    """The yes/no/cancel words the dialog acts on (prompts/dialog.yaml), each once, as the
+    recognizer spells them."""
+    return _dialog_list("yes_words", "no_words", "cancel_words")
 
 
 def answer_lines(domain: "Domain | None" = None, dialog_weight: int = 1) -> list[str]:
@@ -113,9 +119,7 @@ def correction_lines(domain: "Domain | None" = None) -> list[str]:
 def cancel_lines() -> list[str]:
     """The cancel words of the dialog (prompts/dialog.yaml): said with no question open
     too ("never mind": nothing to cancel then)."""
-    import prompts
-
-    return said_forms(" ".join(word.split()) for word in prompts.load("dialog")["cancel_words"])
+    return _dialog_list("cancel_words")
 
 
 def turn_lines(domain: "Domain | None" = None, weight: int = 1) -> list[str]:

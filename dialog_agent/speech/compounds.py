@@ -45,9 +45,10 @@ def two_object_lines(requests: list[str], count: int, rng: random.Random,
     labels = [" ".join(words_of(label)) for label in domain.labels]
     named = []
     for line in requests:
-        spans = name_spans(line.split(), domain)
+        words = line.split()
+        spans = name_spans(words, domain)
         if len(spans) == 1:
-            named.append((line.split(), spans[0][1]))
+            named.append((words, spans[0][1]))
     if not named or not labels:
         return []
     lines = []
